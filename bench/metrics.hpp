@@ -1,0 +1,54 @@
+// PathMetrics: what the harness measures on every solver's path, the same way for all.
+//
+// Definitions (a path is a sequence of segments, see solvers/path.hpp):
+//  length            Σ segment lengths: arcs and lines exact, Bézier by adaptive Gauss–Kronrod
+//                    (length_error_estimate is the summed quadrature error estimate).
+//  max_curvature     true maximum of κ over the whole path (Bézier: roots of the curvature
+//                    derivative's numerator; arc: radius/(radius²+b²); line: 0).
+//  max_curvature_t   where it occurs, as segment index + local parameter: a one-curve path gives
+//                    t ∈ [0, 1], a path of k segments t ∈ [0, k].
+//  bending_energy    ∫κ² ds (Bézier adaptive quadrature, arc κ²·length, line 0).
+//  total_curvature   ∫|κ| ds.
+//  e1, e2, e3        Σ over Bézier segments of E_k = ∫0^1 |P^(k)(t)|² dt on each segment's own
+//                    parameter, exact from Q_k; absent when the path has a non-Bézier segment
+//                    (E_k depends on the parametrization and is not defined for arcs and lines).
+//  min_speed         min |P'(t)| over Bézier segments (absent when there are none).
+//  curvature_jumps   number of joins where |κ_left − κ_right| > kCurvatureJumpTolerance·(1 +
+//                    max(κ_left, κ_right)) (a G2 break); max_curvature_jump the largest |Δκ|.
+//  max_tangent_jump_deg  largest angle between unit tangents across a join (a G1 break).
+//  max_join_gap      largest position gap between a segment's end and the next one's start.
+//  start/goal errors position error |P − pose| (metres) and heading error (degrees) at both ends.
+#pragma once
+
+#include <optional>
+
+#include "solvers/path.hpp"
+#include "solvers/problem.hpp"
+
+namespace smoothbench {
+
+inline constexpr double kCurvatureJumpTolerance = 1e-6;
+
+struct PathMetrics {
+  double length = 0.0;
+  double length_error_estimate = 0.0;
+  double max_curvature = 0.0;
+  double max_curvature_t = 0.0;
+  double bending_energy = 0.0;
+  double total_curvature = 0.0;
+  std::optional<double> e1, e2, e3;
+  std::optional<double> min_speed;
+  int curvature_jumps = 0;
+  double max_curvature_jump = 0.0;
+  double max_tangent_jump_deg = 0.0;
+  double max_join_gap = 0.0;
+  double start_position_error = 0.0;
+  double goal_position_error = 0.0;
+  double start_heading_error_deg = 0.0;
+  double goal_heading_error_deg = 0.0;
+};
+
+/// Measures a non-empty path against the problem's poses.
+PathMetrics computeMetrics(const Path& path, const Problem& problem);
+
+}  // namespace smoothbench

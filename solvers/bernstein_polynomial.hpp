@@ -1,0 +1,39 @@
+// Scalar polynomials in Bernstein form on [0, 1], used for exact curvature extrema:
+// products (B_{i,m} B_{j,n} = C(m,i) C(n,j) / C(m+n,i+j) · B_{i+j,m+n}), derivatives, and
+// root isolation by Bernstein subdivision (variation-diminishing property) with bracketed
+// refinement to full precision.
+#pragma once
+
+#include <vector>
+
+namespace smoothbench {
+
+class BernsteinPolynomial {
+ public:
+  BernsteinPolynomial() = default;
+  /// coefficients.size() = degree + 1 (at least 1).
+  explicit BernsteinPolynomial(std::vector<double> coefficients);
+
+  int degree() const { return static_cast<int>(coefficients_.size()) - 1; }
+  const std::vector<double>& coefficients() const { return coefficients_; }
+
+  double evaluate(double t) const;  // de Casteljau
+  BernsteinPolynomial derivative() const;
+  BernsteinPolynomial elevatedTo(int degree) const;  // degree ≥ this->degree()
+
+  friend BernsteinPolynomial operator*(const BernsteinPolynomial& a, const BernsteinPolynomial& b);
+  /// Sum/difference; the lower-degree operand is degree-elevated first.
+  friend BernsteinPolynomial operator+(const BernsteinPolynomial& a, const BernsteinPolynomial& b);
+  friend BernsteinPolynomial operator-(const BernsteinPolynomial& a, const BernsteinPolynomial& b);
+  friend BernsteinPolynomial operator*(double s, const BernsteinPolynomial& a);
+
+  /// All roots in [0, 1], ascending, each to ~1e−15 absolute in t. An identically zero polynomial
+  /// (all coefficients below `zero_tolerance` × max |coefficient| of the inputs) has no isolated
+  /// roots and returns an empty list.
+  std::vector<double> rootsInUnitInterval() const;
+
+ private:
+  std::vector<double> coefficients_;
+};
+
+}  // namespace smoothbench

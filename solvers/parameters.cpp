@@ -1,0 +1,210 @@
+#include "solvers/parameters.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
+
+namespace smoothbench {
+namespace {
+
+const ParamSpec* findSpec(const std::vector<ParamSpec>& specs, std::string_view name) {
+  for (const auto& spec : specs) {
+    if (spec.name == name) return &spec;
+  }
+  return nullptr;
+}
+
+std::string knownNames(const std::vector<ParamSpec>& specs) {
+  if (specs.empty()) return "(this solver has no parameters)";
+  std::string out;
+  for (const auto& spec : specs) out += (out.empty() ? "" : ", ") + spec.name;
+  return out;
+}
+
+std::string joinChoices(const std::vector<std::string>& choices) {
+  std::string out;
+  for (const auto& c : choices) out += (out.empty() ? "" : ", ") + c;
+  return out;
+}
+
+std::optional<double> parseDouble(std::string_view text) {
+  double value = 0.0;
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  if (!text.empty() && *first == '+') ++first;
+  const auto [ptr, ec] = std::from_chars(first, last, value);
+  if (ec != std::errc() || ptr != last || first == last) return std::nullopt;
+  return value;
+}
+
+Status checkValue(const ParamSpec& spec, const ParamValue& value) {
+  const std::string prefix = "parameter '" + spec.name + "'";
+  if (spec.type == ParamType::kChoice) {
+    const auto* text = std::get_if<std::string>(&value);
+    if (!text) {
+      return Error{prefix + " = " + formatNumber(std::get<double>(value)) +
+                   ": must be one of " + joinChoices(spec.choices)};
+    }
+    for (const auto& c : spec.choices) {
+      if (c == *text) return okStatus();
+    }
+    return Error{prefix + " = '" + *text + "': must be one of " + joinChoices(spec.choices)};
+  }
+  const auto* number = std::get_if<double>(&value);
+  if (!number) {
+    return Error{prefix + " = '" + std::get<std::string>(value) + "': must be a number"};
+  }
+  if (!std::isfinite(*number)) {
+    return Error{prefix + " = " + formatNumber(*number) + ": must be finite"};
+  }
+  if (spec.type == ParamType::kInteger && std::floor(*number) != *number) {
+    return Error{prefix + " = " + formatNumber(*number) + ": must be an integer"};
+  }
+  if (*number < spec.min || *number > spec.max) {
+    return Error{prefix + " = " + formatNumber(*number) + ": must be in [" +
+                 formatNumber(spec.min) + ", " + formatNumber(spec.max) + "]"};
+  }
+  return okStatus();
+}
+
+}  // namespace
+
+ParamSpec ParamSpec::real(std::string name, double default_value, double min, double max,
+                          std::string description) {
+  ParamSpec spec;
+  spec.name = std::move(name);
+  spec.type = ParamType::kReal;
+  spec.default_number = default_value;
+  spec.min = min;
+  spec.max = max;
+  spec.description = std::move(description);
+  return spec;
+}
+
+ParamSpec ParamSpec::integer(std::string name, long default_value, long min, long max,
+                             std::string description) {
+  ParamSpec spec = real(std::move(name), static_cast<double>(default_value),
+                        static_cast<double>(min), static_cast<double>(max), std::move(description));
+  spec.type = ParamType::kInteger;
+  return spec;
+}
+
+ParamSpec ParamSpec::choice(std::string name, std::vector<std::string> choices,
+                            std::string default_choice, std::string description) {
+  ParamSpec spec;
+  spec.name = std::move(name);
+  spec.type = ParamType::kChoice;
+  spec.choices = std::move(choices);
+  spec.default_choice = std::move(default_choice);
+  spec.description = std::move(description);
+  return spec;
+}
+
+double ParamValues::real(std::string_view name) const {
+  const auto it = values_.find(std::string(name));
+  if (it == values_.end()) throw std::logic_error("parameter '" + std::string(name) + "' not set");
+  return std::get<double>(it->second);
+}
+
+long ParamValues::integer(std::string_view name) const { return std::lround(real(name)); }
+
+const std::string& ParamValues::choice(std::string_view name) const {
+  const auto it = values_.find(std::string(name));
+  if (it == values_.end()) throw std::logic_error("parameter '" + std::string(name) + "' not set");
+  return std::get<std::string>(it->second);
+}
+
+Expected<ParamValues> resolveParams(const std::vector<ParamSpec>& specs,
+                                    const ParamSettings& given) {
+  ParamSettings resolved;
+  for (const auto& [name, value] : given) {
+    const ParamSpec* spec = findSpec(specs, name);
+    if (!spec) {
+      return Error{"parameter '" + name + "': unknown; known parameters: " + knownNames(specs)};
+    }
+    if (auto status = checkValue(*spec, value); !status) return Error{status.error()};
+    resolved[name] = value;
+  }
+  for (const auto& spec : specs) {
+    if (resolved.count(spec.name)) continue;
+    if (spec.type == ParamType::kChoice) {
+      resolved[spec.name] = spec.default_choice;
+    } else {
+      resolved[spec.name] = spec.default_number;
+    }
+  }
+  return ParamValues(std::move(resolved));
+}
+
+Status parseParamAssignment(const std::vector<ParamSpec>& specs, std::string_view assignment,
+                            ParamSettings& settings) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    return Error{"--set '" + std::string(assignment) + "': must have the form name=value"};
+  }
+  const std::string name(assignment.substr(0, eq));
+  const std::string_view text = assignment.substr(eq + 1);
+  const ParamSpec* spec = findSpec(specs, name);
+  if (!spec) {
+    return Error{"parameter '" + name + "': unknown; known parameters: " + knownNames(specs)};
+  }
+  if (spec->type == ParamType::kChoice) {
+    settings[name] = std::string(text);
+    return okStatus();
+  }
+  const auto number = parseDouble(text);
+  if (!number) {
+    return Error{"parameter '" + name + "' = '" + std::string(text) + "': must be a number"};
+  }
+  settings[name] = *number;
+  return okStatus();
+}
+
+std::string formatNumber(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[64];
+  const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  if (ec != std::errc()) return std::to_string(value);
+  return std::string(buffer, ptr);
+}
+
+std::string formatParams(const ParamSettings& settings) {
+  std::string out;
+  for (const auto& [name, value] : settings) {
+    if (!out.empty()) out += ';';
+    out += name + '=';
+    if (const auto* number = std::get_if<double>(&value)) {
+      out += formatNumber(*number);
+    } else {
+      out += std::get<std::string>(value);
+    }
+  }
+  return out;
+}
+
+Expected<ParamSettings> parseParams(std::string_view text) {
+  ParamSettings settings;
+  while (!text.empty()) {
+    const auto end = text.find(';');
+    const std::string_view item = text.substr(0, end);
+    const auto eq = item.find('=');
+    if (eq == std::string_view::npos || eq == 0) {
+      return Error{"params '" + std::string(item) + "': must have the form name=value"};
+    }
+    const std::string name(item.substr(0, eq));
+    const std::string_view value = item.substr(eq + 1);
+    if (auto number = parseDouble(value)) {
+      settings[name] = *number;
+    } else {
+      settings[name] = std::string(value);
+    }
+    if (end == std::string_view::npos) break;
+    text.remove_prefix(end + 1);
+  }
+  return settings;
+}
+
+}  // namespace smoothbench

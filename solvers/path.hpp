@@ -1,0 +1,65 @@
+// Path: what every solver returns. A sequence of segments, each a Bézier curve, a circular arc
+// (a helix arc in 3D: a horizontal circle with a constant climb) or a straight line.
+//
+// Each segment has its own parameter s ∈ [0, 1] (Bézier: the curve parameter t; arc and line:
+// proportional to arc length). Segments are meant to join end to start; the harness measures
+// how well they do (position gap, tangent and curvature jumps), it does not assume it.
+#pragma once
+
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "solvers/bezier.hpp"
+
+namespace smoothbench {
+
+struct BezierSegment {
+  BezierCurve curve;
+};
+
+/// Circular arc, in 3D with a linear climb:
+///   θ(s) = start_angle + s·sweep,  P(s) = center + radius·(cos θ, sin θ[, 0]) + (0, 0, s·climb).
+/// sweep > 0 turns left (counter-clockwise seen from +z), sweep < 0 turns right. Angles in
+/// radians. In 2D `center` has size 2 and climb must be 0; in 3D center.z() is the height at s=0.
+struct ArcSegment {
+  Point center;
+  double radius = 0.0;
+  double start_angle = 0.0;
+  double sweep = 0.0;
+  double climb = 0.0;
+};
+
+struct LineSegment {
+  Point start;
+  Point end;
+};
+
+using Segment = std::variant<BezierSegment, ArcSegment, LineSegment>;
+
+struct Path {
+  int dim = 2;
+  std::vector<Segment> segments;
+
+  bool empty() const { return segments.empty(); }
+};
+
+std::string_view segmentTypeName(const Segment& segment);  // "bezier", "arc", "line"
+int segmentDim(const Segment& segment);
+
+/// Position at the segment's parameter s ∈ [0, 1].
+Point segmentPoint(const Segment& segment, double s);
+/// Unit tangent at s (Bézier: P'/|P'|; undefined, returned as zero, where the speed vanishes).
+Point segmentUnitTangent(const Segment& segment, double s);
+/// Curvature κ(s) = |P'×P''| / |P'|³ (arc: radius/(radius² + b²), b = climb/sweep; line: 0).
+double segmentCurvature(const Segment& segment, double s);
+/// Exact length for arcs and lines; adaptive quadrature for Bézier (see exact_functionals.hpp).
+double segmentLength(const Segment& segment);
+
+/// Path helpers: first point, last point, unit tangents at the ends.
+Point pathStartPoint(const Path& path);
+Point pathEndPoint(const Path& path);
+Point pathStartTangent(const Path& path);
+Point pathEndTangent(const Path& path);
+
+}  // namespace smoothbench

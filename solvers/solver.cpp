@@ -1,0 +1,69 @@
+#include "solvers/solver.hpp"
+
+#include <exception>
+
+namespace smoothbench {
+
+std::string_view statusName(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::kOk: return "ok";
+    case SolveStatus::kInvalidInput: return "invalid_input";
+    case SolveStatus::kSingular: return "singular";
+    case SolveStatus::kNotConverged: return "not_converged";
+    case SolveStatus::kIterationLimit: return "iteration_limit";
+    case SolveStatus::kTimeLimit: return "time_limit";
+    case SolveStatus::kUnsupported: return "unsupported";
+    case SolveStatus::kNumericalFailure: return "numerical_failure";
+    case SolveStatus::kInternalError: return "internal_error";
+  }
+  return "internal_error";
+}
+
+void Diagnostics::set(std::string key, DiagnosticValue value) {
+  for (auto& entry : entries_) {
+    if (entry.first == key) {
+      entry.second = std::move(value);
+      return;
+    }
+  }
+  entries_.emplace_back(std::move(key), std::move(value));
+}
+
+const DiagnosticValue* Diagnostics::find(std::string_view key) const {
+  for (const auto& entry : entries_) {
+    if (entry.first == key) return &entry.second;
+  }
+  return nullptr;
+}
+
+Result Result::failure(SolveStatus status, std::string message) {
+  Result result;
+  result.status = status;
+  result.message = std::move(message);
+  return result;
+}
+
+std::vector<ParamSettings> Solver::scenarioSettings(const Problem&) const { return {{}}; }
+
+Result Solver::solve(const Problem& problem, const ParamValues& params) const noexcept {
+  try {
+    Result result = solveImpl(problem, params);
+    if (result.ok() && result.path.empty()) {
+      return Result::failure(SolveStatus::kInternalError,
+                             std::string(name()) + " reported ok but returned no path");
+    }
+    return result;
+  } catch (const std::exception& e) {
+    try {
+      return Result::failure(SolveStatus::kInternalError,
+                             std::string(name()) + " threw: " + e.what());
+    } catch (...) {
+      return Result{};
+    }
+  } catch (...) {
+    return Result::failure(SolveStatus::kInternalError,
+                           std::string(name()) + " threw an unknown exception");
+  }
+}
+
+}  // namespace smoothbench

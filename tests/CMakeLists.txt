@@ -1,0 +1,17 @@
+# One GoogleTest executable per test file (tests/<area>/<name>_test.cpp), discovered by ctest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(test_source ${TEST_SOURCES})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  add_executable(${test_name} ${test_source})
+  target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${test_name} PRIVATE
+    smoothbench_bench smoothbench_baselines GTest::gtest_main GTest::gmock smoothbench_warnings
+    ${SMOOTHBENCH_NLOPT_TARGET} PkgConfig::IPOPT smoothbench_ompl)
+  target_compile_definitions(${test_name} PRIVATE
+    SMOOTHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SMOOTHBENCH_CLI="$<TARGET_FILE:smoothbench>")
+  add_dependencies(${test_name} smoothbench)
+  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endforeach()

@@ -1,8 +1,11 @@
 #include "solvers/problem.hpp"
 
+#include "solvers/parameters.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 
 namespace smoothbench {
 namespace {
@@ -15,7 +18,78 @@ std::string where(const Problem& problem) {
   return problem.source.empty() ? std::string("problem '" + problem.name + "'") : problem.source;
 }
 
+bool finitePoint(const Point& p) {
+  return p.allFinite();
+}
+
+std::string fieldError(const Problem& problem, const std::string& field, const std::string& rule) {
+  return where(problem) + ": field '" + field + "': " + rule;
+}
+
 }  // namespace
+
+Status validateProblem(const Problem& problem) {
+  if (problem.dim != 2 && problem.dim != 3) {
+    return Error{
+        fieldError(problem, "dim", "= " + std::to_string(problem.dim) + ": must be 2 or 3")};
+  }
+  const std::string dim_rule = "must have " + std::to_string(problem.dim) + " finite coordinates";
+  const auto check_point = [&](const Point& p, const std::string& field) -> Status {
+    if (p.size() != problem.dim || !finitePoint(p))
+      return Error{fieldError(problem, field, dim_rule)};
+    return okStatus();
+  };
+  for (const auto& [pose, label] :
+       {std::pair{&problem.start, "start"}, std::pair{&problem.goal, "goal"}}) {
+    const std::string base(label);
+    if (auto s = check_point(pose->position, base + ".position"); !s) return s;
+    if (!std::isfinite(pose->yaw_deg))
+      return Error{fieldError(problem, base + ".yaw_deg", "must be finite")};
+    if (!std::isfinite(pose->pitch_deg))
+      return Error{fieldError(problem, base + ".pitch_deg", "must be finite")};
+    if (pose->speed && !(std::isfinite(*pose->speed) && *pose->speed > 0.0)) {
+      return Error{fieldError(problem, base + ".speed",
+                              "= " + formatNumber(*pose->speed) + ": must be finite and > 0")};
+    }
+  }
+  for (size_t i = 0; i < problem.control_points.size(); ++i) {
+    if (problem.control_points[i]) {
+      if (auto s =
+              check_point(*problem.control_points[i], "control_points[" + std::to_string(i) + "]");
+          !s)
+        return s;
+    }
+  }
+  for (size_t i = 0; i < problem.weights.size(); ++i) {
+    for (size_t k = 0; k < problem.weights[i].size(); ++k) {
+      const double w = problem.weights[i][k];
+      if (!(std::isfinite(w) && w >= 0.0)) {
+        return Error{fieldError(problem,
+                                "weights[" + std::to_string(i) + "][" + std::to_string(k) + "]",
+                                "= " + formatNumber(w) + ": must be finite and >= 0")};
+      }
+    }
+  }
+  if (!(std::isfinite(problem.turning_radius) && problem.turning_radius > 0.0)) {
+    return Error{
+        fieldError(problem, "turning_radius",
+                   "= " + formatNumber(problem.turning_radius) + ": must be finite and > 0")};
+  }
+  if (!(problem.max_climb_deg > 0.0 && problem.max_climb_deg < 90.0)) {
+    return Error{fieldError(problem, "max_climb_deg",
+                            "= " + formatNumber(problem.max_climb_deg) + ": must be in (0, 90)")};
+  }
+  for (size_t i = 0; i < problem.obstacles.size(); ++i) {
+    const std::string base = "obstacles[" + std::to_string(i) + "]";
+    if (auto s = check_point(problem.obstacles[i].center, base + ".center"); !s) return s;
+    const double r = problem.obstacles[i].radius;
+    if (!(std::isfinite(r) && r > 0.0)) {
+      return Error{fieldError(problem, base + ".radius",
+                              "= " + formatNumber(r) + ": must be finite and > 0")};
+    }
+  }
+  return okStatus();
+}
 
 Point headingVector(double yaw_deg, double pitch_deg, int dim) {
   const double yaw = yaw_deg * std::numbers::pi / 180.0;

@@ -48,6 +48,12 @@ struct Problem {
   std::vector<std::string> tags;
 };
 
+/// Checks what every solver relies on: every number finite, every point of size `dim` (2 or 3),
+/// speeds, turning radius and obstacle radii > 0, weights ≥ 0, max_climb_deg in (0, 90).
+/// Solver::solve() calls it before any solver runs; the scenario loader reports the same rules
+/// with file names first.
+Status validateProblem(const Problem& problem);
+
 /// Unit heading u(yaw, pitch) in `dim` dimensions (pitch ignored in 2D).
 Point headingVector(double yaw_deg, double pitch_deg, int dim);
 

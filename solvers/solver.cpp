@@ -6,15 +6,24 @@ namespace smoothbench {
 
 std::string_view statusName(SolveStatus status) {
   switch (status) {
-    case SolveStatus::kOk: return "ok";
-    case SolveStatus::kInvalidInput: return "invalid_input";
-    case SolveStatus::kSingular: return "singular";
-    case SolveStatus::kNotConverged: return "not_converged";
-    case SolveStatus::kIterationLimit: return "iteration_limit";
-    case SolveStatus::kTimeLimit: return "time_limit";
-    case SolveStatus::kUnsupported: return "unsupported";
-    case SolveStatus::kNumericalFailure: return "numerical_failure";
-    case SolveStatus::kInternalError: return "internal_error";
+    case SolveStatus::kOk:
+      return "ok";
+    case SolveStatus::kInvalidInput:
+      return "invalid_input";
+    case SolveStatus::kSingular:
+      return "singular";
+    case SolveStatus::kNotConverged:
+      return "not_converged";
+    case SolveStatus::kIterationLimit:
+      return "iteration_limit";
+    case SolveStatus::kTimeLimit:
+      return "time_limit";
+    case SolveStatus::kUnsupported:
+      return "unsupported";
+    case SolveStatus::kNumericalFailure:
+      return "numerical_failure";
+    case SolveStatus::kInternalError:
+      return "internal_error";
   }
   return "internal_error";
 }
@@ -43,10 +52,15 @@ Result Result::failure(SolveStatus status, std::string message) {
   return result;
 }
 
-std::vector<ParamSettings> Solver::scenarioSettings(const Problem&) const { return {{}}; }
+std::vector<ParamSettings> Solver::scenarioSettings(const Problem&) const {
+  return {{}};
+}
 
 Result Solver::solve(const Problem& problem, const ParamValues& params) const noexcept {
   try {
+    if (auto valid = validateProblem(problem); !valid) {
+      return Result::failure(SolveStatus::kInvalidInput, valid.error());
+    }
     Result result = solveImpl(problem, params);
     if (result.ok() && result.path.empty()) {
       return Result::failure(SolveStatus::kInternalError,

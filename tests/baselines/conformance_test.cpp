@@ -1,0 +1,174 @@
+// Conformance tests run over every registered solver (builtinSolvers()), so a new baseline is
+// picked up with no test edits: poses met to 1e-9, status ok ⇔ a path, finite metrics,
+// determinism, and a bad problem gives an error status instead of a crash.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "bench/metrics.hpp"
+#include "solvers/solver_registry.hpp"
+
+namespace smoothbench {
+namespace {
+
+Point point(std::initializer_list<double> values) {
+  Point p(static_cast<Eigen::Index>(values.size()));
+  int i = 0;
+  for (double v : values) p(i++) = v;
+  return p;
+}
+
+Problem planarProblem(std::string name, Point goal, double goal_yaw_deg, int degree) {
+  Problem problem;
+  problem.name = std::move(name);
+  problem.dim = 2;
+  problem.degree = degree;
+  problem.start.position = point({0.0, 0.0});
+  problem.start.yaw_deg = 0.0;
+  problem.goal.position = std::move(goal);
+  problem.goal.yaw_deg = goal_yaw_deg;
+  problem.turning_radius = 1.0;
+  return problem;
+}
+
+std::vector<Problem> conformanceProblems() {
+  std::vector<Problem> problems;
+  problems.push_back(planarProblem("planar-turn", point({5.0, 3.0}), 60.0, 6));
+  problems.push_back(planarProblem("planar-s-curve", point({6.0, 2.0}), 0.0, 7));
+  problems.push_back(planarProblem("planar-u-turn", point({0.0, 4.0}), 180.0, 8));
+  Problem level = planarProblem("spatial-level", point({5.0, 2.0, 0.0}), 45.0, 7);
+  level.dim = 3;
+  level.start.position = point({0.0, 0.0, 0.0});
+  problems.push_back(level);
+  Problem climb = level;
+  climb.name = "spatial-climb";
+  climb.goal.position = point({6.0, 3.0, 1.0});
+  climb.start.pitch_deg = 5.0;
+  climb.goal.pitch_deg = 5.0;
+  problems.push_back(climb);
+  return problems;
+}
+
+double angleBetweenRad(const Point& a, const Point& b) {
+  const double c = a.normalized().dot(b.normalized());
+  const double s = (a.normalized() - b.normalized()).norm();
+  // Accurate for small angles: chord length s = 2 sin(θ/2).
+  return c > 0.0 ? 2.0 * std::asin(std::min(1.0, s / 2.0)) : std::acos(std::max(-1.0, c));
+}
+
+bool sameSegments(const Path& a, const Path& b) {
+  if (a.segments.size() != b.segments.size()) return false;
+  for (size_t i = 0; i < a.segments.size(); ++i) {
+    for (double s : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+      if (segmentPoint(a.segments[i], s) != segmentPoint(b.segments[i], s)) return false;
+    }
+  }
+  return true;
+}
+
+class SolverConformance : public ::testing::TestWithParam<std::string> {
+ protected:
+  const Solver& solver() const { return *builtinSolvers().find(GetParam()); }
+
+  Result solveDefault(const Problem& problem) const {
+    const auto settings = solver().scenarioSettings(problem);
+    if (settings.empty()) return Result::failure(SolveStatus::kInvalidInput, "no settings");
+    auto params = resolveParams(solver().parameters(), settings.front());
+    if (!params.ok()) return Result::failure(SolveStatus::kInvalidInput, params.error());
+    return solver().solve(problem, *params);
+  }
+};
+
+TEST_P(SolverConformance, DeclaresValidDefaults) {
+  EXPECT_FALSE(solver().description().empty());
+  const auto params = resolveParams(solver().parameters(), {});
+  EXPECT_TRUE(params.ok()) << params.error();
+  for (const auto& spec : solver().parameters()) {
+    EXPECT_FALSE(spec.name.empty());
+    EXPECT_FALSE(spec.description.empty()) << spec.name;
+  }
+}
+
+TEST_P(SolverConformance, MeetsPosesAndGivesFiniteMetrics) {
+  int solved = 0;
+  for (const Problem& problem : conformanceProblems()) {
+    SCOPED_TRACE(problem.name);
+    const Result result = solveDefault(problem);
+    if (!result.ok()) {
+      EXPECT_FALSE(result.message.empty()) << "a failure must say why";
+      continue;
+    }
+    ++solved;
+    ASSERT_FALSE(result.path.empty());
+    EXPECT_EQ(result.path.dim, problem.dim);
+    const double scale = 1.0 + (problem.goal.position - problem.start.position).norm();
+    EXPECT_LE((pathStartPoint(result.path) - problem.start.position).norm(), 1e-9 * scale);
+    EXPECT_LE((pathEndPoint(result.path) - problem.goal.position).norm(), 1e-9 * scale);
+    const Point u0 = headingVector(problem.start.yaw_deg, problem.start.pitch_deg, problem.dim);
+    const Point u1 = headingVector(problem.goal.yaw_deg, problem.goal.pitch_deg, problem.dim);
+    EXPECT_LE(angleBetweenRad(pathStartTangent(result.path), u0), 1e-9);
+    EXPECT_LE(angleBetweenRad(pathEndTangent(result.path), u1), 1e-9);
+
+    const PathMetrics metrics = computeMetrics(result.path, problem);
+    EXPECT_TRUE(std::isfinite(metrics.length) && metrics.length > 0.0);
+    EXPECT_TRUE(std::isfinite(metrics.max_curvature) && metrics.max_curvature >= 0.0);
+    EXPECT_TRUE(std::isfinite(metrics.bending_energy) && metrics.bending_energy >= 0.0);
+    EXPECT_GE(metrics.length, (problem.goal.position - problem.start.position).norm() - 1e-9);
+  }
+  EXPECT_GT(solved, 0) << GetParam() << " solved none of the conformance problems";
+}
+
+TEST_P(SolverConformance, SameInputGivesSameOutput) {
+  for (const Problem& problem : conformanceProblems()) {
+    SCOPED_TRACE(problem.name);
+    const Result first = solveDefault(problem);
+    const Result second = solveDefault(problem);
+    EXPECT_EQ(first.status, second.status);
+    EXPECT_EQ(first.message, second.message);
+    EXPECT_TRUE(sameSegments(first.path, second.path));
+  }
+}
+
+TEST_P(SolverConformance, BadProblemGivesErrorNotCrash) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<Problem> bad;
+  Problem p = planarProblem("nan-goal", point({nan, 1.0}), 0.0, 6);
+  bad.push_back(p);
+  p = planarProblem("inf-start", point({5.0, 1.0}), 0.0, 6);
+  p.start.position(0) = std::numeric_limits<double>::infinity();
+  bad.push_back(p);
+  p = planarProblem("mixed-dimensions", point({5.0, 1.0, 2.0}), 0.0, 6);
+  bad.push_back(p);
+  p = planarProblem("negative-speed", point({5.0, 1.0}), 0.0, 6);
+  p.start.speed = -2.0;
+  bad.push_back(p);
+  for (const Problem& problem : bad) {
+    SCOPED_TRACE(problem.name);
+    const Result result = solveDefault(problem);
+    EXPECT_FALSE(result.ok()) << GetParam() << " accepted a bad problem";
+    EXPECT_FALSE(result.message.empty());
+    EXPECT_NE(result.status, SolveStatus::kInternalError) << result.message;
+  }
+}
+
+std::vector<std::string> registeredSolverNames() {
+  std::vector<std::string> names;
+  for (auto name : builtinSolvers().names()) names.emplace_back(name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllSolvers, SolverConformance,
+                         ::testing::ValuesIn(registeredSolverNames()), [](const auto& info) {
+                           std::string name = info.param;
+                           for (char& c : name) {
+                             if (c == '-') c = '_';
+                           }
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace smoothbench

@@ -1,0 +1,159 @@
+#include "baselines/dubins_geometry.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace smoothbench {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// p² down to this is rounding of a tangent configuration (p = 0), below it the word is infeasible.
+constexpr double kNegativeP2Tolerance = -1e-7;
+
+// x mod 2π in [0, 2π), for input angles (no snapping: α and β are data, not results).
+double wrapAngle(double x) {
+  double r = std::fmod(x, kTwoPi);
+  if (r < 0.0) r += kTwoPi;
+  return r >= kTwoPi ? 0.0 : r;
+}
+
+// x mod 2π for piece lengths: a value just under 2π is a rounding error of 0, not a full loop.
+double pieceAngle(double x) {
+  const double r = wrapAngle(x);
+  return r > kTwoPi - kDubinsLoopSnap ? 0.0 : r;
+}
+
+// The normalized query: d = |Δxy|/ρ and the end headings relative to the start→goal direction.
+struct Normalized {
+  double d, alpha, beta, sa, ca, sb, cb, cab;
+};
+
+DubinsCandidate infeasible(DubinsWord word) {
+  DubinsCandidate c;
+  c.word = word;
+  c.feasible = false;
+  c.length = kInfinity;
+  return c;
+}
+
+DubinsCandidate feasible(DubinsWord word, double t, double p, double q) {
+  DubinsCandidate c;
+  c.word = word;
+  c.feasible = true;
+  c.normalized = {t, p, q};
+  c.length = t + p + q;  // normalized here; scaled by ρ by the caller
+  return c;
+}
+
+// Returns √p² with the tangent-case clamp, or a negative value when the word is infeasible.
+double middleStraight(double p2) {
+  if (p2 < kNegativeP2Tolerance) return -1.0;
+  return std::sqrt(std::max(0.0, p2));
+}
+
+DubinsCandidate lsl(const Normalized& n) {
+  const double p = middleStraight(2.0 + n.d * n.d - 2.0 * n.cab + 2.0 * n.d * (n.sa - n.sb));
+  if (p < 0.0) return infeasible(DubinsWord::kLSL);
+  const double phi = std::atan2(n.cb - n.ca, n.d + n.sa - n.sb);
+  return feasible(DubinsWord::kLSL, pieceAngle(phi - n.alpha), p, pieceAngle(n.beta - phi));
+}
+
+DubinsCandidate rsr(const Normalized& n) {
+  const double p = middleStraight(2.0 + n.d * n.d - 2.0 * n.cab + 2.0 * n.d * (n.sb - n.sa));
+  if (p < 0.0) return infeasible(DubinsWord::kRSR);
+  const double phi = std::atan2(n.ca - n.cb, n.d - n.sa + n.sb);
+  return feasible(DubinsWord::kRSR, pieceAngle(n.alpha - phi), p, pieceAngle(phi - n.beta));
+}
+
+DubinsCandidate lsr(const Normalized& n) {
+  const double p = middleStraight(-2.0 + n.d * n.d + 2.0 * n.cab + 2.0 * n.d * (n.sa + n.sb));
+  if (p < 0.0) return infeasible(DubinsWord::kLSR);
+  const double phi = std::atan2(-n.ca - n.cb, n.d + n.sa + n.sb) - std::atan2(-2.0, p);
+  return feasible(DubinsWord::kLSR, pieceAngle(phi - n.alpha), p, pieceAngle(phi - n.beta));
+}
+
+DubinsCandidate rsl(const Normalized& n) {
+  const double p = middleStraight(-2.0 + n.d * n.d + 2.0 * n.cab - 2.0 * n.d * (n.sa + n.sb));
+  if (p < 0.0) return infeasible(DubinsWord::kRSL);
+  const double phi = std::atan2(n.ca + n.cb, n.d - n.sa - n.sb) - std::atan2(2.0, p);
+  return feasible(DubinsWord::kRSL, pieceAngle(n.alpha - phi), p, pieceAngle(n.beta - phi));
+}
+
+DubinsCandidate rlr(const Normalized& n) {
+  const double c = (6.0 - n.d * n.d + 2.0 * n.cab + 2.0 * n.d * (n.sa - n.sb)) / 8.0;
+  if (!(std::abs(c) <= 1.0)) return infeasible(DubinsWord::kRLR);
+  // The middle arc of a CCC word is the long one, 2π − acos c (the short one never closes).
+  const double p = kTwoPi - std::acos(c);
+  const double t = pieceAngle(n.alpha - std::atan2(n.ca - n.cb, n.d - n.sa + n.sb) + p / 2.0);
+  const double q = pieceAngle(n.alpha - n.beta - t + p);
+  return feasible(DubinsWord::kRLR, t, p, q);
+}
+
+DubinsCandidate lrl(const Normalized& n) {
+  const double c = (6.0 - n.d * n.d + 2.0 * n.cab - 2.0 * n.d * (n.sa - n.sb)) / 8.0;
+  if (!(std::abs(c) <= 1.0)) return infeasible(DubinsWord::kLRL);
+  const double p = kTwoPi - std::acos(c);
+  const double t = pieceAngle(std::atan2(n.cb - n.ca, n.d + n.sa - n.sb) - n.alpha + p / 2.0);
+  const double q = pieceAngle(n.beta - n.alpha - t + p);
+  return feasible(DubinsWord::kLRL, t, p, q);
+}
+
+}  // namespace
+
+std::string_view dubinsWordName(DubinsWord word) {
+  switch (word) {
+    case DubinsWord::kLSL:
+      return "LSL";
+    case DubinsWord::kRSR:
+      return "RSR";
+    case DubinsWord::kLSR:
+      return "LSR";
+    case DubinsWord::kRSL:
+      return "RSL";
+    case DubinsWord::kRLR:
+      return "RLR";
+    case DubinsWord::kLRL:
+      return "LRL";
+  }
+  return "?";
+}
+
+int dubinsPieceTurn(DubinsWord word, int piece) {
+  const std::string_view name = dubinsWordName(word);
+  const char letter = name[static_cast<std::size_t>(piece)];
+  return letter == 'L' ? 1 : letter == 'R' ? -1 : 0;
+}
+
+DubinsPath2D shortestDubinsPath(const PlanarPose& start, const PlanarPose& goal, double radius) {
+  const double dx = goal.x - start.x;
+  const double dy = goal.y - start.y;
+  const double theta = std::atan2(dy, dx);  // 0 when the positions coincide
+  Normalized n;
+  n.d = std::hypot(dx, dy) / radius;
+  n.alpha = wrapAngle(start.heading - theta);
+  n.beta = wrapAngle(goal.heading - theta);
+  n.sa = std::sin(n.alpha);
+  n.ca = std::cos(n.alpha);
+  n.sb = std::sin(n.beta);
+  n.cb = std::cos(n.beta);
+  n.cab = std::cos(n.alpha - n.beta);
+
+  DubinsPath2D path;
+  path.radius = radius;
+  path.candidates = {lsl(n), rsr(n), lsr(n), rsl(n), rlr(n), lrl(n)};
+  path.length = kInfinity;
+  for (auto& candidate : path.candidates) {
+    if (candidate.feasible) candidate.length *= radius;
+    // Strictly shorter wins, so ties keep the first word in DubinsWord order (deterministic).
+    if (candidate.length < path.length) {
+      path.length = candidate.length;
+      path.word = candidate.word;
+      path.normalized = candidate.normalized;
+    }
+  }
+  return path;
+}
+
+}  // namespace smoothbench

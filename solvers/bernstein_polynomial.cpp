@@ -1,10 +1,237 @@
-// PLACEHOLDER: being written this session.
 #include "solvers/bernstein_polynomial.hpp"
 
-#include <stdexcept>
+#include <algorithm>
+#include <cmath>
+#include <utility>
 
 namespace smoothbench {
-BernsteinPolynomial::BernsteinPolynomial(std::vector<double> c) : coefficients_(std::move(c)) {}
-double BernsteinPolynomial::evaluate(double) const { throw std::logic_error("PLACEHOLDER"); }
-std::vector<double> BernsteinPolynomial::rootsInUnitInterval() const { throw std::logic_error("PLACEHOLDER"); }
+namespace {
+
+// C(m, i) for m ≤ kTableDegree from Pascal's triangle (exact to m ≈ 56, then rounded to ~1 ulp).
+constexpr int kTableDegree = 200;
+
+double binomialCoefficient(int m, int i) {
+  static const std::vector<std::vector<double>> table = [] {
+    std::vector<std::vector<double>> rows(kTableDegree + 1);
+    for (int row = 0; row <= kTableDegree; ++row) {
+      rows[row].assign(static_cast<size_t>(row) + 1, 1.0);
+      for (int k = 1; k < row; ++k) rows[row][k] = rows[row - 1][k - 1] + rows[row - 1][k];
+    }
+    return rows;
+  }();
+  if (i < 0 || i > m) return 0.0;
+  if (m <= kTableDegree) return table[m][i];
+  double result = 1.0;
+  const int k = std::min(i, m - i);
+  for (int j = 1; j <= k; ++j) result = result * (m - k + j) / j;
+  return result;
+}
+
+double maxAbs(const std::vector<double>& values) {
+  double result = 0.0;
+  for (double v : values) result = std::max(result, std::abs(v));
+  return result;
+}
+
+int signOf(double v) {
+  return (v > 0.0) - (v < 0.0);
+}
+
+int signVariations(const std::vector<double>& c) {
+  int variations = 0;
+  int previous = 0;
+  for (double v : c) {
+    const int s = signOf(v);
+    if (s == 0) continue;
+    if (previous != 0 && s != previous) ++variations;
+    previous = s;
+  }
+  return variations;
+}
+
+// de Casteljau at ½: the coefficients of the same polynomial on each half of the interval.
+void splitInHalf(const std::vector<double>& c, std::vector<double>& left,
+                 std::vector<double>& right) {
+  const size_t size = c.size();
+  std::vector<double> work = c;
+  left.resize(size);
+  right.resize(size);
+  left[0] = work[0];
+  right[size - 1] = work[size - 1];
+  for (size_t level = 1; level < size; ++level) {
+    for (size_t i = 0; i + level < size; ++i) work[i] = 0.5 * (work[i] + work[i + 1]);
+    left[level] = work[0];
+    right[size - 1 - level] = work[size - 1 - level];
+  }
+}
+
+// A root of p in (a, b) where p(a), p(b) have opposite signs: Illinois false position, with a
+// bisection whenever the bracket has not halved in three steps. Stops at ~1 ulp of t.
+double refineBracketedRoot(const BernsteinPolynomial& p, double a, double b, double fa, double fb) {
+  int side = 0;  // −1: a moved last, +1: b moved last
+  double width_before = b - a;
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    if (b - a <= 2e-16 * std::max(1.0, std::abs(a))) break;
+    double x;
+    if (iteration % 3 == 2 && (b - a) > 0.5 * width_before) {
+      x = 0.5 * (a + b);
+    } else {
+      x = (a * fb - b * fa) / (fb - fa);
+      if (!(x > a && x < b)) x = 0.5 * (a + b);
+    }
+    if (iteration % 3 == 2) width_before = b - a;
+    const double fx = p.evaluate(x);
+    if (fx == 0.0) return x;
+    if (signOf(fx) == signOf(fa)) {
+      a = x;
+      fa = fx;
+      if (side == -1) fb *= 0.5;
+      side = -1;
+    } else {
+      b = x;
+      fb = fx;
+      if (side == 1) fa *= 0.5;
+      side = 1;
+    }
+  }
+  return std::abs(fa) < std::abs(fb) ? a : b;
+}
+
+void isolateRoots(const BernsteinPolynomial& p, const std::vector<double>& c, double lo, double hi,
+                  int depth, std::vector<double>& roots) {
+  const int variations = signVariations(c);
+  if (variations == 0) return;
+  const double first = c.front();
+  const double last = c.back();
+  if (variations == 1 && signOf(first) * signOf(last) < 0) {
+    // Exactly one simple root inside (Descartes' rule of signs for the Bernstein basis).
+    roots.push_back(refineBracketedRoot(p, lo, hi, first, last));
+    return;
+  }
+  const double mid = 0.5 * (lo + hi);
+  if (depth >= 60 || hi - lo < 1e-13 || !(mid > lo && mid < hi)) {
+    // A multiple root or an unresolvable cluster: one representative.
+    roots.push_back(mid);
+    return;
+  }
+  std::vector<double> left;
+  std::vector<double> right;
+  splitInHalf(c, left, right);
+  isolateRoots(p, left, lo, mid, depth + 1, roots);
+  if (left.back() == 0.0) roots.push_back(mid);
+  isolateRoots(p, right, mid, hi, depth + 1, roots);
+}
+
+}  // namespace
+
+BernsteinPolynomial::BernsteinPolynomial(std::vector<double> coefficients)
+    : coefficients_(std::move(coefficients)) {
+  if (coefficients_.empty()) coefficients_.push_back(0.0);
+  input_magnitude_ = maxAbs(coefficients_);
+}
+
+double BernsteinPolynomial::evaluate(double t) const {
+  const size_t size = coefficients_.size();
+  constexpr size_t kStackSize = 256;
+  double stack_work[kStackSize];
+  std::vector<double> heap_work;
+  double* work = stack_work;
+  if (size > kStackSize) {
+    heap_work.resize(size);
+    work = heap_work.data();
+  }
+  std::copy(coefficients_.begin(), coefficients_.end(), work);
+  const double s = 1.0 - t;
+  for (size_t level = 1; level < size; ++level) {
+    for (size_t i = 0; i + level < size; ++i) work[i] = s * work[i] + t * work[i + 1];
+  }
+  return work[0];
+}
+
+BernsteinPolynomial BernsteinPolynomial::derivative() const {
+  const int m = degree();
+  BernsteinPolynomial result;
+  if (m == 0) {
+    result.coefficients_ = {0.0};
+  } else {
+    result.coefficients_.resize(static_cast<size_t>(m));
+    for (int i = 0; i < m; ++i)
+      result.coefficients_[i] = m * (coefficients_[i + 1] - coefficients_[i]);
+  }
+  result.input_magnitude_ = std::max(1, m) * input_magnitude_;
+  return result;
+}
+
+BernsteinPolynomial BernsteinPolynomial::elevatedTo(int target_degree) const {
+  const int m = degree();
+  if (target_degree <= m) return *this;
+  const int r = target_degree - m;
+  // Multiplication by 1 = Σ B_{j,r}: c_k = Σ_i C(m,i) C(r,k−i) / C(m+r,k) a_i.
+  BernsteinPolynomial result;
+  result.coefficients_.assign(static_cast<size_t>(target_degree) + 1, 0.0);
+  for (int k = 0; k <= target_degree; ++k) {
+    double sum = 0.0;
+    for (int i = std::max(0, k - r); i <= std::min(m, k); ++i) {
+      sum += binomialCoefficient(m, i) * binomialCoefficient(r, k - i) * coefficients_[i];
+    }
+    result.coefficients_[k] = sum / binomialCoefficient(target_degree, k);
+  }
+  result.input_magnitude_ = input_magnitude_;
+  return result;
+}
+
+BernsteinPolynomial operator*(const BernsteinPolynomial& a, const BernsteinPolynomial& b) {
+  const int m = a.degree();
+  const int n = b.degree();
+  // In the scaled basis C(m,i) t^i (1−t)^(m−i) a product is a plain convolution.
+  std::vector<double> scaled_a(a.coefficients_.size());
+  std::vector<double> scaled_b(b.coefficients_.size());
+  for (int i = 0; i <= m; ++i) scaled_a[i] = binomialCoefficient(m, i) * a.coefficients_[i];
+  for (int j = 0; j <= n; ++j) scaled_b[j] = binomialCoefficient(n, j) * b.coefficients_[j];
+  BernsteinPolynomial result;
+  result.coefficients_.assign(static_cast<size_t>(m + n) + 1, 0.0);
+  for (int i = 0; i <= m; ++i) {
+    for (int j = 0; j <= n; ++j) result.coefficients_[i + j] += scaled_a[i] * scaled_b[j];
+  }
+  for (int k = 0; k <= m + n; ++k) result.coefficients_[k] /= binomialCoefficient(m + n, k);
+  result.input_magnitude_ = a.input_magnitude_ * b.input_magnitude_;
+  return result;
+}
+
+BernsteinPolynomial operator+(const BernsteinPolynomial& a, const BernsteinPolynomial& b) {
+  const int degree = std::max(a.degree(), b.degree());
+  BernsteinPolynomial result = a.elevatedTo(degree);
+  const BernsteinPolynomial other = b.elevatedTo(degree);
+  for (int k = 0; k <= degree; ++k) result.coefficients_[k] += other.coefficients_[k];
+  result.input_magnitude_ = std::max(a.input_magnitude_, b.input_magnitude_);
+  return result;
+}
+
+BernsteinPolynomial operator-(const BernsteinPolynomial& a, const BernsteinPolynomial& b) {
+  return a + (-1.0) * b;
+}
+
+BernsteinPolynomial operator*(double s, const BernsteinPolynomial& a) {
+  BernsteinPolynomial result = a;
+  for (double& c : result.coefficients_) c *= s;
+  result.input_magnitude_ = std::abs(s) * a.input_magnitude_;
+  return result;
+}
+
+std::vector<double> BernsteinPolynomial::rootsInUnitInterval() const {
+  std::vector<double> roots;
+  const double magnitude = maxAbs(coefficients_);
+  if (magnitude == 0.0 || magnitude <= kZeroTolerance * input_magnitude_) return roots;
+  if (coefficients_.front() == 0.0) roots.push_back(0.0);
+  isolateRoots(*this, coefficients_, 0.0, 1.0, 0, roots);
+  if (coefficients_.back() == 0.0) roots.push_back(1.0);
+  std::sort(roots.begin(), roots.end());
+  // A root found both at a split point and by refinement next to it is one root.
+  std::vector<double> unique;
+  for (double r : roots) {
+    if (unique.empty() || r - unique.back() > 1e-14) unique.push_back(r);
+  }
+  return unique;
+}
+
 }  // namespace smoothbench

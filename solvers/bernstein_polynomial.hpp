@@ -28,12 +28,20 @@ class BernsteinPolynomial {
   friend BernsteinPolynomial operator*(double s, const BernsteinPolynomial& a);
 
   /// All roots in [0, 1], ascending, each to ~1e−15 absolute in t. An identically zero polynomial
-  /// (all coefficients below `zero_tolerance` × max |coefficient| of the inputs) has no isolated
-  /// roots and returns an empty list.
+  /// (all coefficients below `kZeroTolerance` × max |coefficient| of the inputs) has no isolated
+  /// roots and returns an empty list. A multiple root or a cluster narrower than ~1e−13 that
+  /// subdivision cannot separate is reported once, at its midpoint.
   std::vector<double> rootsInUnitInterval() const;
+
+  /// Relative size below which a result of cancellation counts as zero (see rootsInUnitInterval).
+  static constexpr double kZeroTolerance = 1e-13;
+  /// Magnitude of the inputs this polynomial was computed from (max |coefficient| for one built
+  /// from coefficients; tracked through +, −, * and derivative), to tell cancellation from signal.
+  double inputMagnitude() const { return input_magnitude_; }
 
  private:
   std::vector<double> coefficients_;
+  double input_magnitude_ = 0.0;
 };
 
 }  // namespace smoothbench

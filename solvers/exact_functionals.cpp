@@ -4,6 +4,9 @@
 #include <array>
 #include <cfloat>
 #include <cmath>
+#include <vector>
+
+#include "solvers/bernstein_polynomial.hpp"
 
 namespace smoothbench {
 namespace {
@@ -141,17 +144,57 @@ void chainToControlPoints(const Hodographs& h,
   }
 }
 
+// Stationary points of C = |P'×P''|² in (0, 1). |P'×P''| has a kink where C touches zero (an
+// inflection), which hides from the Gauss–Kronrod error estimate; integrating piecewise between
+// these points keeps every panel smooth.
+std::vector<double> crossStationaryPoints(const BezierCurve& curve) {
+  if (curve.degree() < 3) return {};
+  const BezierCurve first = curve.hodograph(1);
+  const BezierCurve second = curve.hodograph(2);
+  auto coordinate = [](const BezierCurve& c, int k) {
+    std::vector<double> coefficients(static_cast<size_t>(c.degree()) + 1);
+    for (int i = 0; i <= c.degree(); ++i) coefficients[i] = c.controlPoints()(i, k);
+    return BernsteinPolynomial(std::move(coefficients));
+  };
+  std::vector<BernsteinPolynomial> a, b;
+  for (int k = 0; k < curve.dim(); ++k) {
+    a.push_back(coordinate(first, k));
+    b.push_back(coordinate(second, k));
+  }
+  BernsteinPolynomial c = (a[0] * b[1] - a[1] * b[0]) * (a[0] * b[1] - a[1] * b[0]);
+  if (curve.dim() == 3) {
+    const BernsteinPolynomial x = a[1] * b[2] - a[2] * b[1];
+    const BernsteinPolynomial y = a[2] * b[0] - a[0] * b[2];
+    c = c + x * x + y * y;
+  }
+  std::vector<double> points;
+  for (double t : c.derivative().rootsInUnitInterval()) {
+    if (t > 1e-12 && t < 1.0 - 1e-12) points.push_back(t);
+  }
+  return points;
+}
+
 template <typename Integrand>
-QuadratureEstimate integrateOverCurve(const BezierCurve& curve, Integrand integrand) {
+QuadratureEstimate integrateOverCurve(const BezierCurve& curve, Integrand integrand,
+                                      const std::vector<double>& breaks = {}) {
   const Hodographs h(curve.controlPoints());
   if (h.degree < 1) return QuadratureEstimate{};
-  return integrateAdaptive(
-      [&](double t) {
-        double a[3], b[3], basis1[kMaxPoints], basis2[kMaxPoints];
-        h.evaluate(t, a, b, basis1, basis2);
-        return integrand(a, b, h.dim);
-      },
-      0.0, 1.0, 1e-13, 0.0, 400);
+  const auto f = [&](double t) {
+    double a[3], b[3], basis1[kMaxPoints], basis2[kMaxPoints];
+    h.evaluate(t, a, b, basis1, basis2);
+    return integrand(a, b, h.dim);
+  };
+  QuadratureEstimate total;
+  double lo = 0.0;
+  for (size_t piece = 0; piece <= breaks.size(); ++piece) {
+    const double hi = piece < breaks.size() ? breaks[piece] : 1.0;
+    const QuadratureEstimate part = integrateAdaptive(f, lo, hi, 1e-13, 0.0, 400);
+    total.value += part.value;
+    total.error_estimate += part.error_estimate;
+    total.evaluations += part.evaluations;
+    lo = hi;
+  }
+  return total;
 }
 
 }  // namespace
@@ -172,11 +215,14 @@ QuadratureEstimate bendingEnergy(const BezierCurve& curve) {
 }
 
 QuadratureEstimate totalCurvature(const BezierCurve& curve) {
-  return integrateOverCurve(curve, [](const double* a, const double* b, int dim) {
-    const double cross = crossSquared(a, b, dim, nullptr, nullptr);
-    if (cross == 0.0) return 0.0;
-    return std::sqrt(cross) / dot(a, a, dim);
-  });
+  return integrateOverCurve(
+      curve,
+      [](const double* a, const double* b, int dim) {
+        const double cross = crossSquared(a, b, dim, nullptr, nullptr);
+        if (cross == 0.0) return 0.0;
+        return std::sqrt(cross) / dot(a, a, dim);
+      },
+      crossStationaryPoints(curve));
 }
 
 // The fixed-rule functionals regularize the speed as √(|P'|² + ε²), ε = kSpeedFloorRelative ×

@@ -198,20 +198,33 @@ struct FactorizedSystem {
   WeightedOrders orders;
   SquareBlock block;
   double min_pivot_ratio = 1.0;
+  CompositeSolveInfo::Failure failure = CompositeSolveInfo::Failure::kNone;
 };
 
 Status factorize(int degree, MovableMask movable, const CompositeWeights& weights,
                  FactorizedSystem& system) {
-  if (auto status = validateWeights(weights); !status) return status;
-  if (auto status = checkDegree(degree); !status) return status;
-  if (auto status = checkMask(degree, movable); !status) return status;
+  using Failure = CompositeSolveInfo::Failure;
+  if (auto status = validateWeights(weights); !status) {
+    system.failure = Failure::kInvalidWeights;
+    return status;
+  }
+  Status shape = checkDegree(degree);
+  if (shape) shape = checkMask(degree, movable);
+  if (!shape) {
+    system.failure = Failure::kInvalidDegreeOrMask;
+    return shape;
+  }
   system.split = splitIndices(degree, movable);
   if (system.split.movable_count == 0) return okStatus();
   system.orders = weightedOrders(degree, weights);
-  if (auto status = checkUnique(degree, system.split, system.orders); !status) return status;
+  if (auto status = checkUnique(degree, system.split, system.orders); !status) {
+    system.failure = Failure::kSingular;
+    return status;
+  }
   gatherMovableBlock(system.orders, system.split, system.block);
   int failed_at = 0;
   if (!factorInPlace(system.block, system.min_pivot_ratio, failed_at)) {
+    system.failure = Failure::kSingular;
     return singularFactorError(system.split, system.min_pivot_ratio, failed_at);
   }
   return okStatus();
@@ -239,12 +252,26 @@ Status validateWeights(const CompositeWeights& weights) {
 
 Status solveCompositeInPlace(ControlPoints& points, MovableMask movable,
                              const CompositeWeights& weights) {
+  return solveCompositeInPlace(points, movable, weights, nullptr);
+}
+
+Status solveCompositeInPlace(ControlPoints& points, MovableMask movable,
+                             const CompositeWeights& weights, CompositeSolveInfo* info) {
   const int degree = static_cast<int>(points.rows()) - 1;
   FactorizedSystem system;
-  if (auto status = factorize(degree, movable, weights, system); !status) return status;
+  const Status factored = factorize(degree, movable, weights, system);
+  if (info) {
+    info->failure = system.failure;
+    info->movable_count = system.split.movable_count;
+    info->min_pivot_ratio = system.min_pivot_ratio;
+  }
+  if (!factored) return factored;
   const IndexSplit& split = system.split;
   if (split.movable_count == 0) return okStatus();
-  if (auto status = checkFixedFinite(points, split); !status) return status;
+  if (auto status = checkFixedFinite(points, split); !status) {
+    if (info) info->failure = CompositeSolveInfo::Failure::kNonFiniteInput;
+    return status;
+  }
 
   // Right-hand side −Q_MF P_F, one column per coordinate.
   const int dim = static_cast<int>(points.cols());
@@ -332,7 +359,24 @@ void PreparedComposite::apply(ControlPoints& points) const {
     }
     return;
   }
-  for (int r = 0; r < movable_count_; ++r) {
+  if (dim == 3) {
+    for (int r = 0; r < movable_count_; ++r) {
+      double x = 0.0;
+      double y = 0.0;
+      double z = 0.0;
+      for (int f = 0; f < fixed_count_; ++f) {
+        const double k = gain_(r, f);
+        x += k * points(fixed_index_[f], 0);
+        y += k * points(fixed_index_[f], 1);
+        z += k * points(fixed_index_[f], 2);
+      }
+      points(movable_index_[r], 0) = x;
+      points(movable_index_[r], 1) = y;
+      points(movable_index_[r], 2) = z;
+    }
+    return;
+  }
+  for (int r = 0; r < movable_count_; ++r) {  // any other dimension (1)
     double sum[kMaxDim] = {0.0, 0.0, 0.0};
     for (int f = 0; f < fixed_count_; ++f) {
       const double k = gain_(r, f);

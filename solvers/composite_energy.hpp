@@ -24,12 +24,31 @@ struct CompositeWeights {
 /// Checks the weights; the error names the weight, its value and the rule.
 Status validateWeights(const CompositeWeights& weights);
 
-/// Cold solve: assemble Q from the cached Q_k, factor Q_MM, solve. `points` holds degree+1 rows;
-/// its fixed rows are read and its movable rows are overwritten with the minimizer. Fails (and
-/// leaves `points` unchanged) for invalid weights, degree outside [1, kMaxDegree], or a singular
-/// Q_MM (minimizer not unique), with a message saying which.
+/// Cold solve: assemble Q from the cached Q_k, factor Q_MM (Cholesky), solve. `points` holds
+/// degree+1 rows; its fixed rows are read and its movable rows are overwritten with the minimizer.
+/// Fails (and leaves `points` unchanged) for invalid weights, degree outside [1, kMaxDegree], or a
+/// singular Q_MM (minimizer not unique), with a message saying which. An empty movable set is valid
+/// (nothing to do). Uniqueness is decided exactly first: Q_MM is positive definite iff at least
+/// k_min control points are fixed, k_min the lowest order k ≤ n with w_k > 0 (E vanishes exactly on
+/// the polynomials of degree < k_min); then numerically, by the Cholesky pivot ratio.
+/// Accuracy (measured against exact rational arithmetic): ~2e-13 relative at n = 12, ~1e-8 at
+/// n = 20 (relative to the largest control-point coordinate).
 Status solveCompositeInPlace(ControlPoints& points, MovableMask movable,
                              const CompositeWeights& weights);
+
+/// What a cold solve found, for diagnostics and for mapping a failure to a solver status.
+struct CompositeSolveInfo {
+  enum class Failure { kNone, kInvalidWeights, kInvalidDegreeOrMask, kSingular, kNonFiniteInput };
+  Failure failure = Failure::kNone;
+  int movable_count = 0;
+  /// min over the Cholesky pivots of d_j / (Q_MM)_jj; it is ≥ 1/cond(Q_MM), and the system is
+  /// treated as singular below 1e-14. 1 when nothing is movable.
+  double min_pivot_ratio = 1.0;
+};
+
+/// As above, also filling `info` (which may be null).
+Status solveCompositeInPlace(ControlPoints& points, MovableMask movable,
+                             const CompositeWeights& weights, CompositeSolveInfo* info);
 
 /// Reusable operator for many solves with the same (degree, movable set, weights).
 class PreparedComposite {

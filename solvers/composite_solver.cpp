@@ -1,19 +1,91 @@
-// PLACEHOLDER: being written this session.
 #include "solvers/composite_solver.hpp"
 
-#include <stdexcept>
+#include <algorithm>
+#include <string>
+
+#include "solvers/composite_energy.hpp"
+#include "solvers/energy_matrices.hpp"
 
 namespace smoothbench {
-std::unique_ptr<Solver> makeCompositeSolver();
 namespace {
+
+constexpr const char* kWeightNames[kMaxEnergyOrder] = {"w1", "w2", "w3", "w4"};
+
 class CompositeSolver final : public Solver {
  public:
   std::string_view name() const override { return "composite"; }
-  std::string_view description() const override { return "PLACEHOLDER"; }
-  const std::vector<ParamSpec>& parameters() const override { static const std::vector<ParamSpec> s; return s; }
+
+  std::string_view description() const override {
+    return "composite-energy-minimizing Bezier curve (Cao et al. 2025): movable control points "
+           "minimize w1*E1 + w2*E2 + w3*E3 + w4*E4, one linear solve";
+  }
+
+  const std::vector<ParamSpec>& parameters() const override {
+    static const std::vector<ParamSpec> specs = {
+        ParamSpec::real("w1", 0.0, 0.0, 1e6,
+                        "weight of the stretching energy E1 = int |P'|^2 dt (controls length)"),
+        ParamSpec::real("w2", 0.0, 0.0, 1e6,
+                        "weight of the bending energy E2 = int |P''|^2 dt (controls smoothness)"),
+        ParamSpec::real("w3", 0.0, 0.0, 1e6,
+                        "weight of the jerk energy E3 = int |P'''|^2 dt (curvature variation)"),
+        ParamSpec::real("w4", 0.0, 0.0, 1e6, "weight of the snap energy E4 = int |P''''|^2 dt"),
+    };
+    return specs;
+  }
+
+  // One setting per entry of the scenario's `weights`, holding exactly the weights it gives
+  // (w1 and w2 always, w3 and w4 only when present).
+  std::vector<ParamSettings> scenarioSettings(const Problem& problem) const override {
+    if (problem.weights.empty())
+      return {ParamSettings{{"w1", 0.0}, {"w2", 1.0}}};  // format default
+    std::vector<ParamSettings> settings;
+    for (const auto& entry : problem.weights) {
+      ParamSettings setting;
+      const size_t count = std::min<size_t>(std::max<size_t>(entry.size(), 2), 4);
+      for (size_t k = 0; k < count; ++k) {
+        setting[kWeightNames[k]] = k < entry.size() ? entry[k] : 0.0;
+      }
+      settings.push_back(std::move(setting));
+    }
+    return settings;
+  }
+
  protected:
-  Result solveImpl(const Problem&, const ParamValues&) const override { return Result::failure(SolveStatus::kUnsupported, "PLACEHOLDER"); }
+  Result solveImpl(const Problem& problem, const ParamValues& params) const override {
+    auto bezier = bezierTemplate(problem);
+    if (!bezier) return Result::failure(SolveStatus::kInvalidInput, bezier.error());
+
+    CompositeWeights weights;
+    for (int k = 0; k < kMaxEnergyOrder; ++k) {
+      weights.w[static_cast<size_t>(k)] = params.real(kWeightNames[k]);
+    }
+    if (auto status = validateWeights(weights); !status) {
+      return Result::failure(SolveStatus::kInvalidInput, status.error());
+    }
+    BezierTemplate& curve = *bezier;
+    CompositeSolveInfo info;
+    if (auto status = solveCompositeInPlace(curve.points, curve.movable, weights, &info); !status) {
+      const bool singular = info.failure == CompositeSolveInfo::Failure::kSingular;
+      return Result::failure(singular ? SolveStatus::kSingular : SolveStatus::kInvalidInput,
+                             status.error());
+    }
+
+    Result result;
+    result.status = SolveStatus::kOk;
+    result.message.clear();
+    result.path.dim = curve.dim();
+    result.diagnostics.set("degree", static_cast<std::int64_t>(curve.degree()));
+    result.diagnostics.set("movable_points", static_cast<std::int64_t>(info.movable_count));
+    result.diagnostics.set("min_pivot_ratio", info.min_pivot_ratio);
+    result.path.segments.push_back(BezierSegment{BezierCurve(std::move(curve.points))});
+    return result;
+  }
 };
+
 }  // namespace
-std::unique_ptr<Solver> makeCompositeSolver() { return std::make_unique<CompositeSolver>(); }
+
+std::unique_ptr<Solver> makeCompositeSolver() {
+  return std::make_unique<CompositeSolver>();
+}
+
 }  // namespace smoothbench

@@ -29,8 +29,9 @@ class BernsteinPolynomial {
 
   /// All roots in [0, 1], ascending, each to ~1e−15 absolute in t. An identically zero polynomial
   /// (all coefficients below `kZeroTolerance` × max |coefficient| of the inputs) has no isolated
-  /// roots and returns an empty list. A multiple root or a cluster narrower than ~1e−13 that
-  /// subdivision cannot separate is reported once, at its midpoint.
+  /// roots and returns an empty list. A multiple root is ill-conditioned: rounding may turn it
+  /// into a few roots within ~√ε of it (or, for even multiplicity, none); a cluster narrower than
+  /// ~1e−13 that subdivision cannot separate is reported once, at its midpoint.
   std::vector<double> rootsInUnitInterval() const;
 
   /// Relative size below which a result of cancellation counts as zero (see rootsInUnitInterval).

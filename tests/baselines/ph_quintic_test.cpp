@@ -210,5 +210,208 @@ TEST(PhBendingEnergy, MatchesIndependentQuadrature) {
   }
 }
 
+// ---- spatial ----
+
+struct SpatialCase {
+  Vector3d p0, d0, p5, d1;
+  double phi0, phi1, phi2;
+};
+
+std::vector<SpatialCase> spatialCases() {
+  std::vector<SpatialCase> cases;
+  std::mt19937 rng(777);
+  std::uniform_real_distribution<double> u(-3.0, 3.0), angle(-4.0, 4.0);
+  auto v = [&] { return Vector3d(u(rng), u(rng), u(rng)); };
+  for (int i = 0; i < 10; ++i)
+    cases.push_back({v(), v(), v(), v(), angle(rng), angle(rng), angle(rng)});
+  // λ = −1 exactly (d0 against the chord) and within 1e-7 rad of it, where Sol(d, φ) is singular
+  // without the rotated chart.
+  cases.push_back({{0, 0, 0}, {-2, 0, 0}, {5, 0, 0}, {1, 1, 0}, 0.3, 1.1, -0.4});
+  cases.push_back({{1, 2, 3}, {-2, 2e-7, -1e-7}, {6, 2, 3}, {-3, 0, 0}, 0.0, 2.0, 1.0});
+  cases.push_back({{0, 0, 0}, {-1, 1e-3, 0}, {4, 0, 0}, {0, 0, 2}, 0.0, 0.0, 0.0});
+  return cases;
+}
+
+PhQuintic build(const SpatialCase& c, double shift = 0.0) {
+  return spatialPhHermite(c.p0, c.d0, c.p5, c.d1, c.phi0 + shift, c.phi1 + shift, c.phi2 + shift);
+}
+
+TEST(SpatialPhHermite, HodographIsPythagorean) {
+  for (const auto& c : spatialCases()) {
+    const PhQuintic curve = build(c);
+    const double scale = maxSpeedCoefficient(curve);
+    for (int k = 0; k <= 200; ++k) {
+      const double t = k / 200.0;
+      const double sigma = phSpeed(curve, t);
+      EXPECT_NEAR(quinticDerivative(curve.points, t, 1).squaredNorm(), sigma * sigma,
+                  1e-12 * scale * scale);
+    }
+    expectSpeedIsSigma(curve);
+  }
+}
+
+TEST(SpatialPhHermite, MeetsHermiteData) {
+  for (const auto& c : spatialCases()) {
+    const PhQuintic curve = build(c);
+    ASSERT_EQ(curve.points.rows(), 6);
+    ASSERT_EQ(curve.points.cols(), 3);
+    ASSERT_TRUE(curve.points.allFinite());
+    expectHermiteData(curve, c.p0, c.d0, c.p5, c.d1);
+  }
+}
+
+TEST(SpatialPhHermite, ClosedFormLengthEqualsQuadrature) {
+  for (const auto& c : spatialCases()) {
+    const PhQuintic curve = build(c);
+    EXPECT_NEAR(curve.arc_length, referenceLength(curve.points), 1e-10 * curve.arc_length);
+  }
+}
+
+TEST(SpatialPhHermite, CommonShiftOfTheThreeAnglesLeavesTheCurveUnchanged) {
+  for (const auto& c : spatialCases()) {
+    const PhQuintic curve = build(c);
+    const double scale = curve.points.cwiseAbs().maxCoeff();
+    for (double shift : {0.7, -2.0, 3.1}) {
+      EXPECT_LT((build(c, shift).points - curve.points).cwiseAbs().maxCoeff(), 1e-12 * scale);
+    }
+    // ...while changing one angle alone does change it (two angles really are free).
+    SpatialCase other = c;
+    other.phi1 += 0.7;
+    EXPECT_GT((build(other).points - curve.points).cwiseAbs().maxCoeff(), 1e-6 * scale);
+  }
+}
+
+// ---- the solver ----
+
+Problem makeProblem(int dim, const Point& p0, double yaw0, double pitch0, const Point& p5,
+                    double yaw5, double pitch5) {
+  Problem problem;
+  problem.name = "ph-test";
+  problem.dim = dim;
+  problem.degree = 6;  // deliberately not 5: the PH quintic is degree 5 regardless
+  problem.start.position = p0;
+  problem.start.yaw_deg = yaw0;
+  problem.start.pitch_deg = pitch0;
+  problem.goal.position = p5;
+  problem.goal.yaw_deg = yaw5;
+  problem.goal.pitch_deg = pitch5;
+  return problem;
+}
+
+Point point(std::initializer_list<double> values) {
+  Point p(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (double v : values) p[i++] = v;
+  return p;
+}
+
+Problem planarProblem() {
+  return makeProblem(2, point({0, 0}), 30, 0, point({10, 4}), -20, 0);
+}
+Problem spatialProblem() {
+  return makeProblem(3, point({0, 0, 0}), 0, 10, point({10, 5, 3}), 60, -5);
+}
+
+Result solve(const Problem& problem, const ParamSettings& settings) {
+  const auto solver = makePhQuinticSolver();
+  auto params = resolveParams(solver->parameters(), settings);
+  EXPECT_TRUE(params.ok()) << params.error();
+  return solver->solve(problem, *params);
+}
+
+const ControlPoints& pointsOf(const Result& result) {
+  return std::get<BezierSegment>(result.path.segments.at(0)).curve.controlPoints();
+}
+
+double diagnosticNumber(const Result& result, std::string_view key) {
+  const DiagnosticValue* value = result.diagnostics.find(key);
+  if (value == nullptr) return std::nan("");
+  if (const auto* d = std::get_if<double>(value)) return *d;
+  if (const auto* i = std::get_if<std::int64_t>(value)) return static_cast<double>(*i);
+  return std::nan("");
+}
+
+void expectExactPoses(const Problem& problem, const Result& result) {
+  ASSERT_EQ(result.path.segments.size(), 1u);
+  const ControlPoints& p = pointsOf(result);
+  ASSERT_EQ(p.rows(), 6);
+  ASSERT_EQ(p.cols(), problem.dim);
+  EXPECT_LT((pointAt(p, 0.0) - lift(problem.start.position)).norm(), 1e-9);
+  EXPECT_LT((pointAt(p, 1.0) - lift(problem.goal.position)).norm(), 1e-9);
+  const Vector3d u0 =
+      lift(headingVector(problem.start.yaw_deg, problem.start.pitch_deg, problem.dim));
+  const Vector3d u1 =
+      lift(headingVector(problem.goal.yaw_deg, problem.goal.pitch_deg, problem.dim));
+  EXPECT_LT((quinticDerivative(p, 0.0, 1).normalized() - u0).norm(), 1e-9);
+  EXPECT_LT((quinticDerivative(p, 1.0, 1).normalized() - u1).norm(), 1e-9);
+}
+
+TEST(PhQuinticSolver, WorkedExampleInHermiteMode) {
+  const Vector2d d = 5.0 * Vector2d(1.6, -0.6);
+  const double yaw = std::atan2(d.y(), d.x()) * 180.0 / std::numbers::pi;
+  Problem problem = makeProblem(2, point({0.8, 1.4}), yaw, 0, point({4.2, 3.6}), yaw, 0);
+  problem.start.speed = d.norm();
+  problem.goal.speed = d.norm();
+  const Result result = solve(problem, {{"mode", std::string("hermite")}});
+  ASSERT_TRUE(result.ok()) << result.message;
+  expectExactPoses(problem, result);
+  EXPECT_NEAR(diagnosticNumber(result, "closed_form_length"), 4.824164, 5e-7);
+  EXPECT_NEAR(referenceBending(pointsOf(result)), 2.8257, 5e-5);
+  EXPECT_NEAR(diagnosticNumber(result, "objective"), referenceBending(pointsOf(result)), 1e-6);
+}
+
+TEST(PhQuinticSolver, BothModesReturnExactPosesIn2DAnd3D) {
+  for (const Problem& problem : {planarProblem(), spatialProblem()}) {
+    for (const char* mode : {"hermite", "optimized"}) {
+      SCOPED_TRACE(std::string(mode) + " dim " + std::to_string(problem.dim));
+      const Result result = solve(problem, {{"mode", std::string(mode)}});
+      ASSERT_TRUE(result.ok()) << result.message;
+      expectExactPoses(problem, result);
+      EXPECT_NEAR(diagnosticNumber(result, "closed_form_length"), referenceLength(pointsOf(result)),
+                  1e-9 * referenceLength(pointsOf(result)));
+    }
+  }
+}
+
+TEST(PhQuinticSolver, OptimizedBendsNoMoreThanHermite) {
+  for (const Problem& problem : {planarProblem(), spatialProblem()}) {
+    SCOPED_TRACE("dim " + std::to_string(problem.dim));
+    const Result hermite = solve(problem, {{"mode", std::string("hermite")}});
+    const Result optimized = solve(problem, {{"mode", std::string("optimized")}});
+    ASSERT_TRUE(hermite.ok() && optimized.ok()) << hermite.message << " / " << optimized.message;
+    const double e_hermite = referenceBending(pointsOf(hermite));
+    const double e_optimized = referenceBending(pointsOf(optimized));
+    EXPECT_LE(e_optimized, e_hermite * (1.0 + 1e-9));
+    EXPECT_GT(diagnosticNumber(optimized, "evaluations"), 1.0);
+  }
+}
+
+TEST(PhQuinticSolver, HeadingAgainstTheChordIn3D) {
+  // λ = −1 for the start derivative in the chord frame: the rotated chart must take over.
+  const Problem problem = makeProblem(3, point({0, 0, 0}), 180, 0, point({10, 0, 0}), 0, 0);
+  for (const char* mode : {"hermite", "optimized"}) {
+    const Result result = solve(problem, {{"mode", std::string(mode)}});
+    ASSERT_TRUE(result.ok()) << result.message;
+    expectExactPoses(problem, result);
+  }
+}
+
+TEST(PhQuinticSolver, EvaluationLimitIsAStatusWithTheBestIterate) {
+  const Problem problem = planarProblem();
+  const Result result =
+      solve(problem, {{"mode", std::string("optimized")}, {"max_evaluations", 3.0}});
+  EXPECT_EQ(result.status, SolveStatus::kIterationLimit) << result.message;
+  EXPECT_EQ(diagnosticNumber(result, "evaluations"), 3.0);
+  expectExactPoses(problem, result);
+}
+
+TEST(PhQuinticSolver, CoincidentEndsAreInvalidInput) {
+  const Problem problem = makeProblem(2, point({1, 1}), 0, 0, point({1, 1}), 90, 0);
+  const Result result = solve(problem, {});
+  EXPECT_EQ(result.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(result.message.find("chord"), std::string::npos) << result.message;
+  EXPECT_TRUE(result.path.empty());
+}
+
 }  // namespace
 }  // namespace smoothbench

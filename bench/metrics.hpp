@@ -14,10 +14,15 @@
 //                    (E_k depends on the parametrization and is not defined for arcs and lines).
 //  min_speed         min |P'(t)| over Bézier segments (absent when there are none).
 //  curvature_jumps   number of joins where |κ_left − κ_right| > kCurvatureJumpTolerance·(1 +
-//                    max(κ_left, κ_right)) (a G2 break); max_curvature_jump the largest |Δκ|.
-//  max_tangent_jump_deg  largest angle between unit tangents across a join (a G1 break).
+//                    max(|κ_left|, |κ_right|)) (a G2 break); max_curvature_jump the largest
+//                    |Δκ|. κ here is the curvature vector κ·N (N the principal normal), so a
+//                    reversal of the turning direction at equal |κ| (an S-join) counts as well.
+//  max_tangent_jump_deg  largest angle between unit tangents across a join (a G1 break); at an
+//                    end where P' = 0 the tangent is the first non-vanishing derivative's
+//                    direction.
 //  max_join_gap      largest position gap between a segment's end and the next one's start.
-//  start/goal errors position error |P − pose| (metres) and heading error (degrees) at both ends.
+//  start/goal errors position error |P − pose| (metres) and heading error (degrees) at both ends;
+//                    NaN when the problem's pose has no position of the path's dimension.
 #pragma once
 
 #include <optional>

@@ -1,0 +1,234 @@
+#include "bench/metrics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "solvers/quadrature.hpp"
+
+namespace smoothbench {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+Point point2(double x, double y) {
+  Point p(2);
+  p << x, y;
+  return p;
+}
+
+Problem problem2(Point start, double start_yaw, Point goal, double goal_yaw) {
+  Problem problem;
+  problem.dim = 2;
+  problem.start.position = start;
+  problem.start.yaw_deg = start_yaw;
+  problem.goal.position = goal;
+  problem.goal.yaw_deg = goal_yaw;
+  return problem;
+}
+
+ArcSegment arc2(double cx, double cy, double radius, double start_angle, double sweep) {
+  return ArcSegment{point2(cx, cy), radius, start_angle, sweep, 0.0};
+}
+
+// Left quarter turn (radius 2) from (0,0) heading +x, straight 3 north, right quarter turn
+// (radius 1) to (3,6) heading +x.
+Path arcLineArc() {
+  Path path;
+  path.dim = 2;
+  path.segments.push_back(arc2(0, 2, 2, -kPi / 2, kPi / 2));
+  path.segments.push_back(LineSegment{point2(2, 2), point2(2, 5)});
+  path.segments.push_back(arc2(3, 5, 1, kPi, -kPi / 2));
+  return path;
+}
+
+TEST(Metrics, ArcLineArcKnownAnswers) {
+  const PathMetrics m = computeMetrics(arcLineArc(), problem2(point2(0, 0), 0, point2(3, 6), 0));
+  EXPECT_NEAR(m.length, 1.5 * kPi + 3.0, 1e-14);
+  EXPECT_EQ(m.length_error_estimate, 0.0);
+  EXPECT_NEAR(m.max_curvature, 1.0, 1e-15);
+  EXPECT_NEAR(m.max_curvature_t, 2.0, 1e-15);
+  EXPECT_NEAR(m.bending_energy, 0.25 * kPi + 0.5 * kPi, 1e-14);
+  EXPECT_NEAR(m.total_curvature, kPi, 1e-14);
+  EXPECT_FALSE(m.e1.has_value());
+  EXPECT_FALSE(m.e2.has_value());
+  EXPECT_FALSE(m.e3.has_value());
+  EXPECT_FALSE(m.min_speed.has_value());
+  EXPECT_EQ(m.curvature_jumps, 2);  // ½ → 0 and 0 → 1: both G2 breaks
+  EXPECT_NEAR(m.max_curvature_jump, 1.0, 1e-14);
+  EXPECT_NEAR(m.max_tangent_jump_deg, 0.0, 1e-12);
+  EXPECT_NEAR(m.max_join_gap, 0.0, 1e-15);
+  EXPECT_NEAR(m.start_position_error, 0.0, 1e-15);
+  EXPECT_NEAR(m.goal_position_error, 0.0, 1e-15);
+  EXPECT_NEAR(m.start_heading_error_deg, 0.0, 1e-12);
+  EXPECT_NEAR(m.goal_heading_error_deg, 0.0, 1e-12);
+}
+
+TEST(Metrics, EndPoseErrors) {
+  // Goal 0.5 m off in y and 10° off in heading; start heading 90° off.
+  const PathMetrics m =
+      computeMetrics(arcLineArc(), problem2(point2(0, 0), 90, point2(3, 6.5), -10));
+  EXPECT_NEAR(m.start_position_error, 0.0, 1e-15);
+  EXPECT_NEAR(m.goal_position_error, 0.5, 1e-15);
+  EXPECT_NEAR(m.start_heading_error_deg, 90.0, 1e-12);
+  EXPECT_NEAR(m.goal_heading_error_deg, 10.0, 1e-12);
+}
+
+TEST(Metrics, SJoinOfEqualRadiiIsACurvatureJump) {
+  // Left half-turn then right half-turn of the same radius: |κ| is continuous, κ·N is not.
+  Path path;
+  path.dim = 2;
+  path.segments.push_back(arc2(0, 1, 1, -kPi / 2, kPi / 2));  // (0,0) → (1,1) heading +y
+  path.segments.push_back(arc2(2, 1, 1, kPi, -kPi / 2));      // (1,1) → (2,2) heading +x
+  const PathMetrics m = computeMetrics(path, problem2(point2(0, 0), 0, point2(2, 2), 0));
+  EXPECT_EQ(m.curvature_jumps, 1);
+  EXPECT_NEAR(m.max_curvature_jump, 2.0, 1e-14);
+  EXPECT_NEAR(m.max_tangent_jump_deg, 0.0, 1e-12);
+  EXPECT_NEAR(m.length, kPi, 1e-14);
+}
+
+TEST(Metrics, CornerAndGap) {
+  Path path;
+  path.dim = 2;
+  path.segments.push_back(LineSegment{point2(0, 0), point2(1, 0)});
+  path.segments.push_back(LineSegment{point2(1, 0.25), point2(1, 2)});
+  const PathMetrics m = computeMetrics(path, problem2(point2(0, 0), 0, point2(1, 2), 90));
+  EXPECT_NEAR(m.max_tangent_jump_deg, 90.0, 1e-12);
+  EXPECT_NEAR(m.max_join_gap, 0.25, 1e-15);
+  EXPECT_EQ(m.curvature_jumps, 0);
+  EXPECT_EQ(m.max_curvature, 0.0);
+  EXPECT_NEAR(m.length, 2.75, 1e-15);
+}
+
+TEST(Metrics, HelixArcIn3d) {
+  // Radius 2, half a turn, climbing 3: κ = a/(a² + b²) with b = 3/π, length √((2π)² + 3²).
+  ArcSegment helix{Point::Zero(3), 2.0, 0.0, kPi, 3.0};
+  Path path;
+  path.dim = 3;
+  path.segments.push_back(helix);
+  Problem problem;
+  problem.dim = 3;
+  problem.start.position = Point::Zero(3);
+  problem.start.position(0) = 2.0;
+  problem.start.yaw_deg = 90.0;
+  problem.start.pitch_deg = std::atan2(3.0, 2.0 * kPi) * 180.0 / kPi;
+  problem.goal.position = Point::Zero(3);
+  problem.goal.position << -2.0, 0.0, 3.0;
+  problem.goal.yaw_deg = -90.0;
+  problem.goal.pitch_deg = problem.start.pitch_deg;
+  const PathMetrics m = computeMetrics(path, problem);
+  const double b = 3.0 / kPi;
+  const double kappa = 2.0 / (4.0 + b * b);
+  const double length = std::hypot(2 * kPi, 3.0);
+  EXPECT_NEAR(m.max_curvature, kappa, 1e-15);
+  EXPECT_NEAR(m.length, length, 1e-14);
+  EXPECT_NEAR(m.bending_energy, kappa * kappa * length, 1e-14);
+  EXPECT_NEAR(m.start_position_error, 0.0, 1e-15);
+  EXPECT_NEAR(m.goal_position_error, 0.0, 1e-14);
+  EXPECT_NEAR(m.start_heading_error_deg, 0.0, 1e-10);
+  EXPECT_NEAR(m.goal_heading_error_deg, 0.0, 1e-10);
+}
+
+// y = a x² on [−0.5, 1] as a quadratic Bézier, elevated to degree 6.
+BezierCurve parabolaDegree6(double a) {
+  const double x0 = -0.5, x1 = 1.0;
+  ControlPoints p(3, 2);
+  p << x0, a * x0 * x0, 0.5 * (x0 + x1), a * x0 * x1, x1, a * x1 * x1;
+  BezierCurve curve(p);
+  while (curve.degree() < 6) curve = curve.elevated();
+  return curve;
+}
+
+TEST(Metrics, SingleBezierKnownAnswersAndInternalEnergies) {
+  const double a = 1.5;
+  const BezierCurve curve = parabolaDegree6(a);
+  Path path;
+  path.dim = 2;
+  path.segments.push_back(BezierSegment{curve});
+  const PathMetrics m = computeMetrics(
+      path, problem2(point2(-0.5, a * 0.25), std::atan2(-a, 1.0) * 180.0 / kPi,  // slope 2ax
+                     point2(1.0, a), std::atan2(2 * a, 1.0) * 180.0 / kPi));
+  // Length: 1.5 · ∫ √(1 + 4a²x²) dx over [−0.5, 1] / 1.5 = F(1) − F(−0.5), F the antiderivative.
+  auto antiderivative = [a](double x) {
+    const double u = 2 * a * x;
+    return (u * std::sqrt(1 + u * u) + std::asinh(u)) / (4 * a);
+  };
+  const double length = antiderivative(1.0) - antiderivative(-0.5);
+  EXPECT_NEAR(m.length, length, 1e-12 * length);
+  EXPECT_LT(m.length_error_estimate, 1e-12 * length);
+  EXPECT_NEAR(m.max_curvature, 2 * a, 1e-12);
+  EXPECT_NEAR(m.max_curvature_t, 1.0 / 3.0, 1e-9);
+  EXPECT_NEAR(m.total_curvature, std::atan(2 * a) + std::atan(a), 1e-12);
+  EXPECT_NEAR(*m.min_speed, 1.5, 1e-12);
+  EXPECT_NEAR(m.start_heading_error_deg, 0.0, 1e-10);
+  EXPECT_NEAR(m.goal_heading_error_deg, 0.0, 1e-10);
+  EXPECT_EQ(m.curvature_jumps, 0);
+  // E_k = ∫0^1 |P^(k)|² dt by Gauss–Legendre (exact for these polynomial integrands).
+  const QuadratureRule& rule = gaussLegendreRule(10, 1);
+  double e[3] = {0, 0, 0};
+  for (size_t q = 0; q < rule.nodes.size(); ++q)
+    for (int k = 1; k <= 3; ++k)
+      e[k - 1] += rule.weights[q] * curve.derivative(rule.nodes[q], k).squaredNorm();
+  ASSERT_TRUE(m.e1 && m.e2 && m.e3);
+  EXPECT_NEAR(*m.e1, e[0], 1e-12 * e[0]);
+  EXPECT_NEAR(*m.e2, e[1], 1e-12 * e[1]);
+  EXPECT_NEAR(*m.e3, e[2], 1e-12 * std::max(1.0, e[2]));
+  // The parabola's P'' is constant and P''' vanishes (up to elevation rounding).
+  EXPECT_NEAR(*m.e2, std::pow(2 * a * 1.5 * 1.5, 2), 1e-11);  // y'' = 2a·1.5²
+  EXPECT_NEAR(*m.e3, 0.0, 1e-10);
+}
+
+TEST(Metrics, C2JoinedBeziersHaveNoJumpsAndG1OnlyHasOne) {
+  ControlPoints p(6, 2);
+  p << 0, 0, 1, 0, 2, 1, 3, 1, 4, 0.5, 5, 0;
+  const int n = 5;
+  // eq. 11 of the paper: q0 = p_n, q1 = 2p_n − p_{n−1}, q2 = 4p_n − 4p_{n−1} + p_{n−2}.
+  ControlPoints q(6, 2);
+  q.row(0) = p.row(n);
+  q.row(1) = 2 * p.row(n) - p.row(n - 1);
+  q.row(2) = 4 * p.row(n) - 4 * p.row(n - 1) + p.row(n - 2);
+  q.row(3) << 8, 1;
+  q.row(4) << 9, 2;
+  q.row(5) << 10, 2;
+  Path path;
+  path.dim = 2;
+  path.segments.push_back(BezierSegment{BezierCurve(p)});
+  path.segments.push_back(BezierSegment{BezierCurve(q)});
+  const Problem problem = problem2(point2(0, 0), 0, point2(10, 2), 0);
+  const PathMetrics smooth = computeMetrics(path, problem);
+  EXPECT_EQ(smooth.curvature_jumps, 0);
+  EXPECT_LT(smooth.max_curvature_jump, 1e-12);
+  EXPECT_LT(smooth.max_tangent_jump_deg, 1e-12);
+  EXPECT_GE(smooth.max_curvature_t, 0.0);
+  EXPECT_LE(smooth.max_curvature_t, 2.0);
+  EXPECT_TRUE(smooth.e1.has_value());
+  EXPECT_NEAR(smooth.length,
+              computeMetrics(Path{2, {path.segments[0]}}, problem).length +
+                  computeMetrics(Path{2, {path.segments[1]}}, problem).length,
+              1e-13);
+
+  q.row(2) << 6.5, -1.5;  // q0, q1 unchanged (G1 kept), P''(0) moved: a G2 break
+  path.segments[1] = BezierSegment{BezierCurve(q)};
+  const PathMetrics g1 = computeMetrics(path, problem);
+  EXPECT_EQ(g1.curvature_jumps, 1);
+  EXPECT_LT(g1.max_tangent_jump_deg, 1e-12);
+  EXPECT_GT(g1.max_curvature_jump, 1e-3);
+}
+
+TEST(Metrics, StoppedStartUsesFirstNonVanishingDerivative) {
+  // p0 = p1: P'(0) = 0; the curve still leaves along p2 − p0 = (1, 1), i.e. 45°.
+  ControlPoints p(4, 2);
+  p << 0, 0, 0, 0, 1, 1, 3, 1;
+  Path path;
+  path.dim = 2;
+  path.segments.push_back(BezierSegment{BezierCurve(p)});
+  const PathMetrics m = computeMetrics(path, problem2(point2(0, 0), 45, point2(3, 1), 0));
+  EXPECT_NEAR(m.start_heading_error_deg, 0.0, 1e-12);
+  EXPECT_NEAR(m.goal_heading_error_deg, 0.0, 1e-12);
+  EXPECT_NEAR(*m.min_speed, 0.0, 1e-15);
+  EXPECT_TRUE(std::isinf(m.max_curvature));
+}
+
+}  // namespace
+}  // namespace smoothbench

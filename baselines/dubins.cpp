@@ -7,9 +7,11 @@
 // one constant flight-path angle γ_path = atan(Δz / L_h) and has length √(L_h² + Δz²). Its arcs are
 // helix arcs, its lines 3D lines. Feasible when |Δz| ≤ L_h·tan(max_climb); higher climbs need
 // helix turns (the high-altitude case), which this solver does not implement: it returns
-// kUnsupported. Because the climb angle is constant, the path's pitch at both ends is γ_path, not
-// the poses' pitch: the position and the yaw are met exactly, the pitch is not (diagnostics
-// start_pitch_error_deg and goal_pitch_error_deg say by how much).
+// kUnsupported. Because the climb angle is constant, the path's pitch at both ends is γ_path, which
+// in general is not the poses' pitch. Parameter end_pitch decides: "match" (default) returns ok
+// only when both poses' pitch equals γ_path to 1e−9 rad (so an ok result meets the poses, as every
+// solver's must), else kUnsupported; "path" accepts γ_path as the end pitch and reports the
+// deviation (diagnostics start_pitch_error_deg, goal_pitch_error_deg).
 //
 // Construction: the first piece starts exactly at the start pose and the last piece ends exactly
 // at the goal pose (it is built backwards from the goal); a straight middle piece joins the two
@@ -32,6 +34,8 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kHalfPi = std::numbers::pi / 2.0;
 // Pieces shorter than this (normalized, i.e. radians of turn or metres/ρ) are left out.
 constexpr double kSkipPieceBelow = 1e-12;
+// end_pitch=match: largest accepted difference between a pose's pitch and the climb angle, radians.
+constexpr double kPitchMatchTolerance = 1e-9;
 
 std::string text(double value) {
   return formatNumber(value);
@@ -70,8 +74,8 @@ class DubinsSolver final : public Solver {
   std::string_view name() const override { return "dubins"; }
   std::string_view description() const override {
     return "shortest path with turning radius (Dubins; 3D: Dubins airplane, low-altitude case, "
-           "constant climb angle, so the end pitch is the path's climb angle; helix climbs "
-           "unsupported)";
+           "one constant climb angle, which must be the end pitch unless end_pitch=path; helix "
+           "climbs unsupported)";
   }
   const std::vector<ParamSpec>& parameters() const override {
     static const std::vector<ParamSpec> specs{
@@ -80,6 +84,9 @@ class DubinsSolver final : public Solver {
         ParamSpec::real("max_climb_deg", 15.0, 0.0, 90.0,
                         "3D: climb-angle bound, degrees, in (0, 90) (default: scenario "
                         "max_climb_deg)"),
+        ParamSpec::choice("end_pitch", {"match", "path"}, "match",
+                          "3D: 'match' = fail (unsupported) unless the poses' pitch is the path's "
+                          "constant climb angle; 'path' = accept the climb angle as end pitch"),
     };
     return specs;
   }
@@ -153,6 +160,20 @@ class DubinsSolver final : public Solver {
                 " m horizontal Dubins length, max_climb_deg = " + text(max_climb_deg) + ")");
       }
       slope = dz / planar.length;
+      const double climb_rad = std::atan(slope);
+      for (const auto& [label, pose] :
+           {std::pair{"start", &problem.start}, std::pair{"goal", &problem.goal}}) {
+        if (params.choice("end_pitch") == "match" &&
+            std::abs(climb_rad - pose->pitch_deg * kDegToRad) > kPitchMatchTolerance) {
+          return Result::failure(
+              SolveStatus::kUnsupported,
+              std::string(label) + ".pitch_deg = " + text(pose->pitch_deg) +
+                  ": the low-altitude Dubins airplane flies at one climb angle, here " +
+                  text(climb_rad / kDegToRad) +
+                  " deg, and cannot meet another end pitch (end_pitch=path accepts the climb "
+                  "angle as the end pitch)");
+        }
+      }
     }
 
     Result result;

@@ -11,6 +11,8 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // p² down to this is rounding of a tangent configuration (p = 0), below it the word is infeasible.
 constexpr double kNegativeP2Tolerance = -1e-7;
+// LSL/RSR circle centres closer than this (in units of ρ) are one circle: the path is one arc.
+constexpr double kCoincidentCircles = 1e-12;
 
 // x mod 2π in [0, 2π), for input angles (no snapping: α and β are data, not results).
 double wrapAngle(double x) {
@@ -47,37 +49,53 @@ DubinsCandidate feasible(DubinsWord word, double t, double p, double q) {
   return c;
 }
 
+// Same-side words (LSL, RSR): the straight piece joins two circles turning the same way, so p is
+// the distance between their centres, (x, y) in normalized coordinates. Computed with hypot, not
+// from the expanded p² (whose rounding would give p ≈ √ε when the circles coincide). Coinciding
+// circles mean a single arc; the direction of (x, y) is then noise, so the arc is set directly.
+DubinsCandidate sameSide(DubinsWord word, int turn, const Normalized& n, double x, double y) {
+  const double p = std::hypot(x, y);
+  if (p < kCoincidentCircles) {
+    return feasible(word, pieceAngle(turn * (n.beta - n.alpha)), 0.0, 0.0);
+  }
+  const double phi = std::atan2(y, x);
+  return feasible(word, pieceAngle(turn * (phi - n.alpha)), p, pieceAngle(turn * (n.beta - phi)));
+}
+
+DubinsCandidate lsl(const Normalized& n) {
+  return sameSide(DubinsWord::kLSL, 1, n, n.d + n.sa - n.sb, n.cb - n.ca);
+}
+
+DubinsCandidate rsr(const Normalized& n) {
+  return sameSide(DubinsWord::kRSR, -1, n, n.d - n.sa + n.sb, n.ca - n.cb);
+}
+
+// Cross words (LSR, RSL): the inner tangent of two circles whose centres are D = |(x, y)| apart
+// has p² = D² − 4, formed as (D − 2)(D + 2) to avoid cancellation. Near D = 2 p is only √ε
+// accurate, but the word's length t + p + q is flat there (it varies as p³), so the length is not.
 // Returns √p² with the tangent-case clamp, or a negative value when the word is infeasible.
-double middleStraight(double p2) {
+double crossStraight(double x, double y) {
+  const double centre_distance = std::hypot(x, y);
+  const double p2 = (centre_distance - 2.0) * (centre_distance + 2.0);
   if (p2 < kNegativeP2Tolerance) return -1.0;
   return std::sqrt(std::max(0.0, p2));
 }
 
-DubinsCandidate lsl(const Normalized& n) {
-  const double p = middleStraight(2.0 + n.d * n.d - 2.0 * n.cab + 2.0 * n.d * (n.sa - n.sb));
-  if (p < 0.0) return infeasible(DubinsWord::kLSL);
-  const double phi = std::atan2(n.cb - n.ca, n.d + n.sa - n.sb);
-  return feasible(DubinsWord::kLSL, pieceAngle(phi - n.alpha), p, pieceAngle(n.beta - phi));
-}
-
-DubinsCandidate rsr(const Normalized& n) {
-  const double p = middleStraight(2.0 + n.d * n.d - 2.0 * n.cab + 2.0 * n.d * (n.sb - n.sa));
-  if (p < 0.0) return infeasible(DubinsWord::kRSR);
-  const double phi = std::atan2(n.ca - n.cb, n.d - n.sa + n.sb);
-  return feasible(DubinsWord::kRSR, pieceAngle(n.alpha - phi), p, pieceAngle(phi - n.beta));
-}
-
 DubinsCandidate lsr(const Normalized& n) {
-  const double p = middleStraight(-2.0 + n.d * n.d + 2.0 * n.cab + 2.0 * n.d * (n.sa + n.sb));
+  const double x = n.d + n.sa + n.sb;
+  const double y = -n.ca - n.cb;
+  const double p = crossStraight(x, y);
   if (p < 0.0) return infeasible(DubinsWord::kLSR);
-  const double phi = std::atan2(-n.ca - n.cb, n.d + n.sa + n.sb) - std::atan2(-2.0, p);
+  const double phi = std::atan2(y, x) - std::atan2(-2.0, p);
   return feasible(DubinsWord::kLSR, pieceAngle(phi - n.alpha), p, pieceAngle(phi - n.beta));
 }
 
 DubinsCandidate rsl(const Normalized& n) {
-  const double p = middleStraight(-2.0 + n.d * n.d + 2.0 * n.cab - 2.0 * n.d * (n.sa + n.sb));
+  const double x = n.d - n.sa - n.sb;
+  const double y = n.ca + n.cb;
+  const double p = crossStraight(x, y);
   if (p < 0.0) return infeasible(DubinsWord::kRSL);
-  const double phi = std::atan2(n.ca + n.cb, n.d - n.sa - n.sb) - std::atan2(2.0, p);
+  const double phi = std::atan2(y, x) - std::atan2(2.0, p);
   return feasible(DubinsWord::kRSL, pieceAngle(n.alpha - phi), p, pieceAngle(n.beta - phi));
 }
 

@@ -6,7 +6,10 @@
 // normalisation): distances are divided by ρ, α and β are the end headings relative to the
 // start→goal direction. Rounding guards: p² in [−1e−7, 0) is taken as 0 (tangent circles), and an
 // angle that mod 2π leaves within kDubinsLoopSnap of 2π is taken as 0 (else a rounding error
-// becomes a spurious full loop). The best word is chosen by comparing lengths, never by word.
+// becomes a spurious full loop). Same-side words (LSL, RSR) take p as the distance between the two
+// circle centres (hypot) rather than √p² of the expanded formula, which is only √ε accurate when
+// the goal lies on the start circle; cross words form p² as (D − 2)(D + 2). The best word is
+// chosen by comparing lengths, never by word.
 //
 // Units: positions in metres, headings in radians (from +x towards +y), lengths in metres unless
 // called "normalized" (then in units of ρ, i.e. radians for arcs).
@@ -40,7 +43,8 @@ struct PlanarPose {
 struct DubinsCandidate {
   DubinsWord word = DubinsWord::kLSL;
   bool feasible = false;
-  std::array<double, 3> normalized{};  // piece lengths / ρ, each in [0, 2π)
+  std::array<double, 3> normalized{};  // piece lengths / ρ: outer arcs in [0, 2π), CCC middle
+                                       // arc in [π, 2π], straight middle piece any p ≥ 0
   double length = 0.0;                 // metres: ρ·(t + p + q), +∞ when infeasible
 };
 

@@ -1,0 +1,466 @@
+// Tests of the dubins baseline: the planar geometry (baselines/dubins_geometry.hpp) against the
+// known lengths in algorithms.md and against OMPL's DubinsStateSpace (a second, independent
+// implementation) on random pose pairs; every candidate word integrated forward must reach the
+// goal; the Solver's path must chain continuously with curvature 1/ρ on its arcs; the 3D
+// low-altitude Dubins airplane length √(L_h² + Δz²), and the unsupported and invalid cases.
+#include <gtest/gtest.h>
+
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <string>
+
+#include "baselines/dubins_geometry.hpp"
+#include "solvers/solver_registry.hpp"
+
+namespace smoothbench {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = 180.0 / kPi;
+
+// Length of OMPL's shortest Dubins path, metres. OMPL's distance() is ρ·(t + p + q).
+double omplDubinsLength(const PlanarPose& a, const PlanarPose& b, double radius) {
+  ompl::base::DubinsStateSpace space(radius);
+  ompl::base::State* sa = space.allocState();
+  ompl::base::State* sb = space.allocState();
+  sa->as<ompl::base::SE2StateSpace::StateType>()->setXY(a.x, a.y);
+  sa->as<ompl::base::SE2StateSpace::StateType>()->setYaw(a.heading);
+  sb->as<ompl::base::SE2StateSpace::StateType>()->setXY(b.x, b.y);
+  sb->as<ompl::base::SE2StateSpace::StateType>()->setYaw(b.heading);
+  const double length = space.distance(sa, sb);
+  space.freeState(sa);
+  space.freeState(sb);
+  return length;
+}
+
+// Smallest angle between two headings, radians.
+double headingGap(double a, double b) {
+  return std::abs(std::remainder(a - b, 2.0 * kPi));
+}
+
+// Flies the three pieces of `candidate` forward from `start` (closed-form circle steps, written
+// independently of the solver's path construction) and returns the end pose.
+PlanarPose flyCandidate(const PlanarPose& start, const DubinsCandidate& candidate, double radius) {
+  PlanarPose pose = start;
+  for (int i = 0; i < 3; ++i) {
+    const double len = candidate.normalized[static_cast<std::size_t>(i)];
+    const int turn = dubinsPieceTurn(candidate.word, i);
+    if (turn == 0) {
+      pose.x += radius * len * std::cos(pose.heading);
+      pose.y += radius * len * std::sin(pose.heading);
+    } else {
+      const double h1 = pose.heading + turn * len;
+      pose.x += turn * radius * (std::sin(h1) - std::sin(pose.heading));
+      pose.y += turn * radius * (std::cos(pose.heading) - std::cos(h1));
+      pose.heading = h1;
+    }
+  }
+  return pose;
+}
+
+Point point(std::initializer_list<double> values) {
+  Point p(static_cast<Eigen::Index>(values.size()));
+  int i = 0;
+  for (double v : values) p(i++) = v;
+  return p;
+}
+
+Problem planarProblem(const PlanarPose& a, const PlanarPose& b, double radius) {
+  Problem problem;
+  problem.name = "dubins-test";
+  problem.dim = 2;
+  problem.start.position = point({a.x, a.y});
+  problem.start.yaw_deg = a.heading * kDeg;
+  problem.goal.position = point({b.x, b.y});
+  problem.goal.yaw_deg = b.heading * kDeg;
+  problem.turning_radius = radius;
+  return problem;
+}
+
+const Solver& dubinsSolver() {
+  const Solver* solver = builtinSolvers().find("dubins");
+  EXPECT_NE(solver, nullptr);
+  return *solver;
+}
+
+// Solves with the scenario's settings plus `overrides`, as the CLI does with --set.
+Result solveWith(const Problem& problem, const ParamSettings& overrides = {}) {
+  const Solver& solver = dubinsSolver();
+  ParamSettings settings = solver.scenarioSettings(problem).front();
+  for (const auto& [key, value] : overrides) settings[key] = value;
+  const auto params = resolveParams(solver.parameters(), settings);
+  if (!params.ok()) return Result::failure(SolveStatus::kInvalidInput, params.error());
+  return solver.solve(problem, *params);
+}
+
+double diagnosticNumber(const Result& result, std::string_view key) {
+  const DiagnosticValue* value = result.diagnostics.find(key);
+  if (value == nullptr || !std::holds_alternative<double>(*value)) {
+    ADD_FAILURE() << "diagnostic '" << key << "' missing or not a number";
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return std::get<double>(*value);
+}
+
+std::string diagnosticText(const Result& result, std::string_view key) {
+  const DiagnosticValue* value = result.diagnostics.find(key);
+  if (value == nullptr || !std::holds_alternative<std::string>(*value)) {
+    ADD_FAILURE() << "diagnostic '" << key << "' missing or not text";
+    return {};
+  }
+  return std::get<std::string>(*value);
+}
+
+double angleBetween(const Point& a, const Point& b) {
+  const Point ua = a.normalized();
+  const Point ub = b.normalized();
+  return 2.0 * std::asin(std::min(1.0, (ua - ub).norm() / 2.0));
+}
+
+double pathLength(const Path& path) {
+  double total = 0.0;
+  for (const auto& segment : path.segments) total += segmentLength(segment);
+  return total;
+}
+
+// Joins continuous in position and tangent, arcs of radius ρ with curvature 1/ρ (2D) or the
+// helix curvature ρ/(ρ² + b²) (3D), at least one segment, no zero-length pieces.
+void expectWellFormed(const Path& path, double radius, double scale) {
+  ASSERT_FALSE(path.segments.empty());
+  for (std::size_t i = 0; i < path.segments.size(); ++i) {
+    const Segment& segment = path.segments[i];
+    EXPECT_EQ(segmentDim(segment), path.dim);
+    if (const auto* arc = std::get_if<ArcSegment>(&segment)) {
+      EXPECT_DOUBLE_EQ(arc->radius, radius);
+      if (path.dim == 2) {
+        EXPECT_NEAR(segmentCurvature(segment, 0.5), 1.0 / radius, 1e-12 / radius);
+      }
+    } else {
+      EXPECT_TRUE(std::holds_alternative<LineSegment>(segment)) << "only arcs and lines";
+      EXPECT_EQ(segmentCurvature(segment, 0.5), 0.0);
+    }
+    EXPECT_GT(segmentLength(segment), 0.0) << "segment " << i << " has zero length";
+    if (i + 1 < path.segments.size()) {
+      const Segment& next = path.segments[i + 1];
+      EXPECT_LE((segmentPoint(segment, 1.0) - segmentPoint(next, 0.0)).norm(), 1e-9 * scale)
+          << "gap after segment " << i;
+      EXPECT_LE(angleBetween(segmentUnitTangent(segment, 1.0), segmentUnitTangent(next, 0.0)), 1e-9)
+          << "kink after segment " << i;
+    }
+  }
+}
+
+TEST(DubinsGeometry, KnownLengthsFromAlgorithmsDoc) {
+  EXPECT_NEAR(shortestDubinsPath({0, 0, kPi / 2}, {4, 0, -kPi / 2}, 3.0).length, 16.453004, 1e-6);
+  EXPECT_NEAR(shortestDubinsPath({0, 0, kPi / 2}, {1, 0, -kPi / 2}, 1.0).length, 6.032530, 1e-6);
+  EXPECT_NEAR(shortestDubinsPath({0, 0, 0}, {4, 4, 3.142}, 1.0).length, 7.614500, 1e-6);
+}
+
+TEST(DubinsGeometry, NoSpuriousLoop) {
+  // A quarter circle: p² rounds to ~0 and q to ~2π in some words; the answer is π/2, not 5π/2.
+  const DubinsPath2D path = shortestDubinsPath({0, 0, 0}, {1, 1, kPi / 2}, 1.0);
+  EXPECT_NEAR(path.length, kPi / 2, 1e-12);
+  const Result result = solveWith(planarProblem({0, 0, 0}, {1, 1, kPi / 2}, 1.0));
+  ASSERT_TRUE(result.ok()) << result.message;
+  EXPECT_NEAR(pathLength(result.path), kPi / 2, 1e-12);
+  expectWellFormed(result.path, 1.0, 1.0);
+}
+
+TEST(DubinsGeometry, GoalOnTheStartCircleIsOneArc) {
+  // The goal is the end of a single arc of θ ≤ 1.5 rad from the start: length ρθ exactly. Here
+  // the word's circles coincide or touch, where rounding makes spurious loops and √ε errors.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> coordinate(-10.0, 10.0);
+  std::uniform_real_distribution<double> heading(-kPi, kPi);
+  std::uniform_real_distribution<double> sweep(0.01, 1.5);
+  std::uniform_real_distribution<double> radius_of(0.3, 3.0);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const PlanarPose a{coordinate(rng), coordinate(rng), heading(rng)};
+    const double theta = sweep(rng);
+    const double radius = radius_of(rng);
+    const int turn = trial % 2 == 0 ? 1 : -1;
+    const double h1 = a.heading + turn * theta;
+    const PlanarPose b{a.x + turn * radius * (std::sin(h1) - std::sin(a.heading)),
+                       a.y + turn * radius * (std::cos(a.heading) - std::cos(h1)), h1};
+    SCOPED_TRACE(testing::Message() << "trial " << trial);
+    const DubinsPath2D path = shortestDubinsPath(a, b, radius);
+    ASSERT_NEAR(path.length, radius * theta, 1e-9 * radius);
+    // The same arc followed by a straight run, and a straight run followed by the arc.
+    const double run = 5.0 * sweep(rng);
+    const PlanarPose after_run{b.x + run * std::cos(h1), b.y + run * std::sin(h1), h1};
+    ASSERT_NEAR(shortestDubinsPath(a, after_run, radius).length, radius * theta + run,
+                1e-9 * radius);
+    const PlanarPose before_run{a.x - run * std::cos(a.heading), a.y - run * std::sin(a.heading),
+                                a.heading};
+    ASSERT_NEAR(shortestDubinsPath(before_run, b, radius).length, radius * theta + run,
+                1e-9 * radius);
+    // Words tie here (LSL = L·0·0 = RSL with R = 0 and S = 0): check pieces, not the word.
+    for (int i = 0; i < 3; ++i) {
+      if (dubinsPieceTurn(path.word, i) != turn) {
+        EXPECT_LE(path.normalized[static_cast<std::size_t>(i)], 1e-9) << "piece " << i;
+      }
+    }
+  }
+}
+
+TEST(DubinsGeometry, StraightAheadIsOneLine) {
+  const Result result = solveWith(
+      planarProblem({1, 2, 0.3}, {1 + 5 * std::cos(0.3), 2 + 5 * std::sin(0.3), 0.3}, 2.0));
+  ASSERT_TRUE(result.ok()) << result.message;
+  ASSERT_EQ(result.path.segments.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<LineSegment>(result.path.segments[0]));
+  EXPECT_NEAR(pathLength(result.path), 5.0, 1e-12);
+}
+
+TEST(DubinsGeometry, MatchesOmplAndEveryCandidateReachesTheGoal) {
+  std::mt19937_64 rng(20250703);
+  std::uniform_real_distribution<double> coordinate(-10.0, 10.0);
+  std::uniform_real_distribution<double> heading(-kPi, kPi);
+  std::uniform_real_distribution<double> log_radius(std::log(0.2), std::log(5.0));
+  int words_seen[kDubinsWordCount] = {};
+  for (int trial = 0; trial < 3000; ++trial) {
+    const PlanarPose a{coordinate(rng), coordinate(rng), heading(rng)};
+    // A quarter of the pairs close together, where the CCC words win.
+    const double spread = trial % 4 == 0 ? 0.2 : 1.0;
+    const PlanarPose b{a.x + spread * coordinate(rng), a.y + spread * coordinate(rng),
+                       heading(rng)};
+    const double radius = std::exp(log_radius(rng));
+    SCOPED_TRACE(testing::Message()
+                 << "trial " << trial << ": (" << a.x << ", " << a.y << ", " << a.heading
+                 << ") -> (" << b.x << ", " << b.y << ", " << b.heading << "), radius " << radius);
+
+    const DubinsPath2D path = shortestDubinsPath(a, b, radius);
+    const double expected = omplDubinsLength(a, b, radius);
+    ASSERT_NEAR(path.length, expected, 1e-9 * std::max(expected, radius));
+    ++words_seen[static_cast<int>(path.word)];
+
+    const double scale = 1.0 + std::abs(a.x) + std::abs(a.y) + std::abs(b.x) + std::abs(b.y);
+    double shortest = std::numeric_limits<double>::infinity();
+    for (const DubinsCandidate& candidate : path.candidates) {
+      if (!candidate.feasible) continue;
+      SCOPED_TRACE(dubinsWordName(candidate.word));
+      const PlanarPose end = flyCandidate(a, candidate, radius);
+      EXPECT_LE(std::hypot(end.x - b.x, end.y - b.y), 1e-9 * scale);
+      EXPECT_LE(headingGap(end.heading, b.heading), 1e-9);
+      for (int i = 0; i < 3; ++i) {
+        const double piece = candidate.normalized[static_cast<std::size_t>(i)];
+        EXPECT_GE(piece, 0.0);
+        // Arcs turn at most a full circle; a straight piece is any length (in units of ρ).
+        if (dubinsPieceTurn(candidate.word, i) != 0) {
+          EXPECT_LE(piece, 2.0 * kPi);
+        }
+      }
+      shortest = std::min(shortest, candidate.length);
+    }
+    EXPECT_EQ(path.length, shortest);
+  }
+  for (int w = 0; w < kDubinsWordCount; ++w) {
+    EXPECT_GT(words_seen[w], 0) << dubinsWordName(static_cast<DubinsWord>(w))
+                                << " never won: the random pairs do not cover it";
+  }
+}
+
+TEST(DubinsSolver, PathChainsAndMeetsThePoses) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> coordinate(-20.0, 20.0);
+  std::uniform_real_distribution<double> heading(-kPi, kPi);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const PlanarPose a{coordinate(rng), coordinate(rng), heading(rng)};
+    const double spread = trial % 3 == 0 ? 0.1 : 1.0;
+    const PlanarPose b{a.x + spread * coordinate(rng), a.y + spread * coordinate(rng),
+                       heading(rng)};
+    const double radius = 0.5 + trial % 5;
+    SCOPED_TRACE(testing::Message() << "trial " << trial);
+    const Problem problem = planarProblem(a, b, radius);
+    const Result result = solveWith(problem);
+    ASSERT_TRUE(result.ok()) << result.message;
+    ASSERT_EQ(result.path.dim, 2);
+    const double scale = 1.0 + problem.start.position.norm() + problem.goal.position.norm();
+    expectWellFormed(result.path, radius, scale);
+    EXPECT_LE((pathStartPoint(result.path) - problem.start.position).norm(), 1e-9 * scale);
+    EXPECT_LE((pathEndPoint(result.path) - problem.goal.position).norm(), 1e-9 * scale);
+    EXPECT_LE(angleBetween(pathStartTangent(result.path),
+                           point({std::cos(a.heading), std::sin(a.heading)})),
+              1e-9);
+    EXPECT_LE(angleBetween(pathEndTangent(result.path),
+                           point({std::cos(b.heading), std::sin(b.heading)})),
+              1e-9);
+
+    const double expected = omplDubinsLength(a, b, radius);
+    EXPECT_NEAR(pathLength(result.path), expected, 1e-9 * std::max(expected, radius));
+    EXPECT_NEAR(diagnosticNumber(result, "length"), expected, 1e-9 * std::max(expected, radius));
+    EXPECT_EQ(diagnosticNumber(result, "horizontal_length"), diagnosticNumber(result, "length"));
+    // The word's letters are the segment kinds, in order, with zero-length pieces left out.
+    const std::string word = diagnosticText(result, "word");
+    ASSERT_EQ(word.size(), 3u);
+    std::string kinds;
+    double sum = 0.0;
+    const std::string lengths = diagnosticText(result, "segment_lengths");
+    std::size_t from = 0;
+    for (int i = 0; i < 3; ++i) {
+      const std::size_t comma = lengths.find(',', from);
+      const double piece = std::stod(lengths.substr(from, comma - from));
+      from = comma + 1;
+      sum += piece;
+      if (piece > 1e-12 * radius) kinds += word[static_cast<std::size_t>(i)];
+    }
+    EXPECT_NEAR(sum, expected, 1e-9 * std::max(expected, radius));
+    std::string segment_kinds;
+    for (const auto& segment : result.path.segments) {
+      if (const auto* arc = std::get_if<ArcSegment>(&segment)) {
+        segment_kinds += arc->sweep > 0.0 ? 'L' : 'R';
+      } else {
+        segment_kinds += 'S';
+      }
+    }
+    if (!kinds.empty()) {
+      EXPECT_EQ(segment_kinds, kinds);
+    }
+  }
+}
+
+TEST(DubinsSolver, RadiusComesFromTheScenarioAndCanBeOverridden) {
+  const PlanarPose a{0, 0, 0};
+  const PlanarPose b{3, 1, 2.0};
+  Problem problem = planarProblem(a, b, 2.5);
+  const auto settings = dubinsSolver().scenarioSettings(problem);
+  ASSERT_EQ(settings.size(), 1u);
+  EXPECT_EQ(std::get<double>(settings.front().at("radius")), 2.5);
+  const Result by_scenario = solveWith(problem);
+  ASSERT_TRUE(by_scenario.ok()) << by_scenario.message;
+  EXPECT_NEAR(pathLength(by_scenario.path), omplDubinsLength(a, b, 2.5), 1e-9);
+  const Result overridden = solveWith(problem, {{"radius", 0.75}});
+  ASSERT_TRUE(overridden.ok()) << overridden.message;
+  EXPECT_NEAR(pathLength(overridden.path), omplDubinsLength(a, b, 0.75), 1e-9);
+}
+
+TEST(DubinsSolver, TurnOnTheSpotIsALoopNotAnError) {
+  // Same position, opposite heading: a valid (non-empty) Dubins path.
+  const PlanarPose a{1, 1, 0};
+  const PlanarPose b{1, 1, kPi};
+  const Result result = solveWith(planarProblem(a, b, 1.0));
+  ASSERT_TRUE(result.ok()) << result.message;
+  EXPECT_NEAR(pathLength(result.path), omplDubinsLength(a, b, 1.0), 1e-9);
+  expectWellFormed(result.path, 1.0, 2.0);
+}
+
+TEST(DubinsSolver, BadRadiusIsInvalidInput) {
+  const Problem problem = planarProblem({0, 0, 0}, {3, 1, 1.0}, 1.0);
+  const Solver& solver = dubinsSolver();
+  for (double radius : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(),
+                        std::numeric_limits<double>::infinity()}) {
+    SCOPED_TRACE(radius);
+    // Straight to solve(), past resolveParams, so the solver's own check is what is tested.
+    const ParamValues params(ParamSettings{
+        {"radius", radius}, {"max_climb_deg", 15.0}, {"end_pitch", std::string("match")}});
+    const Result result = solver.solve(problem, params);
+    EXPECT_EQ(result.status, SolveStatus::kInvalidInput);
+    EXPECT_NE(result.message.find("radius"), std::string::npos) << result.message;
+    EXPECT_TRUE(result.path.empty());
+  }
+  // Through the CLI's route a negative radius is refused by the parameter range.
+  EXPECT_FALSE(resolveParams(solver.parameters(), {{"radius", -1.0}}).ok());
+}
+
+TEST(DubinsSolver, CoincidentPosesAreInvalidInput) {
+  const Result result = solveWith(planarProblem({2, 3, 0.5}, {2, 3, 0.5}, 1.0));
+  EXPECT_EQ(result.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(result.message.find("coincide"), std::string::npos) << result.message;
+}
+
+TEST(DubinsSolver, NonFinitePoseIsInvalidInput) {
+  const Result result =
+      solveWith(planarProblem({0, 0, 0}, {std::numeric_limits<double>::quiet_NaN(), 1, 0}, 1.0));
+  EXPECT_EQ(result.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(result.message.find("goal"), std::string::npos) << result.message;
+}
+
+Problem spatialProblem(const PlanarPose& a, double z0, const PlanarPose& b, double z1,
+                       double radius) {
+  Problem problem = planarProblem(a, b, radius);
+  problem.dim = 3;
+  problem.start.position = point({a.x, a.y, z0});
+  problem.goal.position = point({b.x, b.y, z1});
+  return problem;
+}
+
+TEST(DubinsAirplane, LowAltitudeLengthAndConstantClimb) {
+  const PlanarPose a{0, 0, 0.2};
+  const PlanarPose b{8, 5, 2.5};
+  const double radius = 1.5;
+  const double horizontal = omplDubinsLength(a, b, radius);
+  const double dz = 0.8 * horizontal * std::tan(15.0 / kDeg);  // inside the 15° bound
+  Problem problem = spatialProblem(a, 2.0, b, 2.0 + dz, radius);
+  const double climb_deg = std::atan2(dz, horizontal) * kDeg;
+
+  // Level end poses cannot be met at a constant climb angle: unsupported unless end_pitch=path.
+  const Result strict = solveWith(problem);
+  EXPECT_EQ(strict.status, SolveStatus::kUnsupported);
+  EXPECT_NE(strict.message.find("pitch"), std::string::npos) << strict.message;
+
+  const Result accepted = solveWith(problem, {{"end_pitch", std::string("path")}});
+  ASSERT_TRUE(accepted.ok()) << accepted.message;
+  EXPECT_NEAR(diagnosticNumber(accepted, "start_pitch_error_deg"), climb_deg, 1e-9);
+
+  // With the climb angle as the end pitch, the default mode solves and meets the poses.
+  problem.start.pitch_deg = climb_deg;
+  problem.goal.pitch_deg = climb_deg;
+  const Result result = solveWith(problem);
+  ASSERT_TRUE(result.ok()) << result.message;
+  ASSERT_EQ(result.path.dim, 3);
+  const double expected = std::hypot(horizontal, dz);
+  EXPECT_NEAR(pathLength(result.path), expected, 1e-9 * expected);
+  EXPECT_NEAR(diagnosticNumber(result, "length"), expected, 1e-9 * expected);
+  EXPECT_NEAR(diagnosticNumber(result, "horizontal_length"), horizontal, 1e-9 * horizontal);
+  const double scale = 1.0 + problem.goal.position.norm();
+  expectWellFormed(result.path, radius, scale);
+  EXPECT_LE((pathStartPoint(result.path) - problem.start.position).norm(), 1e-9 * scale);
+  EXPECT_LE((pathEndPoint(result.path) - problem.goal.position).norm(), 1e-9 * scale);
+  const Point u0 = headingVector(problem.start.yaw_deg, problem.start.pitch_deg, 3);
+  const Point u1 = headingVector(problem.goal.yaw_deg, problem.goal.pitch_deg, 3);
+  EXPECT_LE(angleBetween(pathStartTangent(result.path), u0), 1e-9);
+  EXPECT_LE(angleBetween(pathEndTangent(result.path), u1), 1e-9);
+  // Every piece climbs at the same angle: tangent pitch = atan(Δz / L_h) at several points.
+  for (const auto& segment : result.path.segments) {
+    for (double s : {0.0, 0.3, 1.0}) {
+      const Point u = segmentUnitTangent(segment, s);
+      EXPECT_NEAR(std::asin(u(2)) * kDeg, climb_deg, 1e-9);
+    }
+  }
+}
+
+TEST(DubinsAirplane, ClimbBeyondTheBoundNeedsHelixTurns) {
+  const PlanarPose a{0, 0, 0};
+  const PlanarPose b{6, 2, 1.0};
+  const double horizontal = omplDubinsLength(a, b, 1.0);
+  const double limit = horizontal * std::tan(15.0 / kDeg);
+  const Problem high = spatialProblem(a, 0.0, b, 1.01 * limit, 1.0);
+  const Result result = solveWith(high, {{"end_pitch", std::string("path")}});
+  EXPECT_EQ(result.status, SolveStatus::kUnsupported);
+  EXPECT_NE(result.message.find("needs helix turns"), std::string::npos) << result.message;
+  // A steeper bound makes the same climb feasible.
+  const Result steeper =
+      solveWith(high, {{"end_pitch", std::string("path")}, {"max_climb_deg", 30.0}});
+  EXPECT_TRUE(steeper.ok()) << steeper.message;
+  // And the scenario's bound is the default.
+  Problem scenario_bound = high;
+  scenario_bound.max_climb_deg = 30.0;
+  EXPECT_TRUE(solveWith(scenario_bound, {{"end_pitch", std::string("path")}}).ok());
+}
+
+TEST(DubinsAirplane, LevelFlightIsThePlanarPathIn3D) {
+  const PlanarPose a{1, -2, 0.7};
+  const PlanarPose b{-3, 4, -2.0};
+  const Result result = solveWith(spatialProblem(a, 5.0, b, 5.0, 2.0));
+  ASSERT_TRUE(result.ok()) << result.message;
+  EXPECT_NEAR(pathLength(result.path), omplDubinsLength(a, b, 2.0), 1e-9);
+  for (const auto& segment : result.path.segments) {
+    EXPECT_NEAR(segmentPoint(segment, 0.5)(2), 5.0, 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace smoothbench

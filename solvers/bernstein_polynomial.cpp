@@ -49,25 +49,57 @@ int signVariations(const std::vector<double>& c) {
   return variations;
 }
 
-// de Casteljau at ½: the coefficients of the same polynomial on each half of the interval.
-void splitInHalf(const std::vector<double>& c, std::vector<double>& left,
-                 std::vector<double>& right) {
-  const size_t size = c.size();
-  std::vector<double> work = c;
+// de Casteljau at ½ in place: `right` starts as the coefficients and ends as those of the right
+// half (entry m−k is final after level k), `left` receives the left half's.
+void splitInHalf(std::vector<double>& right, std::vector<double>& left) {
+  const size_t size = right.size();
   left.resize(size);
-  right.resize(size);
-  left[0] = work[0];
-  right[size - 1] = work[size - 1];
+  left[0] = right[0];
   for (size_t level = 1; level < size; ++level) {
-    for (size_t i = 0; i + level < size; ++i) work[i] = 0.5 * (work[i] + work[i + 1]);
-    left[level] = work[0];
-    right[size - 1 - level] = work[size - 1 - level];
+    for (size_t i = 0; i + level < size; ++i) right[i] = 0.5 * (right[i] + right[i + 1]);
+    left[level] = right[0];
   }
 }
 
+// O(m) evaluation for the root refinement: p(t) = (1−t)^m Σ ã_i (t/(1−t))^i for t ≤ ½ and
+// t^m Σ ã_i ((1−t)/t)^(m−i) above, ã_i = C(m,i) a_i. Same condition number as de Casteljau
+// (Σ |a_i| B_i(t)), a fraction of its cost.
+class FastEvaluator {
+ public:
+  explicit FastEvaluator(const std::vector<double>& coefficients) : scaled_(coefficients.size()) {
+    const int m = static_cast<int>(coefficients.size()) - 1;
+    for (int i = 0; i <= m; ++i) scaled_[i] = binomialCoefficient(m, i) * coefficients[i];
+  }
+  double operator()(double t) const {
+    const size_t size = scaled_.size();
+    const double s = 1.0 - t;
+    double sum;
+    double power = 1.0;
+    if (t <= 0.5) {
+      const double ratio = t / s;
+      sum = scaled_[size - 1];
+      for (size_t i = size - 1; i-- > 0;) {
+        sum = sum * ratio + scaled_[i];
+        power *= s;
+      }
+    } else {
+      const double ratio = s / t;
+      sum = scaled_[0];
+      for (size_t i = 1; i < size; ++i) {
+        sum = sum * ratio + scaled_[i];
+        power *= t;
+      }
+    }
+    return sum * power;
+  }
+
+ private:
+  std::vector<double> scaled_;
+};
+
 // A root of p in (a, b) where p(a), p(b) have opposite signs: Illinois false position, with a
 // bisection whenever the bracket has not halved in three steps. Stops at ~1 ulp of t.
-double refineBracketedRoot(const BernsteinPolynomial& p, double a, double b, double fa, double fb) {
+double refineBracketedRoot(const FastEvaluator& p, double a, double b, double fa, double fb) {
   int side = 0;  // −1: a moved last, +1: b moved last
   double width_before = b - a;
   for (int iteration = 0; iteration < 200; ++iteration) {
@@ -80,7 +112,7 @@ double refineBracketedRoot(const BernsteinPolynomial& p, double a, double b, dou
       if (!(x > a && x < b)) x = 0.5 * (a + b);
     }
     if (iteration % 3 == 2) width_before = b - a;
-    const double fx = p.evaluate(x);
+    const double fx = p(x);
     if (fx == 0.0) return x;
     if (signOf(fx) == signOf(fa)) {
       a = x;
@@ -97,8 +129,9 @@ double refineBracketedRoot(const BernsteinPolynomial& p, double a, double b, dou
   return std::abs(fa) < std::abs(fb) ? a : b;
 }
 
-void isolateRoots(const BernsteinPolynomial& p, const std::vector<double>& c, double lo, double hi,
-                  int depth, std::vector<double>& roots) {
+// `c` holds p's coefficients on [lo, hi] and is consumed.
+void isolateRoots(const FastEvaluator& p, std::vector<double>& c, double lo, double hi, int depth,
+                  std::vector<double>& roots) {
   const int variations = signVariations(c);
   if (variations == 0) return;
   const double first = c.front();
@@ -115,11 +148,10 @@ void isolateRoots(const BernsteinPolynomial& p, const std::vector<double>& c, do
     return;
   }
   std::vector<double> left;
-  std::vector<double> right;
-  splitInHalf(c, left, right);
+  splitInHalf(c, left);
   isolateRoots(p, left, lo, mid, depth + 1, roots);
-  if (left.back() == 0.0) roots.push_back(mid);
-  isolateRoots(p, right, mid, hi, depth + 1, roots);
+  if (c.front() == 0.0) roots.push_back(mid);
+  isolateRoots(p, c, mid, hi, depth + 1, roots);
 }
 
 }  // namespace
@@ -223,7 +255,8 @@ std::vector<double> BernsteinPolynomial::rootsInUnitInterval() const {
   const double magnitude = maxAbs(coefficients_);
   if (magnitude == 0.0 || magnitude <= kZeroTolerance * input_magnitude_) return roots;
   if (coefficients_.front() == 0.0) roots.push_back(0.0);
-  isolateRoots(*this, coefficients_, 0.0, 1.0, 0, roots);
+  std::vector<double> work = coefficients_;
+  isolateRoots(FastEvaluator(coefficients_), work, 0.0, 1.0, 0, roots);
   if (coefficients_.back() == 0.0) roots.push_back(1.0);
   std::sort(roots.begin(), roots.end());
   // A root found both at a split point and by refinement next to it is one root.

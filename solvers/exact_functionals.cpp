@@ -64,8 +64,8 @@ struct Hodographs {
     }
   }
 
-  // P'(t) into a and P''(t) into b (zero where the degree is too low); the basis values of
-  // degrees n−1 and n−2 are left in basis1 and basis2 for gradient accumulation.
+  // P'(t) into a and P''(t) into b (zero where the degree is too low, or basis2 is null: P'
+  // only); the basis values of degrees n−1 and n−2 are left in basis1 and basis2.
   void evaluate(double t, double* a, double* b, double* basis1, double* basis2) const {
     for (int c = 0; c < 3; ++c) a[c] = b[c] = 0.0;
     if (degree >= 1) {
@@ -73,7 +73,7 @@ struct Hodographs {
       for (int i = 0; i < degree; ++i)
         for (int c = 0; c < dim; ++c) a[c] += first[i][c] * basis1[i];
     }
-    if (degree >= 2) {
+    if (degree >= 2 && basis2 != nullptr) {
       bernsteinBasis(degree - 2, t, basis2);
       for (int j = 0; j + 1 < degree; ++j)
         for (int c = 0; c < dim; ++c) b[c] += second[j][c] * basis2[j];
@@ -174,14 +174,14 @@ std::vector<double> crossStationaryPoints(const BezierCurve& curve) {
   return points;
 }
 
-template <typename Integrand>
+template <bool kNeedsSecondDerivative, typename Integrand>
 QuadratureEstimate integrateOverCurve(const BezierCurve& curve, Integrand integrand,
                                       const std::vector<double>& breaks = {}) {
   const Hodographs h(curve.controlPoints());
   if (h.degree < 1) return QuadratureEstimate{};
   const auto f = [&](double t) {
     double a[3], b[3], basis1[kMaxPoints], basis2[kMaxPoints];
-    h.evaluate(t, a, b, basis1, basis2);
+    h.evaluate(t, a, b, basis1, kNeedsSecondDerivative ? basis2 : nullptr);
     return integrand(a, b, h.dim);
   };
   QuadratureEstimate total;
@@ -200,13 +200,13 @@ QuadratureEstimate integrateOverCurve(const BezierCurve& curve, Integrand integr
 }  // namespace
 
 QuadratureEstimate arcLength(const BezierCurve& curve) {
-  return integrateOverCurve(
+  return integrateOverCurve<false>(
       curve, [](const double* a, const double*, int dim) { return std::sqrt(dot(a, a, dim)); });
 }
 
 QuadratureEstimate bendingEnergy(const BezierCurve& curve) {
   // Where P' = 0 with P'×P'' ≠ 0 (a cusp) the integral diverges; the integrand is +inf there.
-  return integrateOverCurve(curve, [](const double* a, const double* b, int dim) {
+  return integrateOverCurve<true>(curve, [](const double* a, const double* b, int dim) {
     const double cross = crossSquared(a, b, dim, nullptr, nullptr);
     if (cross == 0.0) return 0.0;
     const double speed_squared = dot(a, a, dim);
@@ -215,7 +215,7 @@ QuadratureEstimate bendingEnergy(const BezierCurve& curve) {
 }
 
 QuadratureEstimate totalCurvature(const BezierCurve& curve) {
-  return integrateOverCurve(
+  return integrateOverCurve<true>(
       curve,
       [](const double* a, const double* b, int dim) {
         const double cross = crossSquared(a, b, dim, nullptr, nullptr);
@@ -237,9 +237,9 @@ double arcLengthFixed(const ControlPoints& points, const QuadratureRule& rule,
   // A curve collapsed to one point has L = 0 and no direction to move in: zero gradient.
   if (n >= 1 && h.polygon_length > 0.0) {
     const double floor_squared = h.speedFloorSquared();
-    double a[3], b[3], basis1[kMaxPoints], basis2[kMaxPoints];
+    double a[3], b[3], basis1[kMaxPoints];
     for (size_t q = 0; q < rule.nodes.size(); ++q) {
-      h.evaluate(rule.nodes[q], a, b, basis1, basis2);
+      h.evaluate(rule.nodes[q], a, b, basis1, nullptr);
       const double speed = std::sqrt(dot(a, a, h.dim) + floor_squared);
       const double w = rule.weights[q];
       value += w * speed;

@@ -289,7 +289,7 @@ Expected<TableDefinition> parseTableDefinition(std::string_view json_text,
   json root;
   try {
     root = json::parse(json_text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
     return Error{source + ": not valid JSON: " + e.what()};
   }
   if (!root.is_object()) return Error{source + ": the top level must be a JSON object"};

@@ -133,11 +133,11 @@ class DubinsSolver final : public Solver {
     const double yaw0 = problem.start.yaw_deg * kDegToRad;
     const double yaw1 = problem.goal.yaw_deg * kDegToRad;
     const double scale = std::max({1.0, p0.cwiseAbs().maxCoeff(), p1.cwiseAbs().maxCoeff()});
-    const bool same_pitch = dim == 2 || problem.start.pitch_deg == problem.goal.pitch_deg;
-    if ((p1 - p0).norm() <= 1e-12 * scale && angleGap(yaw0, yaw1) <= 1e-12 && same_pitch) {
+    // Pitch is not compared: with one position and one yaw no climb angle is defined either.
+    if ((p1 - p0).norm() <= 1e-12 * scale && angleGap(yaw0, yaw1) <= 1e-12) {
       return Result::failure(SolveStatus::kInvalidInput,
-                             "start and goal coincide (same position and heading): the Dubins "
-                             "path would be empty");
+                             "start and goal coincide (same position and yaw): the Dubins path "
+                             "would be empty");
     }
 
     const DubinsPath2D planar =
@@ -152,7 +152,7 @@ class DubinsSolver final : public Solver {
     if (dim == 3) {
       const double dz = p1(2) - p0(2);
       const double max_climb = planar.length * std::tan(max_climb_deg * kDegToRad);
-      if (std::abs(dz) > max_climb * (1.0 + 1e-12)) {
+      if (std::abs(dz) > max_climb * (1.0 + 1e-12) || !(planar.length > 0.0)) {
         return Result::failure(
             SolveStatus::kUnsupported,
             "climb of " + text(std::abs(dz)) + " m needs helix turns: exceeds L_h·tan γ = " +

@@ -451,6 +451,20 @@ TEST(DubinsAirplane, ClimbBeyondTheBoundNeedsHelixTurns) {
   EXPECT_TRUE(solveWith(scenario_bound, {{"end_pitch", std::string("path")}}).ok());
 }
 
+TEST(DubinsAirplane, VerticalClimbAndCoincidentPosesFailClearly) {
+  // Same xy and yaw: L_h = 0, so any climb needs helix turns; no climb at all is "coincide".
+  Problem vertical = spatialProblem({1, 1, 0.5}, 0.0, {1, 1, 0.5}, 3.0, 1.0);
+  vertical.goal.pitch_deg = 20.0;
+  const Result climb = solveWith(vertical, {{"end_pitch", std::string("path")}});
+  EXPECT_EQ(climb.status, SolveStatus::kUnsupported);
+  EXPECT_NE(climb.message.find("needs helix turns"), std::string::npos) << climb.message;
+  Problem same = spatialProblem({1, 1, 0.5}, 2.0, {1, 1, 0.5}, 2.0, 1.0);
+  same.goal.pitch_deg = 20.0;
+  const Result coincide = solveWith(same, {{"end_pitch", std::string("path")}});
+  EXPECT_EQ(coincide.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(coincide.message.find("coincide"), std::string::npos) << coincide.message;
+}
+
 TEST(DubinsAirplane, LevelFlightIsThePlanarPathIn3D) {
   const PlanarPose a{1, -2, 0.7};
   const PlanarPose b{-3, 4, -2.0};

@@ -1,0 +1,276 @@
+// The reporter: report.md and the CSV files of a small fixed ResultSet compared byte for byte with
+// committed golden files (tests/bench/golden/report/; regenerate with SMOOTHBENCH_UPDATE_GOLDEN=1
+// and inspect the diff by eye), SVG figures well-formed, output deterministic, and the numbers
+// that matter (speed-up ratios, paired wins/losses) checked against values worked out by hand.
+#include "bench/reporter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench/path_json.hpp"
+#include "bench/svg_figure.hpp"
+#include "bench/table_definition.hpp"
+
+namespace smoothbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kGoldenDir = fs::path(SMOOTHBENCH_SOURCE_DIR) / "tests/bench/golden/report";
+
+std::string readFile(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TableDefinition parseOrDie(const std::string& text) {
+  auto table = parseTableDefinition(text, "test");
+  if (!table) throw std::runtime_error(table.error());
+  return *table;
+}
+
+std::vector<TableDefinition> testTables() {
+  return {parseOrDie(R"({
+    "id": "table3", "title": "Table 3. Test | with a pipe", "paper_reference": "test ref",
+    "notes": "Dubins at rho = 1/kappa_max of the composite row.",
+    "scenarios": ["s-curve"], "columns": ["length", "max_curvature", "time_median_us"],
+    "rows": [
+      {"label": "Dubins, rho = 1/kappa_max", "solver": "dubins",
+       "params": {"radius": {"from_row": "Proposed w1 = 1", "metric": "max_curvature",
+                             "transform": "reciprocal"}},
+       "paper": {"length": 6.09, "time_s": 0.33}},
+      {"label": "Exact bending", "solver": "exact-bending", "params": {}},
+      {"label": "Proposed w1 = 1", "solver": "composite", "params": {"w1": 1, "w2": 0},
+       "paper": {"length": 6.11, "time_s": 0.31}}
+    ]})"),
+          parseOrDie(R"({
+    "id": "sweep", "kind": "sweep", "title": "Sweep", "scenarios": ["s-curve"],
+    "columns": ["length", "max_curvature"],
+    "rows": [
+      {"label": "w1 = 1", "solver": "composite", "params": {"w1": 1, "w2": 0}},
+      {"label": "w1 = 0.5", "solver": "composite", "params": {"w1": 0.5, "w2": 0.5}},
+      {"label": "w1 = 0", "solver": "composite", "params": {"w1": 0, "w2": 1}},
+      {"label": "Exact bending", "solver": "exact-bending", "params": {}}
+    ]})")};
+}
+
+ResultRow row(const std::string& scenario, const std::string& solver, const std::string& params,
+              double length, double max_curvature, double time_us, const std::string& path) {
+  ResultRow r;
+  r.scenario = scenario;
+  r.solver = solver;
+  r.params = params;
+  r.status = "ok";
+  r.length = length;
+  r.max_curvature = max_curvature;
+  r.bending_energy = 0.25;
+  r.time_median_us = time_us;
+  r.time_min_us = time_us * 0.9;
+  r.time_max_us = time_us * 1.2;
+  r.repetitions = 100;
+  r.dim = 2;
+  r.degree = 6;
+  r.path_json = path;
+  return r;
+}
+
+const char* kBezier1 =
+    R"([{"type":"bezier","control_points":[[0,0],[1,0.5],[2,1],[3,1],[4,1],[5,0.5],[6,0]]}])";
+const char* kBezier2 =
+    R"([{"type":"bezier","control_points":[[0,0],[1,0.5],[2,1.4],[3,1.6],[4,1.4],[5,0.5],[6,0]]}])";
+const char* kBezier3 =
+    R"([{"type":"bezier","control_points":[[0,0],[1,0.5],[2,1.2],[3,1.3],[4,1.2],[5,0.5],[6,0]]}])";
+// Dubins-like: right arc, line, left arc (radius 2), curvature jumps at both joins.
+const char* kDubins =
+    R"([{"type":"arc","center":[0,-2],"radius":2,"start_angle":1.5707963267948966,)"
+    R"("sweep":-0.4636476090008061,"climb":0},)"
+    R"({"type":"line","start":[0.8944271909999159,-0.2111456180001683],)"
+    R"("end":[2.6832815729997477,-1.1055728090000843]},)"
+    R"({"type":"arc","center":[3.5777087639996634,0.6832815729997475],"radius":2,)"
+    R"("start_angle":-2.0344439357957027,"sweep":0.4636476090008061,"climb":0}])";
+
+ResultSet testResults() {
+  ResultSet set;
+  set.header.tool_version = "0.1.0";
+  set.header.git_revision = "0123456789abcdef";
+  set.header.build_type = "Release";
+  set.header.compiler = "GNU 12.2.0";
+  set.header.cpu = "Test CPU @ 2.0GHz";
+  set.header.date_utc = "2025-01-02T03:04:05Z";
+  set.header.corpus_version = "sha256:00112233aabbccdd";
+  set.header.command_line = "smoothbench run --out x";
+  set.header.timing_method = "test loop";
+  // Composite w1=1: kappa_max 0.5 -> the Dubins row runs with radius 2.
+  set.rows.push_back(row("s-curve", "composite", "w1=1;w2=0", 6.11, 0.5, 0.25, kBezier1));
+  set.rows.push_back(row("s-curve", "composite", "w1=0.5;w2=0.5", 6.2, 0.3, 0.25, kBezier3));
+  set.rows.push_back(row("s-curve", "composite", "w1=0;w2=1", 6.3, 0.2, 0.5, kBezier2));
+  set.rows.push_back(row("s-curve", "exact-bending", "", 6.25, 0.25, 1000.0, kBezier2));
+  set.rows.push_back(row("s-curve", "dubins", "radius=2", 6.09, 0.5, 0.1, kDubins));
+  // A second scenario where exact-bending failed and composite has no sweep.
+  set.rows.push_back(row("u-turn", "composite", "w1=0;w2=1", 9.0, 1.0, 0.4, ""));
+  ResultRow failed;
+  failed.scenario = "u-turn";
+  failed.solver = "exact-bending";
+  failed.status = "not_converged";
+  failed.message = "NLopt stopped: maxeval=200, reached";
+  failed.dim = 2;
+  failed.degree = 6;
+  set.rows.push_back(failed);
+  return set;
+}
+
+const std::vector<std::string> kGoldenFiles = {"report.md", "table3.csv", "sweep.csv", "paired.csv",
+                                               "failures.csv"};
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("smoothbench_reporter_test_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(Reporter, MatchesGoldenFiles) {
+  const fs::path dir = freshDir("golden");
+  auto status = writeReport(testResults(), testTables(), dir);
+  ASSERT_TRUE(status.ok()) << status.error();
+  const bool update = std::getenv("SMOOTHBENCH_UPDATE_GOLDEN") != nullptr;
+  for (const auto& name : kGoldenFiles) {
+    const std::string written = readFile(dir / name);
+    ASSERT_FALSE(written.empty()) << name;
+    if (update) {
+      fs::create_directories(kGoldenDir);
+      std::ofstream(kGoldenDir / name, std::ios::binary) << written;
+      continue;
+    }
+    EXPECT_EQ(written, readFile(kGoldenDir / name))
+        << name << " differs from " << (kGoldenDir / name)
+        << "; if the change is intended, rerun with SMOOTHBENCH_UPDATE_GOLDEN=1 and review";
+  }
+}
+
+TEST(Reporter, TwoWritesAreIdentical) {
+  const fs::path a = freshDir("a"), b = freshDir("b");
+  ASSERT_TRUE(writeReport(testResults(), testTables(), a).ok());
+  ASSERT_TRUE(writeReport(testResults(), testTables(), b).ok());
+  int files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(a)) {
+    if (!entry.is_regular_file()) continue;
+    ++files;
+    const fs::path relative = fs::relative(entry.path(), a);
+    EXPECT_EQ(readFile(entry.path()), readFile(b / relative)) << relative;
+  }
+  EXPECT_EQ(files, 8);  // report.md, 4 CSV files, paths + curvature + trade-off figures
+}
+
+// A minimal XML check: every tag closes in order, attributes are quoted, one root <svg>.
+bool wellFormed(const std::string& xml, std::string& why) {
+  std::vector<std::string> stack;
+  std::size_t pos = 0;
+  int roots = 0;
+  while ((pos = xml.find('<', pos)) != std::string::npos) {
+    const std::size_t end = xml.find('>', pos);
+    if (end == std::string::npos) return why = "unterminated tag", false;
+    std::string tag = xml.substr(pos + 1, end - pos - 1);
+    pos = end + 1;
+    if (tag.empty()) return why = "empty tag", false;
+    std::size_t quotes = 0;
+    for (char c : tag) quotes += c == '"';
+    if (quotes % 2) return why = "unbalanced quotes in <" + tag + ">", false;
+    if (tag[0] == '/') {
+      if (stack.empty() || stack.back() != tag.substr(1)) return why = "bad </" + tag + ">", false;
+      stack.pop_back();
+      continue;
+    }
+    const bool self_closing = tag.back() == '/';
+    const std::string name = tag.substr(0, tag.find_first_of(" /"));
+    if (stack.empty()) ++roots;
+    if (!self_closing) stack.push_back(name);
+  }
+  if (!stack.empty()) return why = "unclosed <" + stack.back() + ">", false;
+  if (roots != 1) return why = "expected one root element", false;
+  if (xml.find("<svg ") != 0) return why = "does not start with <svg", false;
+  if (xml.find("nan") != std::string::npos) return why = "holds nan", false;
+  return true;
+}
+
+TEST(Reporter, FiguresAreWellFormedSvgAndEmbedded) {
+  const fs::path dir = freshDir("svg");
+  ASSERT_TRUE(writeReport(testResults(), testTables(), dir).ok());
+  const std::string md = readFile(dir / "report.md");
+  for (const char* name :
+       {"table3-s-curve-paths.svg", "table3-s-curve-curvature.svg", "sweep-s-curve-tradeoff.svg"}) {
+    const std::string svg = readFile(dir / "figures" / name);
+    std::string why;
+    EXPECT_TRUE(wellFormed(svg, why)) << name << ": " << why;
+    EXPECT_NE(md.find(std::string("(figures/") + name + ")"), std::string::npos) << name;
+  }
+  // The paths figure holds the three curves, two control polygons (Dubins has none) and combs.
+  const std::string paths = readFile(dir / "figures/table3-s-curve-paths.svg");
+  EXPECT_NE(paths.find("stroke-dasharray"), std::string::npos);
+  std::string why;
+  EXPECT_FALSE(wellFormed("<svg a=\"1\"><g></svg>", why));
+  EXPECT_FALSE(wellFormed("<svg a=\"1><g/></svg>", why));
+}
+
+TEST(Reporter, SpeedupAndPairedOutcomesMatchHandComputedValues) {
+  const fs::path dir = freshDir("numbers");
+  ASSERT_TRUE(writeReport(testResults(), testTables(), dir).ok());
+  const std::string md = readFile(dir / "report.md");
+  // exact-bending 1000 µs vs composite w1=1 at 0.25 µs: 4000 times faster.
+  EXPECT_NE(md.find("composite (w1=1;w2=0) is 4000× faster than exact-bending"), std::string::npos);
+  const std::string paired = readFile(dir / "paired.csv");
+  // s-curve, composite w1=0.5 (6.2, 0.3) vs exact-bending (6.25, 0.25): shorter, more curved;
+  // time ratio 1000 / 0.25.
+  EXPECT_NE(paired.find("s-curve,exact-bending,,w1=0.5;w2=0.5,ok,ok,6.2,6.25,win,0.3,0.25,loss,"
+                        "0.25,1000,4000\n"),
+            std::string::npos)
+      << paired;
+  // u-turn: exact-bending failed -> a win for composite in both, no time ratio.
+  EXPECT_NE(paired.find("u-turn,exact-bending,,w1=0;w2=1,ok,not_converged,9,,win,1,,win,0.4,,\n"),
+            std::string::npos)
+      << paired;
+  // Dubins (6.09, 0.5) vs composite w1=1 (6.11, 0.5): longer, tie in curvature.
+  EXPECT_NE(paired.find("s-curve,dubins,radius=2,w1=1;w2=0,ok,ok,6.11,6.09,loss,0.5,0.5,tie,"),
+            std::string::npos)
+      << paired;
+}
+
+TEST(Reporter, NumbersInTablesHaveFourSignificantDigits) {
+  EXPECT_EQ(formatReportNumber(6.30271), "6.303");
+  EXPECT_EQ(formatReportNumber(0.17966), "0.1797");
+  EXPECT_EQ(formatReportNumber(123456.0), "1.235e+05");
+  EXPECT_EQ(formatReportNumber(std::nullopt), "—");
+  EXPECT_EQ(formatReportNumber(std::nan("")), "—");
+}
+
+TEST(PathJson, ReadsEverySegmentTypeAndNamesErrors) {
+  auto path = parsePathJson(kDubins);
+  ASSERT_TRUE(path.ok()) << path.error();
+  ASSERT_EQ(path->segments.size(), 3u);
+  // The arc starts at center + radius·(cos, sin)(start_angle) = (0, 0).
+  const Point start = segmentPoint(path->segments[0], 0.0);
+  EXPECT_NEAR(start[0], 0.0, 1e-12);
+  EXPECT_NEAR(start[1], 0.0, 1e-12);
+  EXPECT_NEAR(segmentCurvature(path->segments[0], 0.5), 0.5, 1e-12);
+  EXPECT_EQ(segmentCurvature(path->segments[1], 0.5), 0.0);
+  auto bezier = parsePathJson(std::string(R"({"segments":)") + kBezier1 + "}");
+  ASSERT_TRUE(bezier.ok()) << bezier.error();
+  EXPECT_EQ(segmentTypeName(bezier->segments[0]), "bezier");
+
+  auto bad = parsePathJson(R"([{"type":"spline"}])");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find("segments[0].type' = \"spline\""), std::string::npos) << bad.error();
+  auto no_radius = parsePathJson(R"([{"type":"arc","center":[0,0],"start_angle":0,"sweep":1}])");
+  ASSERT_FALSE(no_radius.ok());
+  EXPECT_NE(no_radius.error().find("segments[0].radius"), std::string::npos) << no_radius.error();
+}
+
+}  // namespace
+}  // namespace smoothbench

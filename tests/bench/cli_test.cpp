@@ -1,0 +1,372 @@
+// The `smoothbench` binary, run as a user would: exit codes, one-line error messages on stderr,
+// the JSON output contract of `solve`, --set overrides, and `list`.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "bench/metrics.hpp"
+#include "bench/scenario_loader.hpp"
+#include "solvers/solver_registry.hpp"
+
+namespace smoothbench {
+namespace {
+
+using Json = nlohmann::json;
+
+const std::filesystem::path kSourceDir = SMOOTHBENCH_SOURCE_DIR;
+const std::filesystem::path kScenarios = kSourceDir / "data" / "scenarios";
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string readFile(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class TempDir {
+ public:
+  explicit TempDir(const std::string& purpose = "files") {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::temp_directory_path() /
+            (std::string("smoothbench-cli-test-") + std::to_string(getpid()) + "-" +
+             info->test_suite_name() + "-" + info->name() + "-" + purpose);
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path write(const std::string& name, const std::string& text) const {
+    const auto file = path_ / name;
+    std::ofstream(file) << text;
+    return file;
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// Runs `smoothbench <args>` (args already shell-quoted where needed), capturing stdout and stderr.
+RunResult run(const std::string& args) {
+  const TempDir scratch("stderr");
+  const auto err_file = scratch.path() / "stderr.txt";
+  const std::string command =
+      quoted(SMOOTHBENCH_CLI) + " " + args + " 2>" + quoted(err_file.string());
+  RunResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return result;
+  char buffer[4096];
+  size_t n = 0;
+  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) result.out.append(buffer, n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.err = readFile(err_file);
+  return result;
+}
+
+// One non-empty line, ending in a newline.
+void expectOneLine(const std::string& err) {
+  EXPECT_FALSE(err.empty());
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_EQ(err.back(), '\n') << err;
+}
+
+std::string scenario(const std::string& name) {
+  return quoted((kScenarios / (name + ".json")).string());
+}
+
+Json parseOut(const RunResult& r) {
+  Json j = Json::parse(r.out, nullptr, /*allow_exceptions=*/false);
+  EXPECT_FALSE(j.is_discarded()) << "stdout is not JSON: " << r.out;
+  return j;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+TEST(Cli, VersionMatchesTheProjectVersion) {
+  const std::string cmake = readFile(kSourceDir / "CMakeLists.txt");
+  std::smatch match;
+  ASSERT_TRUE(
+      std::regex_search(cmake, match, std::regex(R"(project\(smoothbench VERSION ([0-9.]+))")));
+  const RunResult r = run("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out, "smoothbench " + match[1].str() + "\n");
+  EXPECT_EQ(r.err, "");
+}
+
+TEST(Cli, NoSubcommandIsAnError) {
+  const RunResult r = run("");
+  EXPECT_EQ(r.exit_code, 1);
+  expectOneLine(r.err);
+  EXPECT_EQ(r.err.rfind("smoothbench: ", 0), 0u) << r.err;
+}
+
+TEST(Cli, UnknownOptionIsOneLineError) {
+  const RunResult r =
+      run("solve --scenario " + scenario("ex-basic-2d-deg6") + " --solver composite --bogus 1");
+  EXPECT_EQ(r.exit_code, 1);
+  expectOneLine(r.err);
+  EXPECT_NE(r.err.find("--bogus"), std::string::npos) << r.err;
+}
+
+TEST(Cli, SolveHelpDocumentsExitCodes) {
+  const RunResult r = run("solve --help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("--scenario"), std::string::npos);
+  EXPECT_NE(r.out.find("--set"), std::string::npos);
+  EXPECT_NE(r.out.find("Exit codes"), std::string::npos);
+  EXPECT_NE(r.out.find("still printed"), std::string::npos);
+}
+
+TEST(Cli, ListNamesEverySolverAndParameterAndTheExamples) {
+  const RunResult r = run("list");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const Solver* solver : builtinSolvers().all()) {
+    EXPECT_NE(r.out.find(std::string(solver->name()) + ": "), std::string::npos) << solver->name();
+    for (const auto& spec : solver->parameters()) {
+      EXPECT_NE(r.out.find(" " + spec.name + " "), std::string::npos)
+          << solver->name() << " parameter " << spec.name;
+    }
+  }
+  for (const char* name : {"ex-basic-2d-deg6", "ex-basic-3d-deg7", "ex-zero-curvature-2d-deg8",
+                           "ex-control-points-2d-deg5"}) {
+    EXPECT_NE(r.out.find(name), std::string::npos) << name;
+  }
+  EXPECT_NE(r.out.find("3D  degree 7"), std::string::npos) << r.out;
+}
+
+TEST(Cli, ListJsonHasSolversParametersAndScenarios) {
+  const RunResult r = run("list --format json --corpus " + quoted(kScenarios.string()));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const Json j = parseOut(r);
+  ASSERT_TRUE(j["solvers"].is_array());
+  EXPECT_EQ(j["solvers"].size(), builtinSolvers().all().size());
+  EXPECT_EQ(j["solvers"][0]["name"], "composite");
+  const auto& composite = *builtinSolvers().find("composite");
+  EXPECT_EQ(j["solvers"][0]["parameters"].size(), composite.parameters().size());
+  bool found = false;
+  for (const auto& s : j["scenarios"]) {
+    if (s["name"] == "ex-basic-3d-deg7") {
+      found = true;
+      EXPECT_EQ(s["dim"], 3);
+      EXPECT_EQ(s["degree"], 7);
+      EXPECT_TRUE(s["valid"].get<bool>());
+    }
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(Cli, ListReportsBadCorpusFilesAndMissingDirectory) {
+  TempDir dir;
+  dir.write("good.json", readFile(kScenarios / "ex-basic-2d-deg6.json"));
+  const auto bad = dir.write("broken.json", "{\"name\": ");
+  RunResult r = run("list --corpus " + quoted(dir.path().string()));
+  EXPECT_EQ(r.exit_code, 1);
+  expectOneLine(r.err);
+  EXPECT_NE(r.err.find(bad.string() + ": malformed JSON"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("ex-basic-2d-deg6"), std::string::npos);  // the good one is still listed
+
+  r = run("list --corpus " + quoted((dir.path() / "absent").string()));
+  EXPECT_EQ(r.exit_code, 1);
+  expectOneLine(r.err);
+  EXPECT_NE(r.err.find("not an existing directory"), std::string::npos) << r.err;
+}
+
+TEST(Cli, SolveUnknownSolver) {
+  const RunResult r = run("solve --scenario " + scenario("ex-basic-2d-deg6") + " --solver nope");
+  EXPECT_EQ(r.exit_code, 1);
+  expectOneLine(r.err);
+  EXPECT_NE(r.err.find("'nope': unknown solver"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("composite"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(Cli, SolveMissingAndMalformedScenarioFiles) {
+  TempDir dir;
+  RunResult r =
+      run("solve --solver composite --scenario " + quoted((dir.path() / "absent.json").string()));
+  EXPECT_EQ(r.exit_code, 1);
+  expectOneLine(r.err);
+  EXPECT_NE(r.err.find("absent.json: cannot read"), std::string::npos) << r.err;
+
+  const auto malformed = dir.write("malformed.json", "{\"name\": \"a\", \"degree\": }");
+  r = run("solve --solver composite --scenario " + quoted(malformed.string()));
+  EXPECT_EQ(r.exit_code, 1);
+  expectOneLine(r.err);
+  EXPECT_NE(r.err.find(malformed.string() + ": malformed JSON"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+
+  const auto invalid = dir.write("invalid.json", R"({"name": "a", "degree": 2,
+      "start": {"position": [0, 0]}, "goal": {"position": [1, 0]}})");
+  r = run("solve --solver composite --scenario " + quoted(invalid.string()));
+  EXPECT_EQ(r.exit_code, 1);
+  expectOneLine(r.err);
+  EXPECT_NE(r.err.find(invalid.string() + ": field 'degree' = 2: must be an integer in [3, 20]"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(Cli, SolveBadSetValues) {
+  const std::string base =
+      "solve --scenario " + scenario("ex-basic-2d-deg6") + " --solver composite";
+  RunResult r = run(base + " --set w1=abc");
+  EXPECT_EQ(r.exit_code, 1);
+  expectOneLine(r.err);
+  EXPECT_NE(r.err.find("parameter 'w1' = 'abc': must be a number"), std::string::npos) << r.err;
+
+  r = run(base + " --set nope=1");
+  EXPECT_EQ(r.exit_code, 1);
+  expectOneLine(r.err);
+  EXPECT_NE(r.err.find("parameter 'nope': unknown"), std::string::npos) << r.err;
+
+  r = run(base + " --set w1");
+  EXPECT_EQ(r.exit_code, 1);
+  expectOneLine(r.err);
+  EXPECT_NE(r.err.find("name=value"), std::string::npos) << r.err;
+
+  r = run(base + " --set w1=-1");
+  EXPECT_EQ(r.exit_code, 1);
+  expectOneLine(r.err);
+  EXPECT_NE(r.err.find("parameter 'w1' = -1"), std::string::npos) << r.err;
+
+  r = run(base + " --format yaml");
+  EXPECT_EQ(r.exit_code, 1);
+  expectOneLine(r.err);
+}
+
+// The JSON contract, checked against the same solve done in-process: the numbers must come back
+// bit for bit (round-trip precision).
+TEST(Cli, SolveJsonFollowsTheContract) {
+  const RunResult r =
+      run("solve --scenario " + scenario("ex-basic-2d-deg6") + " --solver composite");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_EQ(r.err, "");
+  const Json j = parseOut(r);
+  for (const char* key : {"scenario", "solver", "params", "status", "message", "control_points",
+                          "segments", "metrics", "diagnostics", "time_us"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["scenario"], "ex-basic-2d-deg6");
+  EXPECT_EQ(j["solver"], "composite");
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["message"], "");
+  EXPECT_EQ(j["params"], Json::parse(R"({"w1": 1.0, "w2": 0.0})"));  // first weights entry
+  EXPECT_TRUE(j["diagnostics"].is_object());
+  EXPECT_GT(j["time_us"].get<double>(), 0.0);
+  for (const char* key : {"length", "max_curvature", "max_curvature_t", "bending_energy", "e1",
+                          "e2", "e3", "min_speed"}) {
+    EXPECT_TRUE(j["metrics"][key].is_number()) << key;
+  }
+  ASSERT_EQ(j["segments"].size(), 1u);
+  EXPECT_EQ(j["segments"][0]["type"], "bezier");
+  EXPECT_EQ(j["segments"][0]["control_points"], j["control_points"]);
+
+  // Fixed points from the poses: speed 12, n = 6 → p1 = (2, 0), p5 = (10, 6) − (0, 2).
+  const Json& cp = j["control_points"];
+  ASSERT_EQ(cp.size(), 7u);
+  EXPECT_EQ(cp[0], Json::parse("[0.0, 0.0]"));
+  EXPECT_EQ(cp[1], Json::parse("[2.0, 0.0]"));
+  EXPECT_EQ(cp[5], Json::parse("[10.0, 4.0]"));
+  EXPECT_EQ(cp[6], Json::parse("[10.0, 6.0]"));
+
+  auto problem = loadScenarioFile(kScenarios / "ex-basic-2d-deg6.json");
+  ASSERT_TRUE(problem.ok()) << problem.error();
+  const Solver& solver = *builtinSolvers().find("composite");
+  auto params = resolveParams(solver.parameters(), solver.scenarioSettings(*problem).front());
+  ASSERT_TRUE(params.ok()) << params.error();
+  const Result result = solver.solve(*problem, *params);
+  ASSERT_TRUE(result.ok()) << result.message;
+  const auto& curve = std::get<BezierSegment>(result.path.segments.front()).curve;
+  for (int i = 0; i <= 6; ++i) {
+    for (int c = 0; c < 2; ++c) {
+      EXPECT_EQ(cp[static_cast<size_t>(i)][static_cast<size_t>(c)].get<double>(),
+                curve.controlPoints()(i, c))
+          << "p" << i;
+    }
+  }
+  const PathMetrics metrics = computeMetrics(result.path, *problem);
+  EXPECT_EQ(j["metrics"]["length"].get<double>(), metrics.length);
+  EXPECT_EQ(j["metrics"]["max_curvature"].get<double>(), metrics.max_curvature);
+}
+
+TEST(Cli, SetOverridesTheScenarioSettingKeyByKey) {
+  const RunResult r = run("solve --scenario " + scenario("ex-basic-2d-deg6") +
+                          " --solver composite --set w2=0.25 --set w3=0.5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json j = parseOut(r);
+  EXPECT_EQ(j["params"], Json::parse(R"({"w1": 1.0, "w2": 0.25, "w3": 0.5})"));
+
+  // Overriding with the values of the second weights entry gives that entry's curve.
+  const RunResult a = run("solve --scenario " + scenario("ex-basic-2d-deg6") +
+                          " --solver composite --set w1=0 --set w2=1");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const RunResult b = run("solve --scenario " + scenario("ex-basic-2d-deg6") +
+                          " --solver composite --set w1=1 --set w2=0");
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_NE(parseOut(a)["control_points"], parseOut(b)["control_points"]);
+  EXPECT_EQ(parseOut(b)["control_points"],
+            parseOut(run("solve --scenario " + scenario("ex-basic-2d-deg6") +
+                         " --solver composite"))["control_points"]);
+}
+
+TEST(Cli, SolveEveryExampleIn3DAndWithExplicitPoints) {
+  for (const char* name :
+       {"ex-basic-3d-deg7", "ex-zero-curvature-2d-deg8", "ex-control-points-2d-deg5"}) {
+    const RunResult r = run("solve --scenario " + scenario(name) + " --solver composite");
+    EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+    const Json j = parseOut(r);
+    EXPECT_EQ(j["status"], "ok") << name;
+    EXPECT_EQ(j["control_points"][0].size(),
+              std::string(name).find("3d") != std::string::npos ? 3u : 2u);
+  }
+}
+
+TEST(Cli, SolveTextFormat) {
+  const RunResult r =
+      run("solve --scenario " + scenario("ex-basic-3d-deg7") + " --solver composite --format text");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("ex-basic-3d-deg7 (3D, degree 7)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("status          ok"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("length"), std::string::npos);
+  EXPECT_NE(r.out.find("p7"), std::string::npos);
+}
+
+TEST(Cli, SolverFailureStillPrintsTheResult) {
+  // Every control point movable: the composite minimizer is not unique.
+  TempDir dir;
+  const auto file = dir.write("singular.json", R"({
+    "name": "singular", "degree": 5,
+    "start": {"position": [0, 0]}, "goal": {"position": [4, 0]},
+    "control_points": [null, null, null, null, null, null]})");
+  const RunResult r = run("solve --solver composite --scenario " + quoted(file.string()));
+  EXPECT_EQ(r.exit_code, 2);
+  expectOneLine(r.err);
+  EXPECT_NE(r.err.find("returned status singular"), std::string::npos) << r.err;
+  const Json j = parseOut(r);
+  EXPECT_EQ(j["status"], "singular");
+  EXPECT_NE(j["message"], "");
+  EXPECT_TRUE(j["metrics"].is_null());
+  EXPECT_TRUE(j["segments"].is_array());
+}
+
+}  // namespace
+}  // namespace smoothbench

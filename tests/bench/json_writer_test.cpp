@@ -1,0 +1,105 @@
+// JSON writers: the documented shapes, null for non-finite numbers, and doubles that read back
+// bit for bit.
+#include "bench/json_writer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <random>
+
+namespace smoothbench {
+namespace {
+
+Point pt(double x, double y) {
+  Point p(2);
+  p << x, y;
+  return p;
+}
+
+Point pt(double x, double y, double z) {
+  Point p(3);
+  p << x, y, z;
+  return p;
+}
+
+TEST(JsonWriter, DoublesReadBackBitForBit) {
+  std::mt19937_64 rng(12345);
+  int checked = 0;
+  while (checked < 20000) {
+    const std::uint64_t bits = rng();
+    double x = 0.0;
+    std::memcpy(&x, &bits, sizeof x);
+    if (!std::isfinite(x)) continue;
+    const double y = nlohmann::json::parse(numberToJson(x).dump()).get<double>();
+    ASSERT_EQ(std::memcmp(&x, &y, sizeof x), 0) << numberToJson(x).dump();
+    ++checked;
+  }
+  for (double x : {0.1, 1.0 / 3.0, 5e-324, std::numeric_limits<double>::max(), -0.0, 1e-300}) {
+    const double y = nlohmann::json::parse(numberToJson(x).dump()).get<double>();
+    EXPECT_EQ(std::memcmp(&x, &y, sizeof x), 0) << numberToJson(x).dump();
+  }
+  EXPECT_EQ(numberToJson(0.1).dump(), "0.1");  // shortest form, not 17 digits
+}
+
+TEST(JsonWriter, NonFiniteBecomesNull) {
+  EXPECT_TRUE(numberToJson(std::nan("")).is_null());
+  EXPECT_TRUE(numberToJson(std::numeric_limits<double>::infinity()).is_null());
+  EXPECT_TRUE(numberToJson(std::optional<double>{}).is_null());
+  EXPECT_EQ(pointToJson(pt(1, std::nan(""))).dump(), "[1.0,null]");
+}
+
+TEST(JsonWriter, SegmentShapes) {
+  ControlPoints points(3, 2);
+  points << 0, 0, 1, 2, 3, 0;
+  const Segment bezier = BezierSegment{BezierCurve(points)};
+  const Segment arc = ArcSegment{pt(1, 2, 3), 2.0, 0.5, -1.5, 0.25};
+  const Segment line = LineSegment{pt(0, 0), pt(4, 1)};
+  Path path;
+  path.segments = {bezier, arc, line};
+  const OutputJson j = pathToJson(path);
+  EXPECT_EQ(j.dump(),
+            R"([{"type":"bezier","control_points":[[0.0,0.0],[1.0,2.0],[3.0,0.0]]},)"
+            R"({"type":"arc","center":[1.0,2.0,3.0],"radius":2.0,"start_angle":0.5,"sweep":-1.5,)"
+            R"("climb":0.25},{"type":"line","start":[0.0,0.0],"end":[4.0,1.0]}])");
+  EXPECT_TRUE(singleCurveControlPointsToJson(path).is_null());
+  Path one_curve;
+  one_curve.segments = {bezier};
+  EXPECT_EQ(singleCurveControlPointsToJson(one_curve), j[0]["control_points"]);
+  EXPECT_TRUE(pathToJson(Path{}).is_array());
+  EXPECT_TRUE(pathToJson(Path{}).empty());
+}
+
+TEST(JsonWriter, MetricsDiagnosticsAndParams) {
+  PathMetrics m;
+  m.length = 2.5;
+  m.e1 = 4.0;
+  m.curvature_jumps = 2;
+  const OutputJson metrics = metricsToJson(m);
+  EXPECT_EQ(metrics["length"], 2.5);
+  EXPECT_EQ(metrics["e1"], 4.0);
+  EXPECT_TRUE(metrics["e2"].is_null());
+  EXPECT_TRUE(metrics["min_speed"].is_null());
+  EXPECT_EQ(metrics["curvature_jumps"], 2);
+  EXPECT_EQ(metrics.begin().key(), "length");  // documented order
+
+  Diagnostics d;
+  d.set("zeta", std::int64_t{3});
+  d.set("alpha", 0.5);
+  d.set("code", std::string("SUCCESS"));
+  EXPECT_EQ(diagnosticsToJson(d).dump(), R"({"zeta":3,"alpha":0.5,"code":"SUCCESS"})");
+  EXPECT_EQ(diagnosticsToJson(Diagnostics{}).dump(), "{}");
+
+  const ParamSettings settings{{"w2", 0.8}, {"w1", 0.2}, {"mode", std::string("hermite")}};
+  EXPECT_EQ(paramsToJson(settings).dump(), R"({"mode":"hermite","w1":0.2,"w2":0.8})");
+  EXPECT_EQ(paramsToJson({}).dump(), "{}");
+
+  // A plain (sorted) nlohmann::json can take the ordered output.
+  const nlohmann::json plain = diagnosticsToJson(d);
+  EXPECT_EQ(plain.dump(), R"({"alpha":0.5,"code":"SUCCESS","zeta":3})");
+}
+
+}  // namespace
+}  // namespace smoothbench

@@ -1,28 +1,363 @@
-// PLACEHOLDER (being written this session): exact-bending is not implemented yet.
-#include <memory>
+// exact-bending: minimizes the exact bending energy ∫κ² ds = ∫0^1 |P'×P''|² / |P'|⁵ dt over the
+// same movable control points as the composite solver, with NLopt.
+//
+// The objective is bendingEnergyFixed on the fixed, end-graded Gauss–Legendre rule of
+// baselines/graded_rule.hpp (smooth and differentiable, so gradient-based methods see one
+// consistent function); its quadrature error is far below the optimizer tolerance for degrees up to
+// 20 (checked against the adaptive bendingEnergy in tests/baselines/exact_bending_test.cpp). The
+// fixed points are never touched.
+//
+// Parameters: algorithm, rel_tolerance, gradient_tolerance, max_evaluations, max_time_s, init
+// (see specs below). NLopt is restarted from the best point while it stops with the relative
+// gradient norm above gradient_tolerance (at most 20 restarts, within the budgets).
+// Diagnostics: nlopt_result, evaluations, iterations (= evaluations), restarts, objective (final
+// fixed-rule ∫κ²ds), gradient_norm (Euclidean norm over the movable coordinates),
+// relative_gradient_norm (gradient_norm · scale / max(objective, 1/scale), scale =
+// fixedPointScale), init. On a status other than ok the path holds the best iterate found (the
+// message says so).
+#include <nlopt.hpp>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <memory>
+#include <new>
+#include <stdexcept>
+#include <string>
+
+#include "baselines/graded_rule.hpp"
+#include "baselines/initial_guess.hpp"
+#include "baselines/movable_coordinates.hpp"
+#include "solvers/exact_functionals.hpp"
 #include "solvers/solver.hpp"
 
 namespace smoothbench {
 namespace {
 
+// Restarts of NLopt after a stop away from a stationary point (see solveImpl).
+constexpr int kMaxRestarts = 20;
+// After this many non-finite objective values the run is stopped (numerical failure).
+constexpr long kMaxNonFiniteEvaluations = 20;
+// Value reported to NLopt in place of a non-finite objective, so that line searches back off.
+constexpr double kNonFiniteSubstitute = 1e300;
+
+const std::vector<std::string>& algorithmNames() {
+  static const std::vector<std::string> names{"LD_LBFGS", "LD_SLSQP", "LN_BOBYQA", "LN_SBPLX"};
+  return names;
+}
+
+nlopt::algorithm algorithmFromName(const std::string& name) {
+  if (name == "LD_SLSQP") return nlopt::LD_SLSQP;
+  if (name == "LN_BOBYQA") return nlopt::LN_BOBYQA;
+  if (name == "LN_SBPLX") return nlopt::LN_SBPLX;
+  return nlopt::LD_LBFGS;
+}
+
+std::string resultName(nlopt::result code) {
+  switch (code) {
+    case nlopt::FAILURE:
+      return "FAILURE";
+    case nlopt::INVALID_ARGS:
+      return "INVALID_ARGS";
+    case nlopt::OUT_OF_MEMORY:
+      return "OUT_OF_MEMORY";
+    case nlopt::ROUNDOFF_LIMITED:
+      return "ROUNDOFF_LIMITED";
+    case nlopt::FORCED_STOP:
+      return "FORCED_STOP";
+    case nlopt::SUCCESS:
+      return "SUCCESS";
+    case nlopt::STOPVAL_REACHED:
+      return "STOPVAL_REACHED";
+    case nlopt::FTOL_REACHED:
+      return "FTOL_REACHED";
+    case nlopt::XTOL_REACHED:
+      return "XTOL_REACHED";
+    case nlopt::MAXEVAL_REACHED:
+      return "MAXEVAL_REACHED";
+    case nlopt::MAXTIME_REACHED:
+      return "MAXTIME_REACHED";
+    default:
+      return "UNKNOWN(" + std::to_string(static_cast<int>(code)) + ")";
+  }
+}
+
+// The objective NLopt calls, in dimensionless units: NLopt sees x̃ = x / x_scale and
+// f̃ = f · value_scale (value_scale ≈ 1 / f at the start of a run), so that its internal absolute
+// tolerances (e.g. LBFGS's gradient test) act like relative ones whatever the problem's size.
+// Remembers the best finite point (true units) so that any stop, including an exception out of
+// optimize(), can report it.
+struct BendingObjective {
+  const MovableCoordinates* layout = nullptr;
+  const QuadratureRule* rule = nullptr;
+  double x_scale = 1.0;
+  double value_scale = 1.0;
+  ControlPoints points;  // fixed rows set; movable rows overwritten per evaluation
+  ControlPoints gradient;
+  std::vector<double> x;  // true units
+  long evaluations = 0;
+  long non_finite = 0;
+  std::vector<double> best_x;
+  double best_value = std::numeric_limits<double>::infinity();
+
+  double evaluate(const double* scaled_x, double* scaled_grad) {
+    ++evaluations;
+    const int size = layout->size();
+    x.resize(static_cast<size_t>(size));
+    for (int k = 0; k < size; ++k) x[static_cast<size_t>(k)] = scaled_x[k] * x_scale;
+    layout->scatter(x.data(), points);
+    const double value = bendingEnergyFixed(points, *rule, scaled_grad ? &gradient : nullptr);
+    bool finite = std::isfinite(value);
+    if (scaled_grad && finite) {
+      layout->gatherGradient(gradient, scaled_grad);
+      for (int k = 0; k < size; ++k) {
+        scaled_grad[k] *= x_scale * value_scale;
+        finite = finite && std::isfinite(scaled_grad[k]);
+      }
+    }
+    if (!finite) {
+      if (++non_finite > kMaxNonFiniteEvaluations) throw nlopt::forced_stop();
+      if (scaled_grad) std::fill(scaled_grad, scaled_grad + size, 0.0);
+      return kNonFiniteSubstitute;
+    }
+    if (value < best_value) {
+      best_value = value;
+      best_x = x;
+    }
+    return value * value_scale;
+  }
+
+  static double call(unsigned, const double* x, double* grad, void* data) {
+    return static_cast<BendingObjective*>(data)->evaluate(x, grad);
+  }
+};
+
+bool isStall(nlopt::result code) {
+  return code == nlopt::SUCCESS || code == nlopt::STOPVAL_REACHED || code == nlopt::FTOL_REACHED ||
+         code == nlopt::XTOL_REACHED || code == nlopt::ROUNDOFF_LIMITED;
+}
+
+struct Stationarity {
+  double value = 0.0;
+  double gradient_norm = 0.0;      // Euclidean, over the movable coordinates
+  double relative_gradient = 0.0;  // gradient_norm · scale / max(value, 1/scale)
+};
+
+Stationarity measure(const MovableCoordinates& layout, const QuadratureRule& rule,
+                     ControlPoints points, const std::vector<double>& x, double scale) {
+  layout.scatter(x.data(), points);
+  ControlPoints gradient = ControlPoints::Zero(points.rows(), points.cols());
+  Stationarity state;
+  state.value = bendingEnergyFixed(points, rule, &gradient);
+  std::vector<double> movable_gradient(static_cast<size_t>(layout.size()));
+  layout.gatherGradient(gradient, movable_gradient.data());
+  double sum = 0.0;
+  for (double g : movable_gradient) sum += g * g;
+  state.gradient_norm = std::sqrt(sum);
+  state.relative_gradient =
+      state.gradient_norm * scale / std::max(std::abs(state.value), 1.0 / scale);
+  return state;
+}
+
+// Runs NLopt once from `x` (true units); turns its exceptions into result codes. The caller
+// reads the result from objective.best_x.
+nlopt::result runNlopt(const ParamValues& params, long max_evaluations, double max_time,
+                       BendingObjective& objective, const std::vector<double>& x,
+                       std::string& library_error) {
+  try {
+    nlopt::opt opt(algorithmFromName(params.choice("algorithm")), static_cast<unsigned>(x.size()));
+    opt.set_min_objective(&BendingObjective::call, &objective);
+    const double tolerance = params.real("rel_tolerance");
+    opt.set_ftol_rel(1e-15);
+    opt.set_xtol_rel(tolerance);
+    opt.set_maxeval(static_cast<int>(std::min<long>(max_evaluations, 2000000000L)));
+    opt.set_maxtime(max_time);
+    // Derivative-free methods need a first step: a tenth of the fixed-point scale.
+    opt.set_initial_step(0.1);
+    std::vector<double> scaled_x(x.size());
+    for (size_t k = 0; k < x.size(); ++k) scaled_x[k] = x[k] / objective.x_scale;
+    double value = 0.0;
+    return opt.optimize(scaled_x, value);
+  } catch (const nlopt::roundoff_limited&) {
+    return nlopt::ROUNDOFF_LIMITED;
+  } catch (const nlopt::forced_stop&) {
+    return nlopt::FORCED_STOP;
+  } catch (const std::bad_alloc&) {
+    library_error = "out of memory";
+    return nlopt::OUT_OF_MEMORY;
+  } catch (const std::invalid_argument& e) {
+    library_error = e.what();
+    return nlopt::INVALID_ARGS;
+  } catch (const std::exception& e) {
+    library_error = e.what();
+    return nlopt::FAILURE;
+  }
+}
+
 class ExactBendingSolver final : public Solver {
  public:
   std::string_view name() const override { return "exact-bending"; }
-  std::string_view description() const override { return "not implemented yet"; }
+  std::string_view description() const override {
+    return "minimizes the exact bending energy ∫κ² ds over the movable control points (NLopt)";
+  }
   const std::vector<ParamSpec>& parameters() const override {
-    static const std::vector<ParamSpec> specs;
+    static const std::vector<ParamSpec> specs{
+        ParamSpec::choice("algorithm", algorithmNames(), "LD_LBFGS",
+                          "NLopt algorithm: gradient-based LD_* (exact gradients) or "
+                          "derivative-free LN_*"),
+        ParamSpec::real("rel_tolerance", 1e-10, 1e-16, 1e-1,
+                        "NLopt's relative stopping tolerance on the objective and on x"),
+        ParamSpec::real("gradient_tolerance", 1e-7, 1e-14, 1e-1,
+                        "a stop counts as converged only if |∇∫κ²ds|·scale/∫κ²ds is below "
+                        "this (dimensionless; scale = largest distance between fixed points)"),
+        ParamSpec::integer("max_evaluations", 20000, 1, 1000000000,
+                           "maximum number of objective evaluations (over all restarts)"),
+        ParamSpec::real("max_time_s", 10.0, 1e-9, 86400.0,
+                        "maximum wall time in seconds (over all restarts)"),
+        ParamSpec::choice("init", {std::string(kInitLinear), std::string(kInitComposite)},
+                          std::string(kInitLinear),
+                          "start: linear (movable points evenly spaced between fixed "
+                          "neighbours) or composite (the w1=0,w2=1 composite minimizer)"),
+    };
     return specs;
   }
 
  protected:
-  Result solveImpl(const Problem&, const ParamValues&) const override {
-    return Result::failure(SolveStatus::kUnsupported, "exact-bending is not implemented yet");
+  Result solveImpl(const Problem& problem, const ParamValues& params) const override {
+    auto bezier_or = bezierTemplate(problem);
+    if (!bezier_or) return Result::failure(SolveStatus::kInvalidInput, bezier_or.error());
+    BezierTemplate bezier = std::move(bezier_or).value();
+
+    const std::string& init = params.choice("init");
+    CompositeWeights bending_weights;
+    bending_weights.w = {0.0, 1.0, 0.0, 0.0};
+    const InitialGuess policy =
+        init == kInitComposite ? InitialGuess::kComposite : InitialGuess::kLinear;
+    if (auto status = applyInitialGuess(bezier, policy, bending_weights); !status) {
+      return Result::failure(SolveStatus::kInvalidInput, status.error());
+    }
+
+    const MovableCoordinates layout(bezier.degree(), bezier.dim(), bezier.movable);
+    const QuadratureRule& rule = endGradedGaussLegendreRule();
+    BendingObjective objective;
+    objective.layout = &layout;
+    objective.rule = &rule;
+    objective.points = bezier.points;
+    objective.gradient = ControlPoints::Zero(bezier.points.rows(), bezier.points.cols());
+    const double scale = fixedPointScale(bezier);
+    objective.x_scale = scale;
+
+    // NLopt's f- and x-based stops fire early in the flat valleys of ∫κ²ds (an energy change
+    // of 1e−9 can move the points by 1e−2 of the scale), so a stop counts as converged only when
+    // the gradient is small too; otherwise NLopt restarts from the best point (fresh
+    // quasi-Newton memory) within what is left of the evaluation and time budgets.
+    const auto started = std::chrono::steady_clock::now();
+    const double gradient_tolerance = params.real("gradient_tolerance");
+    const long max_evaluations = params.integer("max_evaluations");
+    const double max_time = params.real("max_time_s");
+    std::vector<double> x = layout.gather(bezier.points);
+    nlopt::result code = nlopt::SUCCESS;
+    std::string library_error;
+    Stationarity state = measure(layout, rule, bezier.points, x, scale);
+    int restarts = 0;
+    while (layout.size() > 0) {
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      const long evaluations_left = max_evaluations - objective.evaluations;
+      if (evaluations_left <= 0) {
+        code = nlopt::MAXEVAL_REACHED;
+        break;
+      }
+      if (elapsed >= max_time) {
+        code = nlopt::MAXTIME_REACHED;
+        break;
+      }
+      objective.value_scale = 1.0 / std::max(std::abs(state.value), 1.0 / scale);
+      code = runNlopt(params, evaluations_left, max_time - elapsed, objective, x, library_error);
+      // The best finite point seen (NLopt's own x may be a rejected trial after a throw).
+      if (!objective.best_x.empty()) x = objective.best_x;
+      state = measure(layout, rule, bezier.points, x, scale);
+      if (!isStall(code) || state.relative_gradient <= gradient_tolerance) break;
+      if (restarts == kMaxRestarts) break;
+      ++restarts;
+    }
+
+    Result result;
+    ControlPoints final_points = bezier.points;
+    layout.scatter(x.data(), final_points);
+    result.path.dim = bezier.dim();
+    result.path.segments.push_back(BezierSegment{BezierCurve(final_points)});
+    result.diagnostics.set("nlopt_result", resultName(code));
+    result.diagnostics.set("evaluations", static_cast<std::int64_t>(objective.evaluations));
+    result.diagnostics.set("iterations", static_cast<std::int64_t>(objective.evaluations));
+    result.diagnostics.set("restarts", static_cast<std::int64_t>(restarts));
+    result.diagnostics.set("objective", state.value);
+    result.diagnostics.set("gradient_norm", state.gradient_norm);
+    result.diagnostics.set("relative_gradient_norm", state.relative_gradient);
+    result.diagnostics.set("init", init);
+
+    const std::string facts =
+        " (" + resultName(code) + ", " + std::to_string(objective.evaluations) + " evaluations, " +
+        std::to_string(restarts) + " restarts, ∫κ²ds = " + formatNumber(state.value) +
+        ", relative gradient norm " + formatNumber(state.relative_gradient) + ")";
+    const std::string holds_iterate = "; the path holds the best iterate found";
+    if (!std::isfinite(state.value)) {
+      result.status = SolveStatus::kNumericalFailure;
+      result.message = "the bending energy is not finite at the best iterate" + facts;
+      return result;
+    }
+    if (layout.size() == 0) {
+      result.status = SolveStatus::kOk;
+      result.message = "no movable control point: the curve is fixed";
+      return result;
+    }
+    if (isStall(code)) {
+      // Includes ROUNDOFF_LIMITED (rounding prevents progress, typically at the optimum to
+      // machine precision): for every stop of this kind the gradient decides.
+      if (state.relative_gradient <= gradient_tolerance) {
+        result.status = SolveStatus::kOk;
+        result.message = "converged: relative gradient norm below gradient_tolerance" + facts;
+      } else {
+        result.status = SolveStatus::kNotConverged;
+        result.message = "NLopt stopped " + std::to_string(restarts + 1) +
+                         " times with the relative gradient norm above gradient_tolerance = " +
+                         formatNumber(gradient_tolerance) + facts + holds_iterate;
+      }
+      return result;
+    }
+    switch (code) {
+      case nlopt::MAXEVAL_REACHED:
+        result.status = SolveStatus::kIterationLimit;
+        result.message = "max_evaluations reached" + facts + holds_iterate;
+        break;
+      case nlopt::MAXTIME_REACHED:
+        result.status = SolveStatus::kTimeLimit;
+        result.message = "max_time_s reached" + facts + holds_iterate;
+        break;
+      case nlopt::FORCED_STOP:
+        result.status = SolveStatus::kNumericalFailure;
+        result.message =
+            "stopped after repeated non-finite bending energies" + facts + holds_iterate;
+        break;
+      case nlopt::FAILURE:
+        result.status = SolveStatus::kNumericalFailure;
+        result.message = "NLopt failed: " + library_error + facts + holds_iterate;
+        break;
+      default:
+        result.status = SolveStatus::kInternalError;
+        result.message = "NLopt error: " + library_error + facts + holds_iterate;
+        break;
+    }
+    return result;
   }
 };
 
 }  // namespace
 
-std::unique_ptr<Solver> makeExactBendingSolver() { return std::make_unique<ExactBendingSolver>(); }
+std::unique_ptr<Solver> makeExactBendingSolver() {
+  return std::make_unique<ExactBendingSolver>();
+}
 
 }  // namespace smoothbench

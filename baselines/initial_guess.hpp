@@ -1,0 +1,28 @@
+// Where the optimizing baselines (exact-bending, exact-length) start.
+//  - kLinear (the default): each movable point evenly spaced on the segment between its nearest
+//    fixed neighbours (by index), so a comparison with the composite method does not start from
+//    the composite answer. A movable point with a fixed neighbour on one side only copies it.
+//  - kComposite: the composite-energy minimizer for the given weights (solvers/composite_energy).
+#pragma once
+
+#include <string_view>
+
+#include "solvers/composite_energy.hpp"
+#include "solvers/expected.hpp"
+#include "solvers/problem.hpp"
+
+namespace smoothbench {
+
+enum class InitialGuess { kLinear, kComposite };
+
+/// The parameter "init": choices and their meaning, shared by both baselines.
+inline constexpr std::string_view kInitLinear = "linear";
+inline constexpr std::string_view kInitComposite = "composite";
+
+/// Overwrites the movable rows of `bezier.points` with the chosen start. Fails with a message
+/// (and leaves the points unchanged) when the template has no fixed point (kLinear) or the
+/// composite system is singular (kComposite).
+Status applyInitialGuess(BezierTemplate& bezier, InitialGuess policy,
+                         const CompositeWeights& composite_weights);
+
+}  // namespace smoothbench

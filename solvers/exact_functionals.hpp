@@ -18,8 +18,9 @@ QuadratureEstimate arcLength(const BezierCurve& curve);
 QuadratureEstimate bendingEnergy(const BezierCurve& curve);
 QuadratureEstimate totalCurvature(const BezierCurve& curve);
 
-/// Speeds below this (relative to the control-polygon scale) are clamped in the fixed-rule
-/// functionals so that their values and gradients stay finite as |P'| → 0.
+/// Speed floor of the fixed-rule functionals, relative to the control-polygon length: they use
+/// √(|P'|² + floor²) for |P'|, smooth and finite (values and gradients) as |P'| → 0, and a
+/// relative change of ~floor²/|P'|² (≈ 1e−18) elsewhere. A curve collapsed to one point gives 0.
 inline constexpr double kSpeedFloorRelative = 1e-9;
 
 /// L on a fixed rule; when `gradient` is non-null it receives ∂L/∂p_i (same shape as the points).

@@ -1,0 +1,14 @@
+// `smoothbench report --in DIR [--out DIR] [--tables DIR]` (bench/command_report.cpp): reads
+// DIR/results.json and writes report.md, the table CSVs and figures (bench/reporter.hpp) into
+// DIR, or into --out. Conventions (exit codes, one-line errors) are those of bench/commands.hpp.
+#pragma once
+
+namespace CLI {
+class App;
+}
+
+namespace smoothbench {
+
+void addReportCommand(CLI::App& app, int& exit_code);
+
+}  // namespace smoothbench

@@ -86,6 +86,14 @@ ControlPoints pointsFromHodograph(const Vector& p0, const std::array<Vector, 5>&
   return points;
 }
 
+// Degree-4 Bernstein coefficients → power-basis coefficients (index = power of t):
+// a_j = C(4, j) Σ_{i ≤ j} (−1)^(j−i) C(j, i) b_i.
+std::array<double, 5> bernsteinToPower(const std::array<double, 5>& b) {
+  return {b[0], 4.0 * (b[1] - b[0]), 6.0 * (b[2] - 2.0 * b[1] + b[0]),
+          4.0 * (b[3] - 3.0 * b[2] + 3.0 * b[1] - b[0]),
+          b[4] - 4.0 * b[3] + 6.0 * b[2] - 4.0 * b[1] + b[0]};
+}
+
 double sumOverFive(const std::array<double, 5>& s) {
   return (s[0] + s[1] + s[2] + s[3] + s[4]) / 5.0;
 }
@@ -158,11 +166,16 @@ double phSpeed(const PhQuintic& curve, double t) {
 double phBendingEnergy(const PhQuintic& curve, const QuadratureRule& rule) {
   const ControlPoints& p = curve.points;
   const int dim = static_cast<int>(p.cols());
-  // First and second differences of the control points (hodograph coefficients / 5 and / 20).
-  Eigen::Matrix<double, 5, 3> first = Eigen::Matrix<double, 5, 3>::Zero();
-  Eigen::Matrix<double, 4, 3> second = Eigen::Matrix<double, 4, 3>::Zero();
-  for (int k = 0; k < 5; ++k) first.row(k).head(dim) = p.row(k + 1) - p.row(k);
-  for (int k = 0; k < 4; ++k) second.row(k) = first.row(k + 1) - first.row(k);
+  // Power-basis coefficients of P'(t) (degree 4, Bernstein coefficients 5Δp_k) and of σ(t):
+  // a Horner step per node is several times cheaper than Bernstein sums, and the hermite mode
+  // evaluates this for every candidate (target ≤ 5 µs per solve).
+  std::array<std::array<double, 5>, 3> hodograph{};  // [component][power]
+  for (int c = 0; c < dim; ++c) {
+    std::array<double, 5> bernstein{};
+    for (int k = 0; k < 5; ++k) bernstein[k] = 5.0 * (p(k + 1, c) - p(k, c));
+    hodograph[c] = bernsteinToPower(bernstein);
+  }
+  const std::array<double, 5> speed = bernsteinToPower(curve.speed);
 
   double max_coefficient = 0.0;
   for (double c : curve.speed) max_coefficient = std::max(max_coefficient, std::abs(c));
@@ -170,14 +183,19 @@ double phBendingEnergy(const PhQuintic& curve, const QuadratureRule& rule) {
 
   double sum = 0.0;
   for (size_t q = 0; q < rule.nodes.size(); ++q) {
-    const double t = rule.nodes[q], s = 1.0 - t;
-    const Eigen::Vector4d b3(s * s * s, 3.0 * t * s * s, 3.0 * t * t * s, t * t * t);
-    const Eigen::Matrix<double, 5, 1> b4(s * s * s * s, 4.0 * t * s * s * s, 6.0 * t * t * s * s,
-                                         4.0 * t * t * t * s, t * t * t * t);
-    const Eigen::Vector3d d1 = 5.0 * (first.transpose() * b4);
-    const Eigen::Vector3d d2 = 20.0 * (second.transpose() * b3);
-    const double cross_squared = d1.cross(d2).squaredNorm();  // z = 0 in 2D
-    const double sigma = std::max(phSpeed(curve, t), speed_floor);
+    const double t = rule.nodes[q];
+    std::array<double, 3> d1{}, d2{};
+    for (int c = 0; c < dim; ++c) {
+      const auto& h = hodograph[c];
+      d1[c] = h[0] + t * (h[1] + t * (h[2] + t * (h[3] + t * h[4])));
+      d2[c] = h[1] + t * (2.0 * h[2] + t * (3.0 * h[3] + t * 4.0 * h[4]));
+    }
+    const double cz = d1[0] * d2[1] - d1[1] * d2[0];  // in 2D the whole cross product
+    const double cx = d1[1] * d2[2] - d1[2] * d2[1];
+    const double cy = d1[2] * d2[0] - d1[0] * d2[2];
+    const double cross_squared = cx * cx + cy * cy + cz * cz;
+    const double sigma = std::max(
+        speed[0] + t * (speed[1] + t * (speed[2] + t * (speed[3] + t * speed[4]))), speed_floor);
     const double sigma2 = sigma * sigma;
     sum += rule.weights[q] * cross_squared / (sigma2 * sigma2 * sigma);
   }

@@ -35,8 +35,10 @@ namespace {
 constexpr double kSpeedFactorMin = 0.2;  // speed bounds in units of the chord length
 constexpr double kSpeedFactorMax = 5.0;
 
+// 10-point Gauss–Legendre on 4 pieces (40 nodes); looked up once (the lookup takes a lock).
 const QuadratureRule& objectiveRule() {
-  return gaussLegendreRule(10, 4);
+  static const QuadratureRule& rule = gaussLegendreRule(10, 4);
+  return rule;
 }
 
 // The data every candidate is built from: poses, unit headings, chord.

@@ -65,7 +65,7 @@ void printJson(const Problem& problem, const Solver& solver, const ParamSettings
   out["metrics"] = metrics ? metricsToJson(*metrics) : OutputJson(nullptr);
   out["diagnostics"] = diagnosticsToJson(result.diagnostics);
   out["time_us"] = numberToJson(time_us);
-  std::printf("%s\n", out.dump(2).c_str());
+  std::printf("%s\n", dumpOneMemberPerLine(out).c_str());
 }
 
 void printText(const Problem& problem, const Solver& solver, const ParamSettings& setting,
@@ -182,7 +182,10 @@ void addSolveCommand(CLI::App& app, int& exit_code) {
       "'weights' entry); each --set overrides one parameter of it.\n"
       "Exit codes: 0 ok; 1 bad command line, scenario, solver name or parameter; 2 the solver's "
       "status is not ok (the result, with status and message, is still printed on stdout); "
-      "3 internal error. Errors are one line on stderr.");
+      "3 internal error. Errors are one line on stderr.\n"
+      "time_us is the wall time of this single solve() call (steady clock), cold: it includes "
+      "first-use caches such as the energy matrices; `smoothbench run` times with warm-up and "
+      "repetitions.");
   command
       ->add_option("--scenario", options->scenario_file, "Scenario file (JSON, see data/README.md)")
       ->required();

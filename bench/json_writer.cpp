@@ -120,4 +120,17 @@ OutputJson paramsToJson(const ParamSettings& settings) {
   return out;
 }
 
+std::string dumpOneMemberPerLine(const OutputJson& value) {
+  if (!value.is_object()) return value.dump();
+  if (value.empty()) return "{}";
+  std::string out = "{";
+  bool first = true;
+  for (const auto& [key, member] : value.items()) {
+    out += first ? "\n  " : ",\n  ";
+    first = false;
+    out += OutputJson(key).dump() + ": " + member.dump();
+  }
+  return out + "\n}";
+}
+
 }  // namespace smoothbench

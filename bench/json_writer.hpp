@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
 
 #include "bench/metrics.hpp"
 #include "solvers/parameters.hpp"
@@ -50,5 +51,10 @@ OutputJson metricsToJson(const PathMetrics& metrics);
 OutputJson diagnosticsToJson(const Diagnostics& diagnostics);
 /// Parameter settings as an object: numbers as numbers, choices as strings (names sorted).
 OutputJson paramsToJson(const ParamSettings& settings);
+
+/// Text of `value` with each top-level member of an object on its own line and every value
+/// compact, e.g. {\n  "a": [[0.0,1.0]],\n  "b": 2\n} — readable yet short (dump(2) would put every
+/// coordinate on its own line). Non-objects are dumped compactly. No trailing newline.
+std::string dumpOneMemberPerLine(const OutputJson& value);
 
 }  // namespace smoothbench

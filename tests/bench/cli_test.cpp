@@ -340,6 +340,24 @@ TEST(Cli, SolveEveryExampleIn3DAndWithExplicitPoints) {
   }
 }
 
+TEST(Cli, ExplicitControlPointsGiveTheElevatedHermiteCubic) {
+  // w = (0, 1): the E2 minimizer with both end points and end derivatives fixed is the cubic
+  // Hermite interpolant (its third derivative is constant), written at degree 5. Here
+  // P'(0) = 5·((2, 0) − (0, 0)) = (10, 0), P'(1) = 5·((8, 8) − (8, 6)) = (0, 10). The cubic's
+  // points (0, 0), (10/3, 0), (8, 14/3), (8, 8) elevated twice give p2 = (4.4, 1.4), p3 =
+  // (6.6, 3.6).
+  const RunResult r = run("solve --scenario " + scenario("ex-control-points-2d-deg5") +
+                          " --solver composite --set w1=0 --set w2=1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json cp = parseOut(r)["control_points"];
+  ASSERT_EQ(cp.size(), 6u);
+  EXPECT_NEAR(cp[2][0].get<double>(), 4.4, 1e-12);
+  EXPECT_NEAR(cp[2][1].get<double>(), 1.4, 1e-12);
+  EXPECT_NEAR(cp[3][0].get<double>(), 6.6, 1e-12);
+  EXPECT_NEAR(cp[3][1].get<double>(), 3.6, 1e-12);
+  EXPECT_EQ(cp[4], Json::parse("[8.0, 6.0]"));  // fixed points are passed through untouched
+}
+
 TEST(Cli, SolveTextFormat) {
   const RunResult r =
       run("solve --scenario " + scenario("ex-basic-3d-deg7") + " --solver composite --format text");

@@ -101,5 +101,17 @@ TEST(JsonWriter, MetricsDiagnosticsAndParams) {
   EXPECT_EQ(plain.dump(), R"({"alpha":0.5,"code":"SUCCESS","zeta":3})");
 }
 
+TEST(JsonWriter, OneMemberPerLine) {
+  OutputJson j;
+  j["name"] = "a";
+  j["points"] = OutputJson::parse("[[0.5, 1], [2, 3]]");
+  j["empty"] = OutputJson::object();
+  const std::string text = dumpOneMemberPerLine(j);
+  EXPECT_EQ(text, "{\n  \"name\": \"a\",\n  \"points\": [[0.5,1],[2,3]],\n  \"empty\": {}\n}");
+  EXPECT_EQ(OutputJson::parse(text), j);
+  EXPECT_EQ(dumpOneMemberPerLine(OutputJson::object()), "{}");
+  EXPECT_EQ(dumpOneMemberPerLine(OutputJson::array({1, 2})), "[1,2]");
+}
+
 }  // namespace
 }  // namespace smoothbench

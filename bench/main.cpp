@@ -4,6 +4,7 @@
 #include <exception>
 #include <string>
 
+#include "bench/bench_commands.hpp"
 #include "bench/commands.hpp"
 #include "bench/report_command.hpp"
 
@@ -18,6 +19,10 @@ int main(int argc, char** argv) {
   int exit_code = kExitOk;
   addSolveCommand(app, exit_code);
   addListCommand(app, exit_code);
+  addRunCommand(app, exit_code);
+  addMergeCommand(app, exit_code);
+  addCompareCommand(app, exit_code);
+  addGenerateCommand(app, exit_code);
   addReportCommand(app, exit_code);
 
   try {

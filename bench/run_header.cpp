@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <thread>
@@ -90,6 +91,28 @@ std::string currentDateUtc() {
   char buffer[32];
   std::strftime(buffer, sizeof(buffer), "%Y-%m-%dT%H:%M:%SZ", &utc);
   return buffer;
+}
+
+std::string currentCommandLine(const std::string& fallback) {
+  std::ifstream in("/proc/self/cmdline", std::ios::binary);
+  std::string raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (raw.empty()) return fallback;
+  std::string line;
+  std::size_t start = 0;
+  bool first = true;
+  while (start < raw.size()) {
+    std::size_t end = raw.find('\0', start);
+    if (end == std::string::npos) end = raw.size();
+    std::string argument = raw.substr(start, end - start);
+    if (first) {
+      argument = std::filesystem::path(argument).filename().string();  // not the build path
+      first = false;
+    }
+    if (!line.empty()) line += ' ';
+    line += argument.find_first_of(" '\"") == std::string::npos ? argument : shellQuote(argument);
+    start = end + 1;
+  }
+  return line;
 }
 
 RunHeader makeRunHeader() {

@@ -20,6 +20,10 @@ std::string cpuDescription();
 /// Current UTC time as ISO 8601, e.g. "2025-03-14T09:26:53Z".
 std::string currentDateUtc();
 
+/// This process's command line from /proc/self/cmdline, arguments separated by spaces (quoted
+/// when they hold a space or a quote); `fallback` when it cannot be read.
+std::string currentCommandLine(const std::string& fallback);
+
 /// Header for a run made now from this build: tool version, git revision of the compiled
 /// source tree (SMOOTHBENCH_SOURCE_DIR), build type and compiler as compiled in, CPU, date.
 /// The caller fills corpus_version, command_line, timing_method and shard.

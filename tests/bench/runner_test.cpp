@@ -1,0 +1,392 @@
+// The runner: failure rows from deliberately broken test-only solvers, a complete run, work-list
+// order and deduplication, derived table parameters, --jobs and --shard invariance, timing.
+// Expected row counts and derived values are computed here from the registry and geometry (an
+// arc of radius r has curvature 1/r), not read from the runner.
+#include "bench/runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "bench/result_merge.hpp"
+#include "bench/results_io.hpp"
+#include "bench/scenario_generator.hpp"
+#include "bench/scenario_loader.hpp"
+
+namespace smoothbench {
+namespace {
+
+// A solver of the tests: name, one optional "radius" parameter, and a body.
+class TestSolver : public Solver {
+ public:
+  using Body = std::function<Result(const Problem&, const ParamValues&)>;
+  TestSolver(std::string name, Body body) : name_(std::move(name)), body_(std::move(body)) {
+    specs_.push_back(ParamSpec::real("radius", 1.0, 0.01, 100.0, "arc radius, m"));
+  }
+  std::string_view name() const override { return name_; }
+  std::string_view description() const override { return "test-only solver"; }
+  const std::vector<ParamSpec>& parameters() const override { return specs_; }
+
+ protected:
+  Result solveImpl(const Problem& problem, const ParamValues& params) const override {
+    return body_(problem, params);
+  }
+
+ private:
+  std::string name_;
+  Body body_;
+  std::vector<ParamSpec> specs_;
+};
+
+// A quarter circle of the given radius starting at the problem's start (not meeting the goal:
+// the runner measures, it does not judge).
+Path arcPath(const Problem& problem, double radius) {
+  ArcSegment arc;
+  arc.center = problem.start.position;
+  arc.center[1] += radius;
+  arc.radius = radius;
+  arc.start_angle = -M_PI / 2;
+  arc.sweep = M_PI / 2;
+  return Path{problem.dim, {arc}};
+}
+
+Result okResult(Path path) {
+  Result result;
+  result.status = SolveStatus::kOk;
+  result.message = "";
+  result.path = std::move(path);
+  result.diagnostics.set("iterations", std::int64_t{3});
+  return result;
+}
+
+void addTestSolvers(SolverRegistry& registry) {
+  ASSERT_TRUE(
+      registry
+          .add(std::make_unique<TestSolver>("test-throws",
+                                            [](const Problem&, const ParamValues&) -> Result {
+                                              throw std::runtime_error("deliberate failure");
+                                            }))
+          .ok());
+  ASSERT_TRUE(registry
+                  .add(std::make_unique<TestSolver>(
+                      "test-nan",
+                      [](const Problem& problem, const ParamValues&) {
+                        ControlPoints points(4, problem.dim);
+                        points.setConstant(std::numeric_limits<double>::quiet_NaN());
+                        return okResult(Path{problem.dim, {BezierSegment{BezierCurve(points)}}});
+                      }))
+                  .ok());
+  ASSERT_TRUE(registry
+                  .add(std::make_unique<TestSolver>(
+                      "test-wrong-dim",
+                      [](const Problem& problem, const ParamValues&) {
+                        ControlPoints points(2, problem.dim == 2 ? 3 : 2);
+                        points.setZero();
+                        points(1, 0) = 1.0;
+                        return okResult(Path{problem.dim, {BezierSegment{BezierCurve(points)}}});
+                      }))
+                  .ok());
+  ASSERT_TRUE(registry
+                  .add(std::make_unique<TestSolver>(
+                      "test-arc",
+                      [](const Problem& problem, const ParamValues& params) {
+                        return okResult(arcPath(problem, params.real("radius")));
+                      }))
+                  .ok());
+}
+
+std::vector<Problem> generatedScenarios(int count_2d, int count_3d, int first_index = 0) {
+  std::vector<Problem> problems;
+  for (int i = 0; i < count_2d + count_3d; ++i) {
+    const bool planar = i < count_2d;
+    const auto scenario = generateScenario(planar ? "random-2d" : "random-3d", 5,
+                                           first_index + (planar ? i : i - count_2d));
+    auto problem = parseScenario(scenario->json_text, scenario->name);
+    EXPECT_TRUE(problem.ok()) << problem.error();
+    problems.push_back(std::move(*problem));
+  }
+  return problems;
+}
+
+// The built-in solvers that answer in milliseconds on every generated scenario, plus the test
+// solvers. (exact-length may run into its 3000-iteration limit, ~10 s, on random scenarios; it is
+// in the full-registry test only, on scenarios where it converges quickly.)
+const std::vector<std::string> kFastSolvers = {"composite",      "exact-bending", "dubins",
+                                               "ph-quintic",     "test-throws",   "test-nan",
+                                               "test-wrong-dim", "test-arc"};
+
+std::string qualityCsv(std::vector<ResultRow> rows) {
+  for (auto& row : rows) {
+    row.time_median_us = row.time_min_us = row.time_max_us = std::nullopt;
+    row.repetitions = 0;
+  }
+  return formatResultsCsv(rows) + formatResultsJson(ResultSet{{}, rows});
+}
+
+class RunnerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    registerBuiltinSolvers(registry_);
+    addTestSolvers(registry_);
+  }
+  SolverRegistry registry_;
+};
+
+TEST_F(RunnerTest, BrokenSolversGiveFailureRowsAndTheRunIsComplete) {
+  // Every registered solver; scenarios 4 and 5 of seed 5, where every built-in one is quick.
+  const auto scenarios = generatedScenarios(2, 2, 4);
+  RunOptions options;
+  options.repetitions = 0;
+  const auto output = runBench(registry_, scenarios, options);
+  ASSERT_TRUE(output.ok()) << output.error();
+  std::size_t expected_rows = 0;
+  for (const auto& problem : scenarios) {
+    for (const Solver* solver : registry_.all()) {
+      // Settings are distinct per solver here (generated weights), so no row is deduplicated.
+      expected_rows += solver->scenarioSettings(problem).size();
+    }
+  }
+  ASSERT_EQ(output->rows.size(), expected_rows);
+  int throws = 0, nans = 0, wrong_dims = 0, arcs = 0;
+  for (const auto& row : output->rows) {
+    EXPECT_FALSE(row.status.empty());
+    if (row.solver == "test-throws") {
+      ++throws;
+      EXPECT_EQ(row.status, "internal_error");
+      EXPECT_NE(row.message.find("deliberate failure"), std::string::npos) << row.message;
+      EXPECT_FALSE(row.length.has_value());
+    } else if (row.solver == "test-nan") {
+      ++nans;
+      EXPECT_EQ(row.status, "error");
+      EXPECT_NE(row.message.find("non-finite"), std::string::npos) << row.message;
+      EXPECT_FALSE(row.length.has_value());
+      EXPECT_EQ(row.iterations, 3);  // diagnostics are kept on a failure row
+    } else if (row.solver == "test-wrong-dim") {
+      ++wrong_dims;
+      EXPECT_EQ(row.status, "error");
+      EXPECT_NE(row.message.find("dim"), std::string::npos) << row.message;
+    } else if (row.solver == "test-arc") {
+      ++arcs;
+      ASSERT_EQ(row.status, "ok") << row.message;
+      // Quarter circle of radius 1: length π/2, curvature 1, bending energy κ²·L = π/2.
+      EXPECT_NEAR(*row.length, M_PI / 2, 1e-12);
+      EXPECT_NEAR(*row.max_curvature, 1.0, 1e-12);
+      EXPECT_NEAR(*row.bending_energy, M_PI / 2, 1e-9);
+      EXPECT_FALSE(row.e1.has_value());  // not defined for arcs
+      EXPECT_EQ(row.iterations, 3);
+      EXPECT_EQ(row.diagnostics_json, R"({"iterations":3})");
+    }
+  }
+  EXPECT_EQ(throws, 4);
+  EXPECT_EQ(nans, 4);
+  EXPECT_EQ(wrong_dims, 4);
+  EXPECT_EQ(arcs, 4);
+}
+
+TEST_F(RunnerTest, OrderIsScenarioNameThenSolverRegistrationThenSetting) {
+  auto scenarios = generatedScenarios(3, 0);
+  std::swap(scenarios[0], scenarios[2]);  // input order must not matter
+  RunOptions options;
+  options.repetitions = 0;
+  options.solvers = {"test-arc", "composite"};  // given order must not matter either
+  const auto output = runBench(registry_, scenarios, options);
+  ASSERT_TRUE(output.ok()) << output.error();
+  // composite is registered first: per scenario its 4 weight settings, then test-arc's one.
+  ASSERT_EQ(output->rows.size(), 3u * 5u);
+  for (std::size_t i = 0; i < output->rows.size(); ++i) {
+    const auto& row = output->rows[i];
+    EXPECT_EQ(row.scenario, "random-2d-s5-000" + std::to_string(i / 5));
+    EXPECT_EQ(row.solver, i % 5 < 4 ? "composite" : "test-arc");
+    EXPECT_EQ(row.setting, "scenario[" + std::to_string(i % 5 < 4 ? i % 5 : 0) + "]");
+  }
+  EXPECT_EQ(output->rows[0].params, "w1=1;w2=0");
+  EXPECT_EQ(output->rows[3].params, "w1=0;w2=1");
+}
+
+TEST_F(RunnerTest, UnknownSolverAndBadOptionsAreErrors) {
+  RunOptions options;
+  options.solvers = {"no-such-solver"};
+  const auto unknown = runBench(registry_, generatedScenarios(1, 0), options);
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.error().find("'no-such-solver'"), std::string::npos);
+  EXPECT_NE(unknown.error().find("test-arc"), std::string::npos);
+  int k = 0, n = 0;
+  EXPECT_TRUE(parseShard("2/3", k, n).ok());
+  EXPECT_EQ(k, 2);
+  EXPECT_EQ(n, 3);
+  for (const char* bad : {"0/2", "3/2", "1", "a/b", "1/0", "1/2x", "/2"}) {
+    EXPECT_FALSE(parseShard(bad, k, n).ok()) << bad;
+  }
+}
+
+TEST_F(RunnerTest, DerivedTableRowsRunAfterTheirSourceAndDuplicatesRunOnce) {
+  const auto scenarios = generatedScenarios(2, 0);
+  TableDefinition table;
+  table.id = "t";
+  table.title = "test table";
+  table.scenarios = {scenarios[1].name, "not-in-corpus"};
+  table.columns = {"length"};
+  const auto row = [](std::string label, std::string solver, ParamSettings params,
+                      std::map<std::string, DerivedParam> derived = {}) {
+    TableRowDefinition definition;
+    definition.label = std::move(label);
+    definition.solver = std::move(solver);
+    definition.params = std::move(params);
+    definition.derived = std::move(derived);
+    return definition;
+  };
+  // Listed before its source on purpose: the runner orders by dependency, not by listing.
+  table.rows.push_back(row("B", "test-arc", {}, {{"radius", {"A", "max_curvature", "identity"}}}));
+  table.rows.push_back(row("A", "test-arc", {{"radius", 2.0}}));
+  table.rows.push_back(
+      row("C", "test-arc", {}, {{"radius", {"A", "max_curvature", "reciprocal"}}}));
+  table.rows.push_back(row("E", "test-throws", {}));
+  table.rows.push_back(row("D", "test-arc", {}, {{"radius", {"E", "length", "identity"}}}));
+  RunOptions options;
+  options.repetitions = 0;
+  options.solvers = {"test-arc", "test-throws"};
+  options.tables = {table};
+  const auto output = runBench(registry_, scenarios, options);
+  ASSERT_TRUE(output.ok()) << output.error();
+  std::vector<const ResultRow*> rows;
+  for (const auto& r : output->rows) {
+    if (r.scenario == scenarios[1].name) rows.push_back(&r);
+  }
+  // test-throws: scenario[0] (E is its duplicate); test-arc: scenario[0], A, then B and D.
+  // C derives radius 1/κ(A) = 2, the same setting as A, so it is not run again.
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0]->solver, "test-throws");
+  EXPECT_EQ(rows[0]->setting, "scenario[0]");
+  EXPECT_EQ(rows[1]->setting, "scenario[0]");
+  EXPECT_EQ(rows[2]->setting, "t:A");
+  EXPECT_EQ(rows[2]->params, "radius=2");
+  EXPECT_NEAR(*rows[2]->max_curvature, 0.5, 1e-15);
+  EXPECT_EQ(rows[3]->setting, "t:B");
+  EXPECT_EQ(rows[3]->params, "radius=" + formatNumber(*rows[2]->max_curvature));
+  EXPECT_NEAR(*rows[3]->max_curvature, 2.0, 1e-12);
+  EXPECT_EQ(rows[4]->setting, "t:D");
+  EXPECT_EQ(rows[4]->status, "error");
+  EXPECT_EQ(rows[4]->params, "radius=unresolved");
+  EXPECT_FALSE(rows[4]->message.empty());
+  // The other scenario is not in the table: only the scenario settings.
+  EXPECT_EQ(output->rows.size() - rows.size(), 2u);
+  ASSERT_EQ(output->notes.size(), 1u);
+  EXPECT_NE(output->notes[0].find("not-in-corpus"), std::string::npos);
+
+  // Without test-throws selected, D (which depends on E) is not run, and a note says so.
+  options.solvers = {"test-arc"};
+  const auto partial = runBench(registry_, scenarios, options);
+  ASSERT_TRUE(partial.ok()) << partial.error();
+  for (const auto& r : partial->rows) EXPECT_NE(r.setting, "t:D");
+  EXPECT_EQ(partial->notes.size(), 3u);  // the missing scenario, rows E and D
+}
+
+TEST_F(RunnerTest, JobsDoNotChangeTheResultsAndRunsAreDeterministic) {
+  const auto scenarios = generatedScenarios(6, 3);
+  RunOptions options;
+  options.repetitions = 0;
+  options.solvers = kFastSolvers;
+  const auto serial = runBench(registry_, scenarios, options);
+  const auto again = runBench(registry_, scenarios, options);
+  options.jobs = 2;
+  const auto parallel = runBench(registry_, scenarios, options);
+  options.jobs = 5;
+  const auto many = runBench(registry_, scenarios, options);
+  ASSERT_TRUE(serial.ok() && again.ok() && parallel.ok() && many.ok());
+  EXPECT_EQ(qualityCsv(serial->rows), qualityCsv(again->rows));
+  EXPECT_EQ(qualityCsv(serial->rows), qualityCsv(parallel->rows));
+  EXPECT_EQ(qualityCsv(serial->rows), qualityCsv(many->rows));
+}
+
+TEST_F(RunnerTest, ShardsMergedEqualTheUnshardedRun) {
+  const auto scenarios = generatedScenarios(5, 2);
+  RunOptions options;
+  options.repetitions = 0;
+  options.solvers = kFastSolvers;
+  const auto whole = runBench(registry_, scenarios, options);
+  ASSERT_TRUE(whole.ok());
+  std::vector<ResultSet> shards;
+  for (int k = 1; k <= 2; ++k) {
+    options.shard_index = k;
+    options.shard_count = 2;
+    const auto shard = runBench(registry_, scenarios, options);
+    ASSERT_TRUE(shard.ok());
+    ASSERT_FALSE(shard->rows.empty());
+    ResultSet set;
+    set.header.corpus_version = "sha256:test";
+    set.header.shard = std::to_string(k) + "/2";
+    set.rows = shard->rows;
+    shards.push_back(std::move(set));
+  }
+  EXPECT_EQ(shards[0].rows.size() + shards[1].rows.size(), whole->rows.size());
+  // Shard 2 first: merge order must not matter.
+  const auto merged = mergeShards({shards[1], shards[0]}, "merge");
+  ASSERT_TRUE(merged.ok()) << merged.error();
+  EXPECT_EQ(merged->header.shard, "");
+  EXPECT_EQ(qualityCsv(merged->rows), qualityCsv(whole->rows));
+
+  // Shards that do not belong together are refused.
+  EXPECT_FALSE(mergeShards({shards[0]}, "merge").ok());  // 2/2 missing
+  EXPECT_FALSE(mergeShards({shards[0], shards[0]}, "merge").ok());
+  ResultSet other = shards[1];
+  other.header.corpus_version = "sha256:other";
+  const auto mismatch = mergeShards({shards[0], other}, "merge");
+  ASSERT_FALSE(mismatch.ok());
+  EXPECT_NE(mismatch.error().find("corpus_version"), std::string::npos);
+}
+
+TEST_F(RunnerTest, TimingMeasuresOkRowsOnly) {
+  SolverRegistry registry;
+  addTestSolvers(registry);
+  // Busy for 200 µs per solve: the median can only be above that.
+  ASSERT_TRUE(
+      registry
+          .add(std::make_unique<TestSolver>("test-busy",
+                                            [](const Problem& problem, const ParamValues&) {
+                                              const auto until = std::chrono::steady_clock::now() +
+                                                                 std::chrono::microseconds(200);
+                                              while (std::chrono::steady_clock::now() < until) {
+                                              }
+                                              return okResult(arcPath(problem, 1.0));
+                                            }))
+          .ok());
+  RunOptions options;
+  options.repetitions = 3;
+  options.min_time_ms = 2.0;
+  options.solvers = {"test-busy", "test-throws", "test-arc"};
+  const auto output = runBench(registry, generatedScenarios(1, 0), options);
+  ASSERT_TRUE(output.ok());
+  ASSERT_EQ(output->rows.size(), 3u);
+  for (const auto& row : output->rows) {
+    if (row.status != "ok") {
+      EXPECT_FALSE(row.time_median_us.has_value());
+      EXPECT_EQ(row.repetitions, 0);
+      continue;
+    }
+    ASSERT_TRUE(row.time_median_us && row.time_min_us && row.time_max_us);
+    EXPECT_LE(*row.time_min_us, *row.time_median_us);
+    EXPECT_LE(*row.time_median_us, *row.time_max_us);
+    EXPECT_GE(row.repetitions, 3);
+    if (row.solver == "test-busy") {
+      EXPECT_GE(*row.time_min_us, 200.0);
+      // 2 ms of samples of ≥ 200 µs: at least 3 samples (the repetitions), at most ~10.
+      EXPECT_LE(row.repetitions, 11);
+    } else {
+      // A solve far below 20 µs is batched, so the samples reach the 2 ms minimum in many.
+      EXPECT_LT(*row.time_median_us, 20.0);
+    }
+  }
+  options.repetitions = 0;
+  const auto quality = runBench(registry, generatedScenarios(1, 0), options);
+  ASSERT_TRUE(quality.ok());
+  for (const auto& row : quality->rows) {
+    EXPECT_FALSE(row.time_median_us.has_value());
+    EXPECT_EQ(row.repetitions, 0);
+  }
+}
+
+}  // namespace
+}  // namespace smoothbench

@@ -413,5 +413,25 @@ TEST(PhQuinticSolver, CoincidentEndsAreInvalidInput) {
   EXPECT_TRUE(result.path.empty());
 }
 
+TEST(PhQuinticSolver, TimeLimitIsAStatusWithTheBestIterate) {
+  const Problem problem = spatialProblem();
+  const Result result = solve(problem, {{"mode", std::string("optimized")}, {"max_time_s", 1e-9}});
+  EXPECT_EQ(result.status, SolveStatus::kTimeLimit) << result.message;
+  EXPECT_NE(result.message.find("max_time_s"), std::string::npos) << result.message;
+  expectExactPoses(problem, result);
+}
+
+TEST(PhQuinticSolver, NonFiniteObjectiveIsANumericalFailureNotACrash) {
+  for (const Problem& base : {planarProblem(), spatialProblem()}) {
+    // Valid, finite input whose energy overflows: σ⁵ ~ (1e150)^10 is Inf, so ∫κ² ds is NaN.
+    Problem problem = base;
+    problem.goal.position *= 1e150;
+    for (const char* mode : {"hermite", "optimized"}) {
+      const Result result = solve(problem, {{"mode", std::string(mode)}});
+      EXPECT_EQ(result.status, SolveStatus::kNumericalFailure) << mode << ": " << result.message;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace smoothbench

@@ -8,7 +8,7 @@
 namespace smoothbench {
 namespace {
 
-constexpr double kSvgWidth = 820;
+constexpr double kSvgWidth = 900;
 constexpr double kSvgHeight = 500;
 
 std::string num(double value) {
@@ -218,7 +218,7 @@ std::string SvgFigure::render() const {
           num(legend_x), num(y), num(legend_x + 20), num(y), entry.color);
     }
     std::string label = entry.label;
-    if (label.size() > 22) label = label.substr(0, 21) + "…";
+    if (label.size() > 40) label = label.substr(0, 39) + "…";
     out += fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", num(legend_x + 26), num(y + 4),
                        escapeXml(label));
   }
@@ -343,7 +343,17 @@ std::string tradeoffFigure(const std::string& title, const std::vector<TradeoffP
   SvgFigure figure(title, "max curvature κmax (1/m)", "length L (m)");
   Range xr, yr;
   for (const auto& p : sweep) xr.add(p.max_curvature), yr.add(p.length);
-  for (const auto& p : others) xr.add(p.max_curvature), yr.add(p.length);
+  // A baseline far beyond the sweep (e.g. exact-length's kinked curve) would squash the sweep to
+  // a line: such points are drawn at the right edge and their legend gives the value.
+  const double off_scale = xr.valid() ? 3.0 * xr.max : std::numeric_limits<double>::infinity();
+  std::vector<TradeoffPoint> shown = others;
+  for (auto& p : shown) {
+    if (p.max_curvature > off_scale) {
+      p.label += fmt::format(" (κmax {:.3g}, off scale)", p.max_curvature);
+      p.max_curvature = off_scale;
+    }
+    xr.add(p.max_curvature), yr.add(p.length);
+  }
   padded(xr, 0.06);
   padded(yr, 0.06);
   figure.setBounds(xr.min, xr.max, yr.min, yr.max, false);
@@ -355,10 +365,10 @@ std::string tradeoffFigure(const std::string& title, const std::vector<TradeoffP
     figure.addLegendEntry("composite sweep", plotColor(0), true, "circle");
   }
   static const char* shapes[] = {"square", "triangle", "diamond"};
-  for (std::size_t k = 0; k < others.size(); ++k) {
+  for (std::size_t k = 0; k < shown.size(); ++k) {
     const std::string& color = plotColor(k + 1);
-    figure.addMarker({others[k].max_curvature, others[k].length}, color, shapes[k % 3]);
-    figure.addLegendEntry(others[k].label, color, true, shapes[k % 3]);
+    figure.addMarker({shown[k].max_curvature, shown[k].length}, color, shapes[k % 3]);
+    figure.addLegendEntry(shown[k].label, color, true, shapes[k % 3]);
   }
   return figure.render();
 }

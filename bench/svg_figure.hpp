@@ -49,7 +49,7 @@ class SvgFigure {
   double py(double y) const;
   std::string title_, x_label_, y_label_;
   double x_min_ = 0, x_max_ = 1, y_min_ = 0, y_max_ = 1;
-  double plot_left_ = 70, plot_top_ = 40, plot_width_ = 560, plot_height_ = 400;
+  double plot_left_ = 70, plot_top_ = 40, plot_width_ = 520, plot_height_ = 400;
   std::vector<std::string> body_;  // elements in data coordinates already mapped
   std::vector<Legend> legend_;
 };

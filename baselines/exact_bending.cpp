@@ -38,6 +38,11 @@ namespace {
 
 // Restarts of NLopt after a stop away from a stationary point (see solveImpl).
 constexpr int kMaxRestarts = 20;
+// A stop is checked against the adaptive bendingEnergy; if the fixed rule disagrees by more than
+// this (relative), the run continues on a fine uniform rule (16 × 128 = 2048 nodes).
+constexpr double kRuleAgreement = 1e-9;
+constexpr int kFineRulePoints = 16;
+constexpr int kFineRuleIntervals = 128;
 // After this many non-finite objective values the run is stopped (numerical failure).
 constexpr long kMaxNonFiniteEvaluations = 20;
 // Value reported to NLopt in place of a non-finite objective, so that line searches back off.
@@ -209,7 +214,7 @@ class ExactBendingSolver final : public Solver {
                           "derivative-free LN_*"),
         ParamSpec::real("rel_tolerance", 1e-10, 1e-16, 1e-1,
                         "NLopt's relative stopping tolerance on the objective and on x"),
-        ParamSpec::real("gradient_tolerance", 1e-7, 1e-14, 1e-1,
+        ParamSpec::real("gradient_tolerance", 1e-6, 1e-14, 1e-1,
                         "a stop counts as converged only if |∇∫κ²ds|·scale/∫κ²ds is below "
                         "this (dimensionless; scale = largest distance between fixed points)"),
         ParamSpec::integer("max_evaluations", 20000, 1, 1000000000,
@@ -248,6 +253,15 @@ class ExactBendingSolver final : public Solver {
     objective.gradient = ControlPoints::Zero(bezier.points.rows(), bezier.points.cols());
     const double scale = fixedPointScale(bezier);
     objective.x_scale = scale;
+    const QuadratureRule& fine_rule = gaussLegendreRule(kFineRulePoints, kFineRuleIntervals);
+    // Does the fixed rule integrate the curve at x as the adaptive metric does?
+    auto ruleResolves = [&](const QuadratureRule& fixed_rule, const std::vector<double>& at) {
+      ControlPoints p = bezier.points;
+      layout.scatter(at.data(), p);
+      const double adaptive = bendingEnergy(BezierCurve(p)).value;
+      return std::abs(bendingEnergyFixed(p, fixed_rule, nullptr) - adaptive) <=
+             kRuleAgreement * std::max(adaptive, 1.0 / scale);
+    };
 
     // NLopt's f- and x-based stops fire early in the flat valleys of ∫κ²ds (an energy change
     // of 1e−9 can move the points by 1e−2 of the scale), so a stop counts as converged only when
@@ -278,11 +292,27 @@ class ExactBendingSolver final : public Solver {
       code = runNlopt(params, evaluations_left, max_time - elapsed, objective, x, library_error);
       // The best finite point seen (NLopt's own x may be a rejected trial after a throw).
       if (!objective.best_x.empty()) x = objective.best_x;
-      state = measure(layout, rule, bezier.points, x, scale);
+      state = measure(layout, *objective.rule, bezier.points, x, scale);
+      if (isStall(code) && objective.rule != &fine_rule && !ruleResolves(*objective.rule, x)) {
+        // The optimizer found a curve whose curvature spikes between the nodes (a near-cusp
+        // the graded rule cannot see): continue on the fine rule, where the spike is visible.
+        objective.rule = &fine_rule;
+        objective.best_x.clear();
+        objective.best_value = std::numeric_limits<double>::infinity();
+        state = measure(layout, *objective.rule, bezier.points, x, scale);
+        ++restarts;
+        continue;
+      }
       if (!isStall(code) || state.relative_gradient <= gradient_tolerance) break;
       if (restarts == kMaxRestarts) break;
       ++restarts;
     }
+    const double adaptive_value = bendingEnergy(BezierCurve([&] {
+                                    ControlPoints p = bezier.points;
+                                    layout.scatter(x.data(), p);
+                                    return p;
+                                  }()))
+                                      .value;
 
     Result result;
     ControlPoints final_points = bezier.points;
@@ -306,6 +336,18 @@ class ExactBendingSolver final : public Solver {
     if (!std::isfinite(state.value)) {
       result.status = SolveStatus::kNumericalFailure;
       result.message = "the bending energy is not finite at the best iterate" + facts;
+      return result;
+    }
+    result.diagnostics.set("adaptive_objective", adaptive_value);
+    result.diagnostics.set("fine_rule", std::string(objective.rule == &fine_rule ? "yes" : "no"));
+    if (std::abs(adaptive_value - state.value) >
+        kRuleAgreement * std::max(adaptive_value, 1.0 / scale)) {
+      result.status = SolveStatus::kNumericalFailure;
+      result.message =
+          "the fixed quadrature rule does not resolve the final curve (fixed-rule "
+          "∫κ²ds = " +
+          formatNumber(state.value) + ", adaptive " + formatNumber(adaptive_value) +
+          "): the curvature spikes between nodes" + facts + holds_iterate;
       return result;
     }
     if (layout.size() == 0) {

@@ -1,6 +1,11 @@
 // The "composite" solver: the paper's method behind the Solver interface.
 // Parameters w1..w4 (weights of E1..E4, default 0; at least one must be > 0). Without explicit
-// settings the runner and CLI use the scenario's `weights` entries (scenarioSettings()).
+// settings the runner and CLI use the scenario's `weights` entries (scenarioSettings()): one
+// setting per entry, with w1 and w2 always and w3, w4 only when the entry has them.
+// Result: one BezierSegment (the template's fixed points plus the minimizer). Failures:
+// kInvalidInput (bad weights, degree or template; the message names the field), kSingular
+// (minimizer not unique). Diagnostics: "degree", "movable_points" (integers), "min_pivot_ratio"
+// (≥ 1/cond(Q_MM)). "iterations" is not set: the method is one direct linear solve.
 #pragma once
 
 #include <memory>

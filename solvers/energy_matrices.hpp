@@ -18,10 +18,14 @@ using EnergyMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen
                                    kMaxDegree + 1, kMaxDegree + 1>;
 
 /// Q_k for degree n, 1 ≤ n ≤ kMaxDegree, 1 ≤ k ≤ kMaxEnergyOrder. For k > n the matrix is zero.
-/// Computed once for all (n, k) on first use (thread-safe) and returned by reference.
+/// Computed once for all (n, k) on first use (thread-safe) and returned by reference. Assembled
+/// in long double, so each entry is within a few ulps of the exact rational value. n = 0 gives
+/// a 1×1 zero matrix; any other argument out of range is a programming error and throws
+/// std::out_of_range.
 const EnergyMatrix& energyMatrix(int degree, int order);
 
-/// E_k of a curve given by its control points, from Q_k.
+/// E_k of a curve given by its control points (rows = degree + 1), from Q_k. As a quadratic
+/// form it loses digits to cancellation at high degree (entries of Q_4 reach ~1e10 at n = 20).
 double internalEnergy(const ControlPoints& points, int order);
 
 }  // namespace smoothbench

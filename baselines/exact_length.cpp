@@ -219,7 +219,7 @@ class ExactLengthSolver final : public Solver {
     static const std::vector<ParamSpec> specs{
         ParamSpec::real("tolerance", 1e-10, 1e-14, 1e-1,
                         "Ipopt 'tol': convergence tolerance on the (scaled) gradient norm"),
-        ParamSpec::integer("max_iterations", 3000, 0, 1000000, "Ipopt 'max_iter'"),
+        ParamSpec::integer("max_iterations", 500, 0, 1000000, "Ipopt 'max_iter'"),
         ParamSpec::real("max_time_s", 10.0, 1e-9, 86400.0,
                         "Ipopt 'max_cpu_time': maximum CPU time in seconds"),
         ParamSpec::choice("hessian", {"exact", "limited-memory"}, "exact",

@@ -1,0 +1,115 @@
+// The run/merge/generate commands end to end through the smoothbench binary: a generated corpus
+// run whole and in two shards; the merge equals the whole run (compare with zero tolerance finds
+// no change, and the CSV rows are identical); a bad corpus file is named and skipped with a
+// non-zero exit after the results are written.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "bench/atomic_write.hpp"
+#include "bench/results_io.hpp"
+
+namespace smoothbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+class RunCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / "smoothbench_run_cli_test";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Exit code of `smoothbench <arguments>`; stdout and stderr go to out.txt.
+  int smoothbench(const std::string& arguments) {
+    const std::string command = std::string(SMOOTHBENCH_CLI) + " " + arguments + " > " +
+                                (dir_ / "out.txt").string() + " 2>&1";
+    return WEXITSTATUS(std::system(command.c_str()));
+  }
+  std::string output() { return readWholeFile(dir_ / "out.txt").value(); }
+
+  fs::path dir_;
+};
+
+// Quick solvers only, no tables, no timing: the test checks plumbing, not solvers.
+const std::string kRunOptions =
+    " --solvers composite,dubins,ph-quintic --no-tables --no-report --repetitions 0";
+
+TEST_F(RunCliTest, ShardedRunMergedEqualsTheWholeRun) {
+  const std::string corpus = (dir_ / "corpus").string();
+  ASSERT_EQ(smoothbench("generate --family random-2d --count 5 --seed 3 --out " + corpus), 0)
+      << output();
+  ASSERT_EQ(smoothbench("generate --family random-3d --count 2 --seed 3 --out " + corpus), 0)
+      << output();
+  ASSERT_EQ(smoothbench("run --corpus " + corpus + kRunOptions + " --jobs 2 --out " +
+                        (dir_ / "whole").string()),
+            0)
+      << output();
+  for (const char* k : {"1", "2"}) {
+    ASSERT_EQ(smoothbench("run --corpus " + corpus + kRunOptions + " --shard " + k + "/2 --out " +
+                          (dir_ / ("shard" + std::string(k))).string()),
+              0)
+        << output();
+  }
+  ASSERT_EQ(smoothbench("merge --no-report --out " + (dir_ / "merged").string() + " " +
+                        (dir_ / "shard2").string() + " " + (dir_ / "shard1").string()),
+            0)
+      << output();
+  EXPECT_EQ(smoothbench("compare --tolerance 0 " + (dir_ / "whole").string() + " " +
+                        (dir_ / "merged").string()),
+            0)
+      << output();
+  const auto whole = readResultSet(dir_ / "whole");
+  const auto merged = readResultSet(dir_ / "merged");
+  ASSERT_TRUE(whole.ok() && merged.ok());
+  EXPECT_EQ(whole->rows.size(), 7u * (4u + 1u + 1u));  // 4 weight settings + dubins + ph-quintic
+  EXPECT_EQ(formatResultsCsv(merged->rows), formatResultsCsv(whole->rows));
+  EXPECT_EQ(merged->header.corpus_version, whole->header.corpus_version);
+  const auto shard = readResultSet(dir_ / "shard1");
+  ASSERT_TRUE(shard.ok());
+  EXPECT_EQ(shard->header.shard, "1/2");
+  EXPECT_NE(whole->header.git_revision, "");
+  EXPECT_NE(whole->header.cpu, "");
+  EXPECT_NE(whole->header.command_line.find("run --corpus"), std::string::npos);
+
+  // Merging shards of different corpora is refused.
+  ASSERT_EQ(smoothbench("generate --family random-2d --count 1 --seed 4 --out " + corpus), 0);
+  ASSERT_EQ(smoothbench("run --corpus " + corpus + kRunOptions + " --shard 2/2 --out " +
+                        (dir_ / "shard2b").string()),
+            0);
+  EXPECT_EQ(smoothbench("merge --no-report --out " + (dir_ / "bad").string() + " " +
+                        (dir_ / "shard1").string() + " " + (dir_ / "shard2b").string()),
+            1);
+  EXPECT_NE(output().find("corpus_version"), std::string::npos) << output();
+}
+
+TEST_F(RunCliTest, BadCorpusFileIsNamedSkippedAndMakesTheExitNonZero) {
+  const std::string corpus = (dir_ / "corpus").string();
+  ASSERT_EQ(smoothbench("generate --family random-2d --count 2 --seed 1 --out " + corpus), 0);
+  ASSERT_TRUE(writeFileAtomically(dir_ / "corpus" / "zz-broken.json", "{\"name\": ").ok());
+  EXPECT_EQ(
+      smoothbench("run --corpus " + corpus + kRunOptions + " --out " + (dir_ / "out").string()), 1);
+  EXPECT_NE(output().find("zz-broken.json"), std::string::npos) << output();
+  const auto results = readResultSet(dir_ / "out");
+  ASSERT_TRUE(results.ok()) << results.error();
+  EXPECT_EQ(results->rows.size(), 2u * 6u);  // the good scenarios ran
+}
+
+TEST_F(RunCliTest, BadArgumentsAreOneLineErrors) {
+  EXPECT_EQ(smoothbench("run --shard 3/2 --out " + (dir_ / "x").string()), 1);
+  EXPECT_NE(output().find("--shard '3/2'"), std::string::npos) << output();
+  EXPECT_EQ(smoothbench("run --solvers nope --no-tables --out " + (dir_ / "x").string()), 1);
+  EXPECT_NE(output().find("'nope'"), std::string::npos) << output();
+  EXPECT_EQ(
+      smoothbench("generate --family spiral --count 1 --seed 1 --out " + (dir_ / "g").string()), 1);
+  EXPECT_NE(output().find("random-2d, random-3d"), std::string::npos) << output();
+  EXPECT_FALSE(fs::exists(dir_ / "x" / "results.csv"));
+}
+
+}  // namespace
+}  // namespace smoothbench

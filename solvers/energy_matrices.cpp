@@ -3,6 +3,7 @@
 #include <array>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace smoothbench {
 namespace {
@@ -11,32 +12,41 @@ namespace {
 // the sums D_kᵀ G D_k lose a few bits to cancellation before the final rounding to double.
 using Wide = long double;
 
-Wide binomialWide(int n, int k) {
-  if (k < 0 || k > n) return 0.0L;
-  Wide value = 1.0L;
-  for (int i = 1; i <= k; ++i) value = value * static_cast<Wide>(n - k + i) / static_cast<Wide>(i);
-  return value;
+// Pascal's triangle up to 2·kMaxDegree, exact in long double.
+struct BinomialTable {
+  Wide c[2 * kMaxDegree + 1][2 * kMaxDegree + 1] = {};
+  BinomialTable() {
+    for (int n = 0; n <= 2 * kMaxDegree; ++n) {
+      c[n][0] = 1.0L;
+      for (int k = 1; k <= n; ++k) c[n][k] = c[n - 1][k - 1] + (k < n ? c[n - 1][k] : 0.0L);
+    }
+  }
+};
+
+using GramMatrix = Wide[kMaxDegree + 1][kMaxDegree + 1];
+
+// G_m[i][j] = C(m,i) C(m,j) / ((2m+1) C(2m,i+j)), shared by every (n, k) with n − k = m.
+void buildGram(const BinomialTable& binomial, int m, GramMatrix& gram) {
+  for (int i = 0; i <= m; ++i) {
+    for (int j = 0; j <= m; ++j) {
+      gram[i][j] = binomial.c[m][i] * binomial.c[m][j] /
+                   (static_cast<Wide>(2 * m + 1) * binomial.c[2 * m][i + j]);
+    }
+  }
 }
 
-EnergyMatrix buildEnergyMatrix(int n, int k) {
+EnergyMatrix buildEnergyMatrix(const BinomialTable& binomial, const GramMatrix& gram, int n,
+                               int k) {
   EnergyMatrix q = EnergyMatrix::Zero(n + 1, n + 1);
   if (k > n) return q;  // P^(k) ≡ 0
   const int m = n - k;
-
-  // G_m[i][j] = C(m,i) C(m,j) / ((2m+1) C(2m,i+j))
-  Wide gram[kMaxDegree + 1][kMaxDegree + 1];
-  for (int i = 0; i <= m; ++i) {
-    for (int j = 0; j <= m; ++j) {
-      gram[i][j] = binomialWide(m, i) * binomialWide(m, j) /
-                   (static_cast<Wide>(2 * m + 1) * binomialWide(2 * m, i + j));
-    }
-  }
   // D_k[i][i+j] = (−1)^(k−j) C(k,j): row i of D_k p is (Δ^k p)_i.
-  auto difference = [k](int row, int col) -> Wide {
+  Wide coefficient[kMaxEnergyOrder + 1];
+  for (int j = 0; j <= k; ++j)
+    coefficient[j] = ((k - j) % 2 == 0) ? binomial.c[k][j] : -binomial.c[k][j];
+  auto difference = [&](int row, int col) -> Wide {
     const int j = col - row;
-    if (j < 0 || j > k) return 0.0L;
-    const Wide c = binomialWide(k, j);
-    return ((k - j) % 2 == 0) ? c : -c;
+    return (j < 0 || j > k) ? 0.0L : coefficient[j];
   };
   // GD = G_m D_k, (m+1)×(n+1)
   Wide gd[kMaxDegree + 1][kMaxDegree + 1];
@@ -71,8 +81,13 @@ struct EnergyMatrixCache {
   std::array<std::array<EnergyMatrix, kMaxEnergyOrder>, kMaxDegree + 1> matrices;
 
   EnergyMatrixCache() {
+    const BinomialTable binomial;
+    std::vector<GramMatrix> grams(kMaxDegree + 1);
+    for (int m = 0; m <= kMaxDegree; ++m) buildGram(binomial, m, grams[m]);
     for (int n = 0; n <= kMaxDegree; ++n) {
-      for (int k = 1; k <= kMaxEnergyOrder; ++k) matrices[n][k - 1] = buildEnergyMatrix(n, k);
+      for (int k = 1; k <= kMaxEnergyOrder; ++k) {
+        matrices[n][k - 1] = buildEnergyMatrix(binomial, grams[k <= n ? n - k : 0], n, k);
+      }
     }
   }
 };

@@ -75,6 +75,11 @@ class Solver {
   /// composite solver returns one setting per entry of the scenario's `weights`.
   virtual std::vector<ParamSettings> scenarioSettings(const Problem& problem) const;
 
+  /// Whether several solves of this solver may run at the same time on different threads (the
+  /// runner's --jobs). False for a solver built on a library with global state (Ipopt with MUMPS
+  /// is one); the runner then never runs two of its solves at once. Default: true.
+  virtual bool allowsConcurrentSolves() const { return true; }
+
   /// Solves `problem` with resolved `params` (see resolveParams). Never throws.
   Result solve(const Problem& problem, const ParamValues& params) const noexcept;
 

@@ -440,6 +440,7 @@ Expected<RunOutput> runBench(const SolverRegistry& registry, const std::vector<P
   };
   std::vector<ParamValues> resolved(items.size());
   std::vector<bool> timed(items.size(), false);
+  std::vector<std::mutex> solver_locks(all_solvers.size());
   for (int level = 0; level <= max_level; ++level) {
     std::vector<ResultRow> finished;  // rows of earlier levels, for derived parameters
     for (const auto& item : items) {
@@ -478,11 +479,25 @@ Expected<RunOutput> runBench(const SolverRegistry& registry, const std::vector<P
       }
       batch.push_back(i);
     }
-    runParallel(batch.size(), options.jobs, [&](std::size_t b) {
-      const std::size_t i = batch[b];
+    // A solver that does not allow concurrent solves has its own lock. A worker that finds it
+    // taken defers the item instead of waiting, and the deferred items run afterwards.
+    std::vector<std::size_t> deferred;
+    std::mutex deferred_mutex;
+    const auto solveItem = [&](std::size_t i, bool may_defer) {
       WorkItem& item = items[i];
       const Solver& solver = *all_solvers[item.solver];
       const Problem& problem = *sorted[item.scenario];
+      std::unique_lock<std::mutex> exclusive;
+      if (options.jobs > 1 && !solver.allowsConcurrentSolves()) {
+        exclusive = may_defer
+                        ? std::unique_lock<std::mutex>(solver_locks[item.solver], std::try_to_lock)
+                        : std::unique_lock<std::mutex>(solver_locks[item.solver]);
+        if (!exclusive.owns_lock()) {
+          std::lock_guard<std::mutex> lock(deferred_mutex);
+          deferred.push_back(i);
+          return;
+        }
+      }
       ResultRow row = baseRow(solver, problem, formatParams(item.setting), item.label);
       auto values = resolveParams(solver.parameters(), item.setting);
       if (!values) {
@@ -500,7 +515,11 @@ Expected<RunOutput> runBench(const SolverRegistry& registry, const std::vector<P
         count = ++done;
       }
       report("quality", count, total);
-    });
+    };
+    runParallel(batch.size(), options.jobs, [&](std::size_t b) { solveItem(batch[b], true); });
+    std::sort(deferred.begin(), deferred.end());
+    const std::vector<std::size_t> waiting = std::move(deferred);
+    runParallel(waiting.size(), options.jobs, [&](std::size_t b) { solveItem(waiting[b], false); });
   }
 
   // Timing pass: one solve at a time, nothing else running.

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -299,6 +300,47 @@ TEST_F(RunnerTest, JobsDoNotChangeTheResultsAndRunsAreDeterministic) {
   EXPECT_EQ(qualityCsv(serial->rows), qualityCsv(again->rows));
   EXPECT_EQ(qualityCsv(serial->rows), qualityCsv(parallel->rows));
   EXPECT_EQ(qualityCsv(serial->rows), qualityCsv(many->rows));
+}
+
+// A solver that refuses concurrent solves, and notices if it gets them anyway.
+class ExclusiveSolver : public TestSolver {
+ public:
+  explicit ExclusiveSolver(std::atomic<int>& overlaps)
+      : TestSolver("test-exclusive",
+                   [this](const Problem& problem, const ParamValues&) {
+                     if (active_.fetch_add(1) != 0) overlaps_.fetch_add(1);
+                     const auto until =
+                         std::chrono::steady_clock::now() + std::chrono::milliseconds(2);
+                     while (std::chrono::steady_clock::now() < until) {
+                     }
+                     active_.fetch_sub(1);
+                     return okResult(arcPath(problem, 1.0));
+                   }),
+        overlaps_(overlaps) {}
+  bool allowsConcurrentSolves() const override { return false; }
+
+ private:
+  std::atomic<int> active_{0};
+  std::atomic<int>& overlaps_;
+};
+
+TEST_F(RunnerTest, SolverThatForbidsConcurrencyNeverRunsTwiceAtOnce) {
+  std::atomic<int> overlaps{0};
+  SolverRegistry registry;
+  addTestSolvers(registry);
+  ASSERT_TRUE(registry.add(std::make_unique<ExclusiveSolver>(overlaps)).ok());
+  RunOptions options;
+  options.repetitions = 0;
+  options.jobs = 4;
+  options.solvers = {"test-exclusive", "test-arc"};
+  const auto scenarios = generatedScenarios(12, 0);
+  const auto output = runBench(registry, scenarios, options);
+  ASSERT_TRUE(output.ok());
+  EXPECT_EQ(overlaps.load(), 0);
+  ASSERT_EQ(output->rows.size(), 24u);
+  for (const auto& row : output->rows) EXPECT_EQ(row.status, "ok") << row.message;
+  options.jobs = 1;
+  EXPECT_EQ(qualityCsv(runBench(registry, scenarios, options)->rows), qualityCsv(output->rows));
 }
 
 TEST_F(RunnerTest, ShardsMergedEqualTheUnshardedRun) {

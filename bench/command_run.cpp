@@ -17,6 +17,7 @@
 #include "bench/run_header.hpp"
 #include "bench/run_output.hpp"
 #include "bench/runner.hpp"
+#include "solvers/parameters.hpp"
 #include "solvers/solver_registry.hpp"
 
 namespace smoothbench {
@@ -111,7 +112,7 @@ int runRun(const RunCommandOptions& options) {
   results.header.corpus_version = corpus.version;
   results.header.command_line = currentCommandLine("smoothbench run");
   results.header.timing_method = run.repetitions > 0 ? std::string(kTimingMethod) + "; min_time " +
-                                                           std::to_string(run.min_time_ms) + " ms"
+                                                           formatNumber(run.min_time_ms) + " ms"
                                                      : "none (--repetitions 0: quality only)";
   if (!options.shard.empty()) results.header.shard = options.shard;
   results.rows = std::move(output->rows);

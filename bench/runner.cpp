@@ -471,10 +471,12 @@ Expected<RunOutput> runBench(const SolverRegistry& registry, const std::vector<P
       const std::string params = unresolved ? unresolved->params : formatParams(item.setting);
       if (!seen_keys.insert(workKey(problem.name, solver.name(), params)).second) {
         item.level = -1;  // a duplicate of an earlier item: dropped
+        ++done;  // no worker is running yet: no lock needed
         continue;
       }
       if (unresolved) {
         item.row = std::move(*unresolved);
+        ++done;
         continue;
       }
       batch.push_back(i);

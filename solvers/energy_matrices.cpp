@@ -1,9 +1,9 @@
 #include "solvers/energy_matrices.hpp"
 
 #include <array>
+#include <mutex>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 namespace smoothbench {
 namespace {
@@ -76,24 +76,33 @@ EnergyMatrix buildEnergyMatrix(const BinomialTable& binomial, const GramMatrix& 
   return q;
 }
 
-struct EnergyMatrixCache {
-  // matrices[n][k-1] for n = 0..kMaxDegree, k = 1..kMaxEnergyOrder (n = 0 is a 1×1 zero).
-  std::array<std::array<EnergyMatrix, kMaxEnergyOrder>, kMaxDegree + 1> matrices;
+// Built per degree on first use (std::call_once), so a solve of degree n pays only for its own
+// four matrices (a few microseconds), not for the whole table.
+class EnergyMatrixCache {
+ public:
+  const EnergyMatrix& get(int n, int k) {
+    std::call_once(built_[n], [&] { build(n); });
+    return matrices_[n][k - 1];
+  }
 
-  EnergyMatrixCache() {
-    const BinomialTable binomial;
-    std::vector<GramMatrix> grams(kMaxDegree + 1);
-    for (int m = 0; m <= kMaxDegree; ++m) buildGram(binomial, m, grams[m]);
-    for (int n = 0; n <= kMaxDegree; ++n) {
-      for (int k = 1; k <= kMaxEnergyOrder; ++k) {
-        matrices[n][k - 1] = buildEnergyMatrix(binomial, grams[k <= n ? n - k : 0], n, k);
-      }
+ private:
+  void build(int n) {
+    GramMatrix gram_storage[kMaxEnergyOrder];
+    for (int k = 1; k <= kMaxEnergyOrder; ++k) {
+      GramMatrix& gram = gram_storage[k - 1];
+      buildGram(binomial_, k <= n ? n - k : 0, gram);
+      matrices_[n][k - 1] = buildEnergyMatrix(binomial_, gram, n, k);
     }
   }
+
+  const BinomialTable binomial_;
+  // matrices_[n][k-1] for n = 0..kMaxDegree, k = 1..kMaxEnergyOrder (n = 0 is a 1×1 zero).
+  std::array<std::array<EnergyMatrix, kMaxEnergyOrder>, kMaxDegree + 1> matrices_;
+  std::array<std::once_flag, kMaxDegree + 1> built_;
 };
 
-const EnergyMatrixCache& cache() {
-  static const EnergyMatrixCache instance;  // thread-safe initialization (C++11 magic statics)
+EnergyMatrixCache& cache() {
+  static EnergyMatrixCache instance;  // thread-safe initialization (C++11 magic statics)
   return instance;
 }
 
@@ -106,7 +115,7 @@ const EnergyMatrix& energyMatrix(int degree, int order) {
                             std::to_string(kMaxDegree) + "] and order in [1, " +
                             std::to_string(kMaxEnergyOrder) + "]");
   }
-  return cache().matrices[degree][order - 1];
+  return cache().get(degree, order);
 }
 
 double internalEnergy(const ControlPoints& points, int order) {

@@ -44,8 +44,8 @@ Status checkValue(const ParamSpec& spec, const ParamValue& value) {
   if (spec.type == ParamType::kChoice) {
     const auto* text = std::get_if<std::string>(&value);
     if (!text) {
-      return Error{prefix + " = " + formatNumber(std::get<double>(value)) +
-                   ": must be one of " + joinChoices(spec.choices)};
+      return Error{prefix + " = " + formatNumber(std::get<double>(value)) + ": must be one of " +
+                   joinChoices(spec.choices)};
     }
     for (const auto& c : spec.choices) {
       if (c == *text) return okStatus();
@@ -108,7 +108,9 @@ double ParamValues::real(std::string_view name) const {
   return std::get<double>(it->second);
 }
 
-long ParamValues::integer(std::string_view name) const { return std::lround(real(name)); }
+long ParamValues::integer(std::string_view name) const {
+  return std::lround(real(name));
+}
 
 const std::string& ParamValues::choice(std::string_view name) const {
   const auto it = values_.find(std::string(name));

@@ -14,7 +14,9 @@ Point normalizedOrZero(const Point& v) {
   return norm > 0.0 ? Point(v / norm) : Point(Point::Zero(v.size()));
 }
 
-int arcDim(const ArcSegment& arc) { return static_cast<int>(arc.center.size()); }
+int arcDim(const ArcSegment& arc) {
+  return static_cast<int>(arc.center.size());
+}
 
 }  // namespace
 
@@ -26,10 +28,11 @@ std::string_view segmentTypeName(const Segment& segment) {
 }
 
 int segmentDim(const Segment& segment) {
-  return std::visit(Overloaded{[](const BezierSegment& b) { return b.curve.dim(); },
-                               [](const ArcSegment& a) { return arcDim(a); },
-                               [](const LineSegment& l) { return static_cast<int>(l.start.size()); }},
-                    segment);
+  return std::visit(
+      Overloaded{[](const BezierSegment& b) { return b.curve.dim(); },
+                 [](const ArcSegment& a) { return arcDim(a); },
+                 [](const LineSegment& l) { return static_cast<int>(l.start.size()); }},
+      segment);
 }
 
 Point segmentPoint(const Segment& segment, double s) {
@@ -75,15 +78,24 @@ double segmentCurvature(const Segment& segment, double s) {
 }
 
 double segmentLength(const Segment& segment) {
-  return std::visit(Overloaded{[](const BezierSegment& b) { return arcLength(b.curve).value; },
-                               [](const ArcSegment& a) { return std::hypot(a.radius * a.sweep, a.climb); },
-                               [](const LineSegment& l) { return (l.end - l.start).norm(); }},
-                    segment);
+  return std::visit(
+      Overloaded{[](const BezierSegment& b) { return arcLength(b.curve).value; },
+                 [](const ArcSegment& a) { return std::hypot(a.radius * a.sweep, a.climb); },
+                 [](const LineSegment& l) { return (l.end - l.start).norm(); }},
+      segment);
 }
 
-Point pathStartPoint(const Path& path) { return segmentPoint(path.segments.front(), 0.0); }
-Point pathEndPoint(const Path& path) { return segmentPoint(path.segments.back(), 1.0); }
-Point pathStartTangent(const Path& path) { return segmentUnitTangent(path.segments.front(), 0.0); }
-Point pathEndTangent(const Path& path) { return segmentUnitTangent(path.segments.back(), 1.0); }
+Point pathStartPoint(const Path& path) {
+  return segmentPoint(path.segments.front(), 0.0);
+}
+Point pathEndPoint(const Path& path) {
+  return segmentPoint(path.segments.back(), 1.0);
+}
+Point pathStartTangent(const Path& path) {
+  return segmentUnitTangent(path.segments.front(), 0.0);
+}
+Point pathEndTangent(const Path& path) {
+  return segmentUnitTangent(path.segments.back(), 1.0);
+}
 
 }  // namespace smoothbench

@@ -10,11 +10,12 @@
 //
 // Quality pass: every item is solved once, with up to `jobs` worker threads; results go back into
 // work-list order, so the rows do not depend on `jobs`. Two solves of a solver whose
-// allowsConcurrentSolves() is false never run at the same time (other solvers run beside it). Each row gets the status and message of
-// the solver's Result; when the status is ok, the path is checked (segment dimensions, finite
-// coordinates) and measured with computeMetrics(). Nothing is lost: a solver that throws (caught by
-// Solver::solve), returns a non-finite or malformed path, or a metric computation that throws,
-// gives a row with status "error" and a message saying what happened, and the run goes on.
+// allowsConcurrentSolves() is false never run at the same time (other solvers run beside it).
+// Each row gets the status and message of the solver's Result; when the status is ok, the path
+// is checked (segment dimensions, finite coordinates) and measured with computeMetrics(). Nothing
+// is lost: a solver that throws (caught by Solver::solve) gives its internal_error row; one that
+// returns a non-finite or malformed path, or a metric computation that throws, gives a row with
+// status "error" and a message saying what happened; the run goes on.
 // There is no process isolation: a solver that crashes the process or never returns stops the
 // run; each solver's own limits (max_time, max_iterations parameters) bound a solve.
 //

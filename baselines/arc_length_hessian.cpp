@@ -1,6 +1,7 @@
 #include "baselines/arc_length_hessian.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace smoothbench {
 
@@ -56,6 +57,55 @@ Eigen::MatrixXd ArcLengthHessian::movableHessian(const ControlPoints& points,
     }
   }
   return hessian;
+}
+
+double ArcLengthHessian::smoothedLength(const ControlPoints& points,
+                                        const MovableCoordinates& layout, double epsilon,
+                                        double* gradient, Eigen::MatrixXd* hessian) const {
+  const int dim = layout.dim();
+  const std::vector<int>& movable = layout.indices();
+  const int count = static_cast<int>(movable.size());
+  if (gradient) std::fill(gradient, gradient + layout.size(), 0.0);
+  if (hessian) hessian->setZero(layout.size(), layout.size());
+  const double epsilon_squared = epsilon * epsilon;
+  double value = 0.0;
+  for (size_t q = 0; q < basis_derivative_.size(); ++q) {
+    const std::vector<double>& b = basis_derivative_[q];
+    Point velocity = Point::Zero(dim);
+    for (size_t i = 0; i < b.size(); ++i) {
+      velocity += b[i] * points.row(static_cast<Eigen::Index>(i)).transpose();
+    }
+    const double s = std::sqrt(velocity.squaredNorm() + epsilon_squared);
+    const double w = rule_->weights[q];
+    value += w * s;
+    if (gradient) {
+      for (int k = 0; k < count; ++k) {
+        const double bk = b[static_cast<size_t>(movable[static_cast<size_t>(k)])];
+        for (int c = 0; c < dim; ++c) gradient[k * dim + c] += w * bk * velocity(c) / s;
+      }
+    }
+    if (hessian) {
+      const Eigen::MatrixXd block = (Eigen::MatrixXd::Identity(dim, dim) / s -
+                                     velocity * velocity.transpose() / (s * s * s)) *
+                                    w;
+      for (int k = 0; k < count; ++k) {
+        const double bk = b[static_cast<size_t>(movable[static_cast<size_t>(k)])];
+        for (int l = 0; l <= k; ++l) {
+          const double bl = b[static_cast<size_t>(movable[static_cast<size_t>(l)])];
+          hessian->block(k * dim, l * dim, dim, dim) += (bk * bl) * block;
+        }
+      }
+    }
+  }
+  if (hessian) {  // mirror the lower block triangle
+    for (int k = 0; k < count; ++k) {
+      for (int l = 0; l < k; ++l) {
+        hessian->block(l * dim, k * dim, dim, dim) =
+            hessian->block(k * dim, l * dim, dim, dim).transpose();
+      }
+    }
+  }
+  return value;
 }
 
 }  // namespace smoothbench

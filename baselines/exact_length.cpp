@@ -1,27 +1,44 @@
 // exact-length: minimizes the arc length L = ∫0^1 |P'| dt over the same movable control points
 // as the composite solver, with Ipopt 3.11 through its C++ TNLP interface (no constraints).
 //
-// Objective and gradient: arcLengthFixed on the fixed, end-graded Gauss–Legendre rule of
-// baselines/graded_rule.hpp, so Ipopt
-// minimizes one smooth function that agrees with the harness's adaptive arcLength far below the
-// tolerance. Hessian (hessian=exact): with v_q = P'(t_q) = Σ_i b_i'(t_q) p_i and u_q = v_q/|v_q|,
-//   ∇²L = Σ_q w_q (b'(t_q) b'(t_q)ᵀ) ⊗ (I − u_q u_qᵀ) / |v_q|,
-// restricted to the movable points (dense lower triangle); |v_q| is floored at
-// kSpeedFloorRelative · scale as in exact_functionals. L is convex in the control points, so a
-// stationary point is a global minimizer (possibly not unique, e.g. collinear control points).
+// Why a continuation: L is convex in the control points (the integral of a norm of a linear
+// map), so every stationary point is a global minimizer; but its minimizers typically make the
+// speed |P'| reach zero at some t (a cusp), where |P'| has a kink and L is not twice
+// differentiable, and Newton's method on L itself stalls there (and the fixed rule's sum of
+// norms is non-smooth at every node). So Ipopt minimizes the smoothed length
+//   L_ε = ∫0^1 √(|P'|² + ε²) dt,  L ≤ L_ε ≤ L + ε,
+// smooth and convex (exact Hessian in baselines/arc_length_hessian.hpp), for
+// ε = 10⁻² · scale, 10⁻³ · scale, ..., kFinalSmoothingRelative · scale (scale =
+// fixedPointScale), each stage warm-started from the previous one. If the last stage is solved,
+// its point x_ε satisfies L(x_ε) ≤ L_ε(x_ε) ≤ L_ε(x*) ≤ L* + ε: within ε of the minimum length.
 //
-// Parameters: tolerance (Ipopt tol), max_iterations (max_iter), max_time_s (max_cpu_time, CPU
-// seconds), hessian (exact | limited-memory), init (linear | composite with w1=1, w2=0).
-// Diagnostics: ipopt_status, iterations, evaluations, objective (final fixed-rule L),
-// gradient_norm, relative_gradient_norm (= gradient_norm: ∂L/∂p is dimensionless), init.
+// Quadrature: a fixed rule per stage, adapted to the speed of the stage's start curve
+// (baselines/graded_rule.hpp: pieces bisected until each is integrated to 1e−15 · L; a kink of
+// |P'| and the fast, wild parts of high-degree minimizers need it); the last stage is repeated
+// while the rule adapted to its result measures a different L. The reported objective is the
+// unsmoothed L on the final rule, checked against the harness's adaptive arcLength: if they
+// disagree by more than kRuleAgreement (relative) the status is numerical_failure.
+//
+// Parameters: tolerance (Ipopt tol of the last stage), max_iterations (max_iter, over all
+// stages), max_time_s (max_cpu_time, CPU seconds, over all stages), hessian (exact |
+// limited-memory), init (linear | composite with w1=1, w2=0).
+// Diagnostics: ipopt_status (of the last stage run), iterations and evaluations (over all
+// stages), stages, stage_summary ("ε:status:iterations" per stage), final_smoothing (ε of the last
+// stage, metres), rule_nodes (nodes of the final rule),
+// objective (final fixed-rule L), adaptive_objective (the harness's L), gradient_norm and
+// relative_gradient_norm (of L_ε at the last stage; ∂L/∂p is dimensionless), init.
 // On a status other than ok the path holds Ipopt's last iterate (the message says so).
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpTNLP.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <exception>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "baselines/arc_length_hessian.hpp"
 #include "baselines/graded_rule.hpp"
@@ -81,19 +98,34 @@ std::string statusName(Ipopt::ApplicationReturnStatus status) {
   return "Unknown(" + std::to_string(static_cast<int>(status)) + ")";
 }
 
-// The arc-length problem as Ipopt sees it: variables = movable coordinates, no constraints.
-class ArcLengthNlp final : public Ipopt::TNLP {
+// Smoothing of the first and the last stage, relative to the fixed-point scale (one decade per
+// stage). The last one is the speed floor of the fixed-rule functionals.
+constexpr double kFirstSmoothingRelative = 1e-2;
+constexpr double kFinalSmoothingRelative = kSpeedFloorRelative;
+// Ipopt's tol on the stages before the last (their minimizers are only way points).
+constexpr double kStageTolerance = 1e-8;
+// After each stage the rule is rebuilt for the current curve: pieces bisected until each is
+// integrated to kRuleTolerance · L (absolute), at most kMaxRulePieces pieces. The last stage is
+// repeated (at most kMaxRuleUpdates times) while its result changes the rule's value of L by
+// more than kRuleAgreement (the kink, or a fast part of the curve, moved).
+constexpr double kRuleTolerance = 1e-15;
+constexpr int kMaxRulePieces = 4000;
+constexpr int kMaxRuleUpdates = 4;
+// The fixed-rule L must agree with the adaptive arcLength to this (relative).
+constexpr double kRuleAgreement = 1e-11;
+
+// The smoothed arc-length problem of one stage as Ipopt sees it: variables = movable
+// coordinates, no constraints.
+class SmoothedLengthNlp final : public Ipopt::TNLP {
  public:
-  ArcLengthNlp(const BezierTemplate& bezier, const MovableCoordinates& layout,
-               const QuadratureRule& rule, double scale)
+  SmoothedLengthNlp(const ControlPoints& points, const MovableCoordinates& layout,
+                    const ArcLengthHessian& length, double epsilon, std::vector<double> start)
       : layout_(layout),
-        rule_(rule),
-        points_(bezier.points),
-        gradient_(ControlPoints::Zero(bezier.points.rows(), bezier.points.cols())),
-        start_(layout.gather(bezier.points)),
-        final_x_(start_),
-        speed_floor_(kSpeedFloorRelative * scale),
-        hessian_(bezier.degree(), rule) {}
+        length_(length),
+        epsilon_(epsilon),
+        points_(points),
+        start_(std::move(start)),
+        final_x_(start_) {}
 
   long iterations() const { return iterations_; }
   long evaluations() const { return evaluations_; }
@@ -130,14 +162,13 @@ class ArcLengthNlp final : public Ipopt::TNLP {
   bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) override {
     ++evaluations_;
     layout_.scatter(x, points_);
-    obj_value = arcLengthFixed(points_, rule_, nullptr);
+    obj_value = length_.smoothedLength(points_, layout_, epsilon_, nullptr, nullptr);
     return std::isfinite(obj_value);  // false makes Ipopt back off the step
   }
 
   bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) override {
     layout_.scatter(x, points_);
-    const double value = arcLengthFixed(points_, rule_, &gradient_);
-    layout_.gatherGradient(gradient_, grad_f);
+    const double value = length_.smoothedLength(points_, layout_, epsilon_, grad_f, nullptr);
     bool finite = std::isfinite(value);
     for (Ipopt::Index k = 0; k < n; ++k) finite = finite && std::isfinite(grad_f[k]);
     return finite;
@@ -167,10 +198,10 @@ class ArcLengthNlp final : public Ipopt::TNLP {
       return true;
     }
     layout_.scatter(x, points_);
-    const Eigen::MatrixXd hessian = hessian_.movableHessian(points_, layout_, speed_floor_);
+    length_.smoothedLength(points_, layout_, epsilon_, nullptr, &hessian_);
     Ipopt::Index entry = 0;
     for (Ipopt::Index r = 0; r < n; ++r) {
-      for (Ipopt::Index c = 0; c <= r; ++c) values[entry++] = obj_factor * hessian(r, c);
+      for (Ipopt::Index c = 0; c <= r; ++c) values[entry++] = obj_factor * hessian_(r, c);
     }
     for (Ipopt::Index k = 0; k < n * (n + 1) / 2; ++k) {
       if (!std::isfinite(values[k])) return false;
@@ -197,17 +228,50 @@ class ArcLengthNlp final : public Ipopt::TNLP {
 
  private:
   const MovableCoordinates& layout_;
-  const QuadratureRule& rule_;
+  const ArcLengthHessian& length_;
+  double epsilon_;
   ControlPoints points_;
-  ControlPoints gradient_;
+  Eigen::MatrixXd hessian_;
   std::vector<double> start_;
   std::vector<double> final_x_;
-  double speed_floor_;
-  ArcLengthHessian hessian_;
   long iterations_ = 0;
   long evaluations_ = 0;
   bool finalized_ = false;
 };
+
+bool isConvergedStatus(Ipopt::ApplicationReturnStatus status) {
+  return status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+}
+
+// Ends a run early: limits and failures. (Search_Direction_Becomes_Too_Small is decided by the
+// gradient.)
+bool stopsTheContinuation(Ipopt::ApplicationReturnStatus status) {
+  return !isConvergedStatus(status) && status != Ipopt::Search_Direction_Becomes_Too_Small;
+}
+
+// The fixed quadrature rule with its cached basis derivatives, adapted to a curve's speed.
+struct StageRule {
+  std::unique_ptr<QuadratureRule> rule;
+  std::unique_ptr<ArcLengthHessian> length;
+
+  StageRule(int degree, QuadratureRule adapted)
+      : rule(std::make_unique<QuadratureRule>(std::move(adapted))),
+        length(std::make_unique<ArcLengthHessian>(degree, *rule)) {}
+};
+
+// A rule on which the speed of `points` integrates to kRuleTolerance · L.
+QuadratureRule ruleFor(const ControlPoints& points) {
+  const BezierCurve velocity = BezierCurve(points).hodograph(1);
+  auto speed = [&](double t) { return velocity.evaluate(t).norm(); };
+  const double length = arcLengthFixed(points, endGradedGaussLegendreRule(), nullptr);
+  return curveAdaptedGaussLegendreRule(speed, kRuleTolerance * length, kMaxRulePieces);
+}
+
+double norm(const std::vector<double>& v) {
+  double sum = 0.0;
+  for (double x : v) sum += x * x;
+  return std::sqrt(sum);
+}
 
 class ExactLengthSolver final : public Solver {
  public:
@@ -218,10 +282,12 @@ class ExactLengthSolver final : public Solver {
   const std::vector<ParamSpec>& parameters() const override {
     static const std::vector<ParamSpec> specs{
         ParamSpec::real("tolerance", 1e-10, 1e-14, 1e-1,
-                        "Ipopt 'tol': convergence tolerance on the (scaled) gradient norm"),
-        ParamSpec::integer("max_iterations", 500, 0, 1000000, "Ipopt 'max_iter'"),
+                        "Ipopt 'tol' of the last continuation stage: convergence tolerance on "
+                        "the (scaled) gradient norm"),
+        ParamSpec::integer("max_iterations", 1000, 0, 1000000,
+                           "Ipopt 'max_iter', over all continuation stages"),
         ParamSpec::real("max_time_s", 10.0, 1e-9, 86400.0,
-                        "Ipopt 'max_cpu_time': maximum CPU time in seconds"),
+                        "Ipopt 'max_cpu_time': maximum CPU time in seconds, over all stages"),
         ParamSpec::choice("hessian", {"exact", "limited-memory"}, "exact",
                           "exact Hessian or Ipopt's limited-memory quasi-Newton approximation"),
         ParamSpec::choice("init", {std::string(kInitLinear), std::string(kInitComposite)},
@@ -248,49 +314,102 @@ class ExactLengthSolver final : public Solver {
     }
 
     const MovableCoordinates layout(bezier.degree(), bezier.dim(), bezier.movable);
-    const QuadratureRule& rule = endGradedGaussLegendreRule();
     const double scale = fixedPointScale(bezier);
+    auto curveAt = [&](const std::vector<double>& at) {
+      ControlPoints p = bezier.points;
+      layout.scatter(at.data(), p);
+      return p;
+    };
 
-    Result result;
-    result.diagnostics.set("init", init);
-    std::vector<double> final_x = layout.gather(bezier.points);
+    std::vector<double> x = layout.gather(bezier.points);
+    StageRule stage_rule(bezier.degree(), ruleFor(bezier.points));
     std::string status_text = "no movable control point";
     Ipopt::ApplicationReturnStatus status = Ipopt::Solve_Succeeded;
     long iterations = 0;
     long evaluations = 0;
     bool finalized = true;
-    if (layout.size() > 0) {
-      Ipopt::SmartPtr<ArcLengthNlp> nlp = new ArcLengthNlp(bezier, layout, rule, scale);
-      status = runIpopt(params, nlp);
+    int stages = 0;
+    double epsilon = kFinalSmoothingRelative * scale;
+    std::string stage_summary;
+    const long max_iterations = params.integer("max_iterations");
+    const double max_time = params.real("max_time_s");
+    const auto started = std::clock();
+
+    // One Ipopt run on L_ε from x; false when the continuation must stop.
+    auto runStage = [&](double stage_epsilon, double tolerance) {
+      const double cpu_used = static_cast<double>(std::clock() - started) / CLOCKS_PER_SEC;
+      Ipopt::SmartPtr<SmoothedLengthNlp> nlp =
+          new SmoothedLengthNlp(bezier.points, layout, *stage_rule.length, stage_epsilon, x);
+      status = runIpopt(params, nlp, tolerance, std::max(max_iterations - iterations, 0L),
+                        std::max(max_time - cpu_used, 1e-9));
       status_text = statusName(status);
-      iterations = nlp->iterations();
-      evaluations = nlp->evaluations();
-      finalized = nlp->finalized();
-      final_x = nlp->finalX();
+      iterations += nlp->iterations();
+      evaluations += nlp->evaluations();
+      finalized = finalized && nlp->finalized();
+      if (nlp->finalized()) x = nlp->finalX();
+      epsilon = stage_epsilon;
+      ++stages;
+      stage_summary += (stage_summary.empty() ? "" : ", ") + formatNumber(stage_epsilon) + ":" +
+                       status_text + ":" + std::to_string(nlp->iterations());
+      return !stopsTheContinuation(status);
+    };
+    if (layout.size() > 0) {
+      bool running = true;
+      const double tolerance = params.real("tolerance");
+      for (double relative = kFirstSmoothingRelative;
+           running && relative >= kFinalSmoothingRelative * 0.5; relative *= 0.1) {
+        const bool last = relative * 0.1 < kFinalSmoothingRelative * 0.5;
+        running =
+            runStage(relative * scale, last ? tolerance : std::max(tolerance, kStageTolerance));
+        if (!running) break;
+        stage_rule = StageRule(bezier.degree(), ruleFor(curveAt(x)));
+      }
+      // The last stage ran on a rule adapted to its start; repeat it while the rule adapted to
+      // its result measures a different length.
+      for (int update = 0; running && update < kMaxRuleUpdates; ++update) {
+        const ControlPoints current = curveAt(x);
+        StageRule next(bezier.degree(), ruleFor(current));
+        const double old_value =
+            stage_rule.length->smoothedLength(current, layout, 0.0, nullptr, nullptr);
+        const double new_value =
+            next.length->smoothedLength(current, layout, 0.0, nullptr, nullptr);
+        stage_rule = std::move(next);
+        if (std::abs(old_value - new_value) <= kRuleAgreement * new_value) break;
+        running = runStage(epsilon, tolerance);
+      }
     }
 
-    ControlPoints final_points = bezier.points;
-    layout.scatter(final_x.data(), final_points);
-    ControlPoints gradient = ControlPoints::Zero(final_points.rows(), final_points.cols());
-    const double value = arcLengthFixed(final_points, rule, &gradient);
-    std::vector<double> movable_gradient(static_cast<size_t>(layout.size()));
-    layout.gatherGradient(gradient, movable_gradient.data());
-    double gradient_norm = 0.0;
-    for (double g : movable_gradient) gradient_norm += g * g;
-    gradient_norm = std::sqrt(gradient_norm);
+    const ControlPoints final_points = curveAt(x);
+    // L on the final rule, evaluated with the basis derivatives (stable, unlike a power-form
+    // evaluation, when a high-degree minimizer has huge alternating control points).
+    const double value =
+        stage_rule.length->smoothedLength(final_points, layout, 0.0, nullptr, nullptr);
+    const double adaptive_value = arcLength(BezierCurve(final_points)).value;
+    std::vector<double> gradient(static_cast<size_t>(layout.size()));
+    stage_rule.length->smoothedLength(final_points, layout, epsilon, gradient.data(), nullptr);
+    const double gradient_norm = norm(gradient);
 
+    Result result;
+    result.diagnostics.set("init", init);
     result.diagnostics.set("ipopt_status", status_text);
     result.diagnostics.set("iterations", static_cast<std::int64_t>(iterations));
     result.diagnostics.set("evaluations", static_cast<std::int64_t>(evaluations));
+    result.diagnostics.set("stages", static_cast<std::int64_t>(stages));
+    result.diagnostics.set("stage_summary", stage_summary);
+    result.diagnostics.set("final_smoothing", epsilon);
+    result.diagnostics.set("rule_nodes", static_cast<std::int64_t>(stage_rule.rule->nodes.size()));
     result.diagnostics.set("objective", value);
+    result.diagnostics.set("adaptive_objective", adaptive_value);
     result.diagnostics.set("gradient_norm", gradient_norm);
     result.diagnostics.set("relative_gradient_norm", gradient_norm);
     result.path.dim = bezier.dim();
     result.path.segments.push_back(BezierSegment{BezierCurve(final_points)});
 
-    const std::string facts = " (" + status_text + ", " + std::to_string(iterations) +
-                              " iterations, L = " + formatNumber(value) + ", gradient norm " +
-                              formatNumber(gradient_norm) + ")";
+    const std::string facts = " (" + status_text + ", " + std::to_string(stages) + " stages, " +
+                              std::to_string(iterations) +
+                              " iterations, L = " + formatNumber(value) +
+                              ", gradient norm of L_ε " + formatNumber(gradient_norm) +
+                              " at ε = " + formatNumber(epsilon) + ")";
     const std::string holds_iterate =
         finalized ? "; the path holds Ipopt's last iterate" : "; the path holds the initial guess";
     if (!std::isfinite(value)) {
@@ -298,25 +417,38 @@ class ExactLengthSolver final : public Solver {
       result.message = "the arc length is not finite at the final iterate" + facts;
       return result;
     }
+    if (layout.size() == 0) {
+      result.status = SolveStatus::kOk;
+      result.message = "no movable control point: the curve is fixed";
+      return result;
+    }
+    const bool last_stage_reached = epsilon <= kFinalSmoothingRelative * scale * (1 + 1e-12);
     switch (status) {
       case Ipopt::Solve_Succeeded:
-        result.status = SolveStatus::kOk;
-        result.message = layout.size() == 0 ? "no movable control point: the curve is fixed"
-                                            : "converged" + facts;
-        break;
       case Ipopt::Solved_To_Acceptable_Level:
-        result.status = SolveStatus::kOk;
-        result.message = "converged to Ipopt's acceptable level, not to 'tolerance'" + facts;
-        break;
       case Ipopt::Search_Direction_Becomes_Too_Small:
-        // Ipopt stops here when the Newton step is below rounding; the gradient decides.
-        if (gradient_norm <= kStationaryRelativeGradient) {
-          result.status = SolveStatus::kOk;
-          result.message = "converged to rounding precision, gradient small" + facts;
-        } else {
+        if (!last_stage_reached) {
+          result.status = SolveStatus::kNotConverged;
+          result.message = "the continuation stopped before its last stage" + facts + holds_iterate;
+        } else if (status == Ipopt::Search_Direction_Becomes_Too_Small &&
+                   gradient_norm > kStationaryRelativeGradient) {
+          // Ipopt stops here when the Newton step is below rounding; the gradient decides.
           result.status = SolveStatus::kNotConverged;
           result.message =
               "search direction too small away from a stationary point" + facts + holds_iterate;
+        } else if (std::abs(value - adaptive_value) > kRuleAgreement * adaptive_value) {
+          result.status = SolveStatus::kNumericalFailure;
+          result.message =
+              "the fixed quadrature rule does not resolve the final curve (fixed-rule L = " +
+              formatNumber(value) + ", adaptive " + formatNumber(adaptive_value) + ")" + facts +
+              holds_iterate;
+        } else {
+          result.status = SolveStatus::kOk;
+          result.message = std::string(status == Ipopt::Solved_To_Acceptable_Level
+                                           ? "converged to Ipopt's acceptable level, not to "
+                                             "'tolerance'"
+                                           : "converged") +
+                           "; within ε of the minimum length" + facts;
         }
         break;
       case Ipopt::Maximum_Iterations_Exceeded:
@@ -350,16 +482,17 @@ class ExactLengthSolver final : public Solver {
 
  private:
   static Ipopt::ApplicationReturnStatus runIpopt(const ParamValues& params,
-                                                 const Ipopt::SmartPtr<ArcLengthNlp>& nlp) {
+                                                 const Ipopt::SmartPtr<SmoothedLengthNlp>& nlp,
+                                                 double tolerance, long max_iterations,
+                                                 double max_time) {
     try {
       // Console output off (print_level 0, no banner): the CLI's stdout must stay pure JSON.
       Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
       app->Options()->SetIntegerValue("print_level", 0);
       app->Options()->SetStringValue("sb", "yes");
-      app->Options()->SetNumericValue("tol", params.real("tolerance"));
-      app->Options()->SetIntegerValue("max_iter",
-                                      static_cast<int>(params.integer("max_iterations")));
-      app->Options()->SetNumericValue("max_cpu_time", params.real("max_time_s"));
+      app->Options()->SetNumericValue("tol", tolerance);
+      app->Options()->SetIntegerValue("max_iter", static_cast<int>(max_iterations));
+      app->Options()->SetNumericValue("max_cpu_time", max_time);
       app->Options()->SetStringValue("hessian_approximation", params.choice("hessian"));
       // An empty file name: do not read an "ipopt.opt" from the working directory.
       if (const auto status = app->Initialize(""); status != Ipopt::Solve_Succeeded) {

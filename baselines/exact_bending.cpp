@@ -30,6 +30,7 @@
 #include "baselines/graded_rule.hpp"
 #include "baselines/initial_guess.hpp"
 #include "baselines/movable_coordinates.hpp"
+#include "solvers/curve_geometry.hpp"
 #include "solvers/exact_functionals.hpp"
 #include "solvers/solver.hpp"
 
@@ -47,6 +48,14 @@ constexpr int kFineRuleIntervals = 128;
 constexpr long kMaxNonFiniteEvaluations = 20;
 // Value reported to NLopt in place of a non-finite objective, so that line searches back off.
 constexpr double kNonFiniteSubstitute = 1e300;
+// A candidate whose exact minimum speed is below this fraction of its mean speed (= L) is a
+// near-cusp: its curvature spike can fall between the fixed rule's nodes (the rule then sees a
+// tiny ∫κ²ds where the true value is huge), so its value is the adaptive bendingEnergy.
+constexpr double kNearCuspSpeedRelative = 0.1;
+// ∫κ²ds scales like 1/size: on some problems (e.g. a U-turn) it decreases towards 0 as the curve
+// grows without bound, and has no minimizer. A candidate whose control points reach farther than
+// this many fixed-point scales from the first point stops the run (status not_converged).
+constexpr double kRunawayExtent = 1e3;
 
 const std::vector<std::string>& algorithmNames() {
   static const std::vector<std::string> names{"LD_LBFGS", "LD_SLSQP", "LN_BOBYQA", "LN_SBPLX"};
@@ -97,6 +106,7 @@ std::string resultName(nlopt::result code) {
 struct BendingObjective {
   const MovableCoordinates* layout = nullptr;
   const QuadratureRule* rule = nullptr;
+  const QuadratureRule* fine_rule = nullptr;  // gradient of a near-cusp candidate
   double x_scale = 1.0;
   double value_scale = 1.0;
   ControlPoints points;  // fixed rows set; movable rows overwritten per evaluation
@@ -104,6 +114,8 @@ struct BendingObjective {
   std::vector<double> x;  // true units
   long evaluations = 0;
   long non_finite = 0;
+  long near_cusp = 0;    // evaluations valued by the adaptive bendingEnergy
+  bool runaway = false;  // a candidate reached kRunawayExtent
   std::vector<double> best_x;
   double best_value = std::numeric_limits<double>::infinity();
 
@@ -113,7 +125,24 @@ struct BendingObjective {
     x.resize(static_cast<size_t>(size));
     for (int k = 0; k < size; ++k) x[static_cast<size_t>(k)] = scaled_x[k] * x_scale;
     layout->scatter(x.data(), points);
-    const double value = bendingEnergyFixed(points, *rule, scaled_grad ? &gradient : nullptr);
+    double extent = 0.0;
+    for (Eigen::Index i = 1; i < points.rows(); ++i) {
+      extent = std::max(extent, (points.row(i) - points.row(0)).norm());
+    }
+    if (extent > kRunawayExtent * x_scale) {
+      runaway = true;
+      throw nlopt::forced_stop();
+    }
+    double value = bendingEnergyFixed(points, *rule, scaled_grad ? &gradient : nullptr);
+    const BezierCurve curve(points);
+    if (std::isfinite(value) &&
+        minSpeed(curve).value < kNearCuspSpeedRelative * arcLengthFixed(points, *rule, nullptr)) {
+      // The true value (huge near a cusp), so that line searches back off; the gradient from a
+      // finer rule (only its direction matters there).
+      ++near_cusp;
+      value = bendingEnergy(curve).value;
+      if (scaled_grad) bendingEnergyFixed(points, *fine_rule, &gradient);
+    }
     bool finite = std::isfinite(value);
     if (scaled_grad && finite) {
       layout->gatherGradient(gradient, scaled_grad);
@@ -254,6 +283,7 @@ class ExactBendingSolver final : public Solver {
     const double scale = fixedPointScale(bezier);
     objective.x_scale = scale;
     const QuadratureRule& fine_rule = gaussLegendreRule(kFineRulePoints, kFineRuleIntervals);
+    objective.fine_rule = &fine_rule;
     // Does the fixed rule integrate the curve at x as the adaptive metric does?
     auto ruleResolves = [&](const QuadratureRule& fixed_rule, const std::vector<double>& at) {
       ControlPoints p = bezier.points;
@@ -323,6 +353,8 @@ class ExactBendingSolver final : public Solver {
     result.diagnostics.set("evaluations", static_cast<std::int64_t>(objective.evaluations));
     result.diagnostics.set("iterations", static_cast<std::int64_t>(objective.evaluations));
     result.diagnostics.set("restarts", static_cast<std::int64_t>(restarts));
+    result.diagnostics.set("near_cusp_evaluations", static_cast<std::int64_t>(objective.near_cusp));
+    result.diagnostics.set("runaway", std::string(objective.runaway ? "yes" : "no"));
     result.diagnostics.set("objective", state.value);
     result.diagnostics.set("gradient_norm", state.gradient_norm);
     result.diagnostics.set("relative_gradient_norm", state.relative_gradient);
@@ -340,6 +372,15 @@ class ExactBendingSolver final : public Solver {
     }
     result.diagnostics.set("adaptive_objective", adaptive_value);
     result.diagnostics.set("fine_rule", std::string(objective.rule == &fine_rule ? "yes" : "no"));
+    if (objective.runaway) {
+      result.status = SolveStatus::kNotConverged;
+      result.message =
+          "no minimizer: ∫κ²ds keeps decreasing as the curve grows (a candidate reached " +
+          formatNumber(kRunawayExtent) +
+          " fixed-point scales; ∫κ²ds scales like 1/size, its infimum here is not attained)" +
+          facts + holds_iterate;
+      return result;
+    }
     if (std::abs(adaptive_value - state.value) >
         kRuleAgreement * std::max(adaptive_value, 1.0 / scale)) {
       result.status = SolveStatus::kNumericalFailure;

@@ -82,26 +82,41 @@ TEST(ExactBending, NoWorseThanCompositeAndStationaryOnBuiltProblems) {
   }
 }
 
+// The U-turn of corpus-3d-descent-deg8 has no minimizer: ∫κ²ds scales like 1/size and
+// decreases towards 0 as the interior control points run away. The solver must say so (never
+// "ok"), and the curve it returns must show it: far lower true energy than the composite
+// (w1=0, w2=1) curve, and far larger.
+void expectRunaway(const Problem& problem, const Result& result) {
+  EXPECT_EQ(result.status, SolveStatus::kNotConverged) << problem.name << ": " << result.message;
+  EXPECT_NE(result.message.find("no minimizer"), std::string::npos) << result.message;
+  EXPECT_EQ(diagnosticText(result, "runaway"), "yes");
+  const ControlPoints points = resultPoints(result);
+  testing::expectFixedPointsExact(problem, points);
+  const ControlPoints composite = compositeCurve(problem, {0, 1, 0, 0});
+  EXPECT_LT(adaptiveBending(points), 0.1 * adaptiveBending(composite)) << problem.name;
+  EXPECT_GT(testing::adaptiveLength(points), 100 * testing::adaptiveLength(composite));
+}
+
 TEST(ExactBending, NoWorseThanCompositeAndStationaryOnCorpus) {
   const auto problems = testing::corpusProblems();
   if (problems.empty()) GTEST_SKIP() << "data/scenarios has no single-Bézier scenario yet";
   for (const Problem& problem : problems) {
-    if (problem.name == "corpus-3d-descent-deg8") continue;  // see the next test
-    expectOptimal(problem, solveWith(solver(), problem, {{"init", std::string("composite")}}));
+    const Result result = solveWith(solver(), problem, {{"init", std::string("composite")}});
+    if (problem.name == "corpus-3d-descent-deg8") {
+      expectRunaway(problem, result);
+    } else {
+      expectOptimal(problem, result);
+    }
   }
 }
 
-TEST(ExactBending, LinearStartOnCorpusIsOptimalOrAnHonestFailure) {
-  // From the linear guess the optimizer can slide into a near-cusp whose curvature spike falls
-  // between the quadrature nodes (seen on corpus-3d-descent-deg8, a U-turn): the solver must
-  // then report a failure, never a fake optimum.
+TEST(ExactBending, LinearStartOnCorpus) {
   for (const Problem& problem : testing::corpusProblems()) {
     const Result result = solveWith(solver(), problem, {{"init", std::string("linear")}});
-    if (result.ok()) {
-      expectOptimal(problem, result);
+    if (problem.name == "corpus-3d-descent-deg8") {
+      expectRunaway(problem, result);
     } else {
-      EXPECT_EQ(result.status, SolveStatus::kNumericalFailure) << problem.name << result.message;
-      EXPECT_NE(result.message.find("does not resolve"), std::string::npos) << result.message;
+      expectOptimal(problem, result);
     }
   }
 }

@@ -49,6 +49,22 @@ void expectOptimal(const Problem& problem, const Result& result) {
   const double composite_length = adaptiveLength(compositeCurve(problem, {1, 0, 0, 0}));
   EXPECT_LE(length, composite_length * (1 + 1e-12)) << problem.name;
   EXPECT_LT(fdGradientNorm(problem, points), 1e-5) << problem.name << ": " << result.message;
+  // L is convex: at a minimizer no coordinate step decreases the adaptive length (this holds at
+  // a non-smooth minimizer too, where a finite-difference gradient need not be small).
+  const auto bezier = bezierTemplate(problem);
+  for (double step : {1e-3, 1e-6}) {
+    for (int i = 0; i < points.rows(); ++i) {
+      if (!bezier->isMovable(i)) continue;
+      for (int c = 0; c < points.cols(); ++c) {
+        for (double sign : {-1.0, 1.0}) {
+          ControlPoints moved = points;
+          moved(i, c) += sign * step * chord(problem);
+          EXPECT_GE(adaptiveLength(moved), length * (1 - 1e-13))
+              << problem.name << " step " << step;
+        }
+      }
+    }
+  }
   EXPECT_NEAR(diagnosticNumber(result, "objective"), length, 1e-11 * length) << problem.name;
 }
 
@@ -110,6 +126,76 @@ TEST(ArcLengthHessian, MatchesFiniteDifferencesOfTheGradient) {
         Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(hessian).eigenvalues();
     EXPECT_GT(eigenvalues.minCoeff(), -1e-12 * hessian.norm()) << problem.name;
   }
+}
+
+TEST(ArcLengthHessian, SmoothedLengthDerivativesMatchFiniteDifferences) {
+  // L_ε, its gradient and its Hessian against central differences, at a curve with a slow
+  // point (the composite E1 minimizer of degree 10) and ε from large to tiny.
+  const QuadratureRule& rule = endGradedGaussLegendreRule();
+  const Problem problem = testing::testProblems()[2];
+  const auto bezier = bezierTemplate(problem);
+  ASSERT_TRUE(bezier);
+  const ControlPoints points = compositeCurve(problem, {1, 0, 0, 0});
+  const MovableCoordinates layout(bezier->degree(), bezier->dim(), bezier->movable);
+  const ArcLengthHessian length(bezier->degree(), rule);
+  const std::vector<double> x = layout.gather(points);
+  const double h = 1e-6 * chord(problem);
+  for (double epsilon : {1e-1, 1e-4, 1e-8}) {
+    std::vector<double> gradient(static_cast<size_t>(layout.size()));
+    Eigen::MatrixXd hessian;
+    const double value = length.smoothedLength(points, layout, epsilon, gradient.data(), &hessian);
+    // L ≤ L_ε ≤ L + ε.
+    const double unsmoothed = arcLengthFixed(points, rule, nullptr);
+    EXPECT_GE(value, unsmoothed - 1e-13 * unsmoothed);
+    EXPECT_LE(value, unsmoothed + epsilon + 1e-13 * unsmoothed);
+    for (int k = 0; k < layout.size(); ++k) {
+      auto at = [&](double shift, std::vector<double>* g) {
+        std::vector<double> y = x;
+        y[static_cast<size_t>(k)] += shift;
+        ControlPoints moved = points;
+        layout.scatter(y.data(), moved);
+        return length.smoothedLength(moved, layout, epsilon, g ? g->data() : nullptr, nullptr);
+      };
+      std::vector<double> plus(gradient.size());
+      std::vector<double> minus(gradient.size());
+      const double fd = (at(h, &plus) - at(-h, &minus)) / (2 * h);
+      EXPECT_NEAR(gradient[static_cast<size_t>(k)], fd, 1e-7) << "ε=" << epsilon << " k=" << k;
+      for (int l = 0; l < layout.size(); ++l) {
+        const double fd2 = (plus[static_cast<size_t>(l)] - minus[static_cast<size_t>(l)]) / (2 * h);
+        EXPECT_NEAR(hessian(l, k), fd2, 1e-6 * hessian.norm()) << "ε=" << epsilon;
+      }
+    }
+  }
+}
+
+TEST(CurveAdaptedRule, IntegratesAKinkAndAFastEnd) {
+  // ∫0^1 |t − c| dt = (c² + (1−c)²)/2 with c irrational-ish (no breakpoint there): the
+  // end-graded rule alone is off by far more, the adapted rule is exact to rounding.
+  const double c = 0.3713;
+  auto kink = [&](double t) { return std::abs(t - c); };
+  const double exact = 0.5 * (c * c + (1 - c) * (1 - c));
+  const QuadratureRule adapted = curveAdaptedGaussLegendreRule(kink, 1e-16, 4000);
+  double value = 0.0;
+  double weights = 0.0;
+  for (size_t q = 0; q < adapted.nodes.size(); ++q) {
+    value += adapted.weights[q] * kink(adapted.nodes[q]);
+    weights += adapted.weights[q];
+  }
+  EXPECT_NEAR(weights, 1.0, 1e-14);
+  EXPECT_NEAR(value, exact, 1e-14);
+  const QuadratureRule& fixed = endGradedGaussLegendreRule();
+  double fixed_value = 0.0;
+  for (size_t q = 0; q < fixed.nodes.size(); ++q)
+    fixed_value += fixed.weights[q] * kink(fixed.nodes[q]);
+  EXPECT_GT(std::abs(fixed_value - exact), 1e-7);
+  // A steep end: ∫0^1 1/√(t + 1e−6) dt = 2(√(1 + 1e−6) − √1e−6).
+  auto steep = [](double t) { return 1.0 / std::sqrt(t + 1e-6); };
+  const QuadratureRule steep_rule = curveAdaptedGaussLegendreRule(steep, 1e-15, 4000);
+  double steep_value = 0.0;
+  for (size_t q = 0; q < steep_rule.nodes.size(); ++q) {
+    steep_value += steep_rule.weights[q] * steep(steep_rule.nodes[q]);
+  }
+  EXPECT_NEAR(steep_value, 2 * (std::sqrt(1 + 1e-6) - std::sqrt(1e-6)), 1e-12);
 }
 
 TEST(ExactLength, FixedRuleMatchesAdaptiveUpToDegree20) {

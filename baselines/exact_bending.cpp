@@ -7,6 +7,14 @@
 // 20 (checked against the adaptive bendingEnergy in tests/baselines/exact_bending_test.cpp). The
 // fixed points are never touched.
 //
+// Near-cusps: a candidate whose exact minimum speed (minSpeed, root-found) is below a tenth of its
+// mean speed can hide a curvature spike between the nodes; such a candidate is valued by the
+// adaptive bendingEnergy (the true, large value, so line searches back off). Runaway: ∫κ²ds
+// scales like 1/size, and on some problems (the U-turn corpus-3d-descent-deg8) it decreases
+// towards 0 as the interior points run off: a candidate reaching 1e3 fixed-point scales stops
+// the run with status not_converged ("no minimizer"). Diagnostics add near_cusp_evaluations,
+// runaway (yes/no), adaptive_objective and fine_rule.
+//
 // Parameters: algorithm, rel_tolerance, gradient_tolerance, max_evaluations, max_time_s, init
 // (see specs below). NLopt is restarted from the best point while it stops with the relative
 // gradient norm above gradient_tolerance (at most 20 restarts, within the budgets).

@@ -103,7 +103,7 @@ ParamSpec ParamSpec::choice(std::string name, std::vector<std::string> choices,
 }
 
 double ParamValues::real(std::string_view name) const {
-  const auto it = values_.find(std::string(name));
+  const auto it = values_.find(name);
   if (it == values_.end()) throw std::logic_error("parameter '" + std::string(name) + "' not set");
   return std::get<double>(it->second);
 }
@@ -113,7 +113,7 @@ long ParamValues::integer(std::string_view name) const {
 }
 
 const std::string& ParamValues::choice(std::string_view name) const {
-  const auto it = values_.find(std::string(name));
+  const auto it = values_.find(name);
   if (it == values_.end()) throw std::logic_error("parameter '" + std::string(name) + "' not set");
   return std::get<std::string>(it->second);
 }

@@ -2,6 +2,7 @@
 // runner can list, set and validate them without knowing the solver.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 #include <string_view>
@@ -18,7 +19,7 @@ enum class ParamType { kReal, kInteger, kChoice };
 struct ParamSpec {
   std::string name;
   ParamType type = ParamType::kReal;
-  std::string description;  // one line, with the unit
+  std::string description;      // one line, with the unit
   double default_number = 0.0;  // kReal, kInteger
   double min = 0.0;             // inclusive bounds for kReal, kInteger
   double max = 0.0;
@@ -37,7 +38,8 @@ using ParamValue = std::variant<double, std::string>;
 
 /// Parameter values by name. As given (a setting) it holds only what was set; resolved it holds a
 /// value for every declared parameter.
-using ParamSettings = std::map<std::string, ParamValue>;
+using ParamSettings =
+    std::map<std::string, ParamValue, std::less<>>;  // transparent: find(string_view)
 
 /// A complete, validated set of values for one solver's declared parameters.
 class ParamValues {
@@ -48,7 +50,7 @@ class ParamValues {
   double real(std::string_view name) const;   // kReal or kInteger
   long integer(std::string_view name) const;  // kInteger
   const std::string& choice(std::string_view name) const;
-  bool has(std::string_view name) const { return values_.find(std::string(name)) != values_.end(); }
+  bool has(std::string_view name) const { return values_.find(name) != values_.end(); }
   const ParamSettings& all() const { return values_; }
 
  private:

@@ -35,6 +35,7 @@ void Diagnostics::set(std::string key, DiagnosticValue value) {
       return;
     }
   }
+  if (entries_.empty()) entries_.reserve(8);  // one allocation for a typical solver's entries
   entries_.emplace_back(std::move(key), std::move(value));
 }
 

@@ -50,7 +50,7 @@ class Diagnostics {
 struct Result {
   /// Defaults make an unfilled result obvious: not ok, with a message saying so.
   SolveStatus status = SolveStatus::kInternalError;
-  std::string message = "solver returned no result";
+  std::string message = "no result set";  // short: fits the small-string buffer, no allocation
   /// The path. On success it is non-empty and starts and ends at the problem's poses. On failure
   /// it may be empty or hold the last iterate (then message says so); the harness measures it
   /// only when status is kOk.

@@ -279,6 +279,9 @@ class ExactLengthSolver final : public Solver {
   std::string_view description() const override {
     return "minimizes the exact arc length ∫|P'| dt over the movable control points (Ipopt)";
   }
+  // Ipopt 3.11's MUMPS linear solver keeps global state: two solves at once crash (seen with
+  // the runner's --jobs 2), so the runner must serialize this solver.
+  bool allowsConcurrentSolves() const override { return false; }
   const std::vector<ParamSpec>& parameters() const override {
     static const std::vector<ParamSpec> specs{
         ParamSpec::real("tolerance", 1e-10, 1e-14, 1e-1,

@@ -38,6 +38,7 @@
 #include "baselines/graded_rule.hpp"
 #include "baselines/initial_guess.hpp"
 #include "baselines/movable_coordinates.hpp"
+#include "baselines/nlopt_result_name.hpp"
 #include "solvers/curve_geometry.hpp"
 #include "solvers/exact_functionals.hpp"
 #include "solvers/solver.hpp"
@@ -75,35 +76,6 @@ nlopt::algorithm algorithmFromName(const std::string& name) {
   if (name == "LN_BOBYQA") return nlopt::LN_BOBYQA;
   if (name == "LN_SBPLX") return nlopt::LN_SBPLX;
   return nlopt::LD_LBFGS;
-}
-
-std::string resultName(nlopt::result code) {
-  switch (code) {
-    case nlopt::FAILURE:
-      return "FAILURE";
-    case nlopt::INVALID_ARGS:
-      return "INVALID_ARGS";
-    case nlopt::OUT_OF_MEMORY:
-      return "OUT_OF_MEMORY";
-    case nlopt::ROUNDOFF_LIMITED:
-      return "ROUNDOFF_LIMITED";
-    case nlopt::FORCED_STOP:
-      return "FORCED_STOP";
-    case nlopt::SUCCESS:
-      return "SUCCESS";
-    case nlopt::STOPVAL_REACHED:
-      return "STOPVAL_REACHED";
-    case nlopt::FTOL_REACHED:
-      return "FTOL_REACHED";
-    case nlopt::XTOL_REACHED:
-      return "XTOL_REACHED";
-    case nlopt::MAXEVAL_REACHED:
-      return "MAXEVAL_REACHED";
-    case nlopt::MAXTIME_REACHED:
-      return "MAXTIME_REACHED";
-    default:
-      return "UNKNOWN(" + std::to_string(static_cast<int>(code)) + ")";
-  }
 }
 
 // The objective NLopt calls, in dimensionless units: NLopt sees x̃ = x / x_scale and
@@ -258,28 +230,19 @@ class ExactBendingSolver final : public Solver {
                            "maximum number of objective evaluations (over all restarts)"),
         ParamSpec::real("max_time_s", 10.0, 1e-9, 86400.0,
                         "maximum wall time in seconds (over all restarts)"),
-        ParamSpec::choice("init", {std::string(kInitLinear), std::string(kInitComposite)},
-                          std::string(kInitLinear),
-                          "start: linear (movable points evenly spaced between fixed "
-                          "neighbours) or composite (the w1=0,w2=1 composite minimizer)"),
+        initParamSpec("w1=0,w2=1"),
     };
     return specs;
   }
 
  protected:
   Result solveImpl(const Problem& problem, const ParamValues& params) const override {
-    auto bezier_or = bezierTemplate(problem);
-    if (!bezier_or) return Result::failure(SolveStatus::kInvalidInput, bezier_or.error());
-    BezierTemplate bezier = std::move(bezier_or).value();
-
     const std::string& init = params.choice("init");
     CompositeWeights bending_weights;
     bending_weights.w = {0.0, 1.0, 0.0, 0.0};
-    const InitialGuess policy =
-        init == kInitComposite ? InitialGuess::kComposite : InitialGuess::kLinear;
-    if (auto status = applyInitialGuess(bezier, policy, bending_weights); !status) {
-      return Result::failure(SolveStatus::kInvalidInput, status.error());
-    }
+    auto bezier_or = startingTemplate(problem, init, bending_weights);
+    if (!bezier_or) return Result::failure(SolveStatus::kInvalidInput, bezier_or.error());
+    BezierTemplate bezier = std::move(bezier_or).value();
 
     const MovableCoordinates layout(bezier.degree(), bezier.dim(), bezier.movable);
     const QuadratureRule& rule = endGradedGaussLegendreRule();
@@ -357,7 +320,7 @@ class ExactBendingSolver final : public Solver {
     layout.scatter(x.data(), final_points);
     result.path.dim = bezier.dim();
     result.path.segments.push_back(BezierSegment{BezierCurve(final_points)});
-    result.diagnostics.set("nlopt_result", resultName(code));
+    result.diagnostics.set("nlopt_result", nloptResultName(code));
     result.diagnostics.set("evaluations", static_cast<std::int64_t>(objective.evaluations));
     result.diagnostics.set("iterations", static_cast<std::int64_t>(objective.evaluations));
     result.diagnostics.set("restarts", static_cast<std::int64_t>(restarts));
@@ -369,9 +332,10 @@ class ExactBendingSolver final : public Solver {
     result.diagnostics.set("init", init);
 
     const std::string facts =
-        " (" + resultName(code) + ", " + std::to_string(objective.evaluations) + " evaluations, " +
-        std::to_string(restarts) + " restarts, ∫κ²ds = " + formatNumber(state.value) +
-        ", relative gradient norm " + formatNumber(state.relative_gradient) + ")";
+        " (" + nloptResultName(code) + ", " + std::to_string(objective.evaluations) +
+        " evaluations, " + std::to_string(restarts) +
+        " restarts, ∫κ²ds = " + formatNumber(state.value) + ", relative gradient norm " +
+        formatNumber(state.relative_gradient) + ")";
     const std::string holds_iterate = "; the path holds the best iterate found";
     if (!std::isfinite(state.value)) {
       result.status = SolveStatus::kNumericalFailure;

@@ -293,28 +293,19 @@ class ExactLengthSolver final : public Solver {
                         "Ipopt 'max_cpu_time': maximum CPU time in seconds, over all stages"),
         ParamSpec::choice("hessian", {"exact", "limited-memory"}, "exact",
                           "exact Hessian or Ipopt's limited-memory quasi-Newton approximation"),
-        ParamSpec::choice("init", {std::string(kInitLinear), std::string(kInitComposite)},
-                          std::string(kInitLinear),
-                          "start: linear (movable points evenly spaced between fixed "
-                          "neighbours) or composite (the w1=1,w2=0 composite minimizer)"),
+        initParamSpec("w1=1,w2=0"),
     };
     return specs;
   }
 
  protected:
   Result solveImpl(const Problem& problem, const ParamValues& params) const override {
-    auto bezier_or = bezierTemplate(problem);
-    if (!bezier_or) return Result::failure(SolveStatus::kInvalidInput, bezier_or.error());
-    BezierTemplate bezier = std::move(bezier_or).value();
-
     const std::string& init = params.choice("init");
     CompositeWeights stretch_weights;
     stretch_weights.w = {1.0, 0.0, 0.0, 0.0};
-    const InitialGuess policy =
-        init == kInitComposite ? InitialGuess::kComposite : InitialGuess::kLinear;
-    if (auto status = applyInitialGuess(bezier, policy, stretch_weights); !status) {
-      return Result::failure(SolveStatus::kInvalidInput, status.error());
-    }
+    auto bezier_or = startingTemplate(problem, init, stretch_weights);
+    if (!bezier_or) return Result::failure(SolveStatus::kInvalidInput, bezier_or.error());
+    BezierTemplate bezier = std::move(bezier_or).value();
 
     const MovableCoordinates layout(bezier.degree(), bezier.dim(), bezier.movable);
     const double scale = fixedPointScale(bezier);

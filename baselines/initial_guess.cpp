@@ -45,4 +45,23 @@ Status applyInitialGuess(BezierTemplate& bezier, InitialGuess policy,
   return okStatus();
 }
 
+ParamSpec initParamSpec(std::string_view composite_meaning) {
+  return ParamSpec::choice(
+      "init", {std::string(kInitLinear), std::string(kInitComposite)}, std::string(kInitLinear),
+      "start: linear (movable points evenly spaced between fixed neighbours) or composite (the " +
+          std::string(composite_meaning) + " composite minimizer)");
+}
+
+Expected<BezierTemplate> startingTemplate(const Problem& problem, std::string_view init,
+                                          const CompositeWeights& composite_weights) {
+  auto bezier = bezierTemplate(problem);
+  if (!bezier) return bezier;
+  const InitialGuess policy =
+      init == kInitComposite ? InitialGuess::kComposite : InitialGuess::kLinear;
+  if (auto status = applyInitialGuess(*bezier, policy, composite_weights); !status) {
+    return Error{status.error()};
+  }
+  return bezier;
+}
+
 }  // namespace smoothbench

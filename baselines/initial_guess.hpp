@@ -9,6 +9,7 @@
 
 #include "solvers/composite_energy.hpp"
 #include "solvers/expected.hpp"
+#include "solvers/parameters.hpp"
 #include "solvers/problem.hpp"
 
 namespace smoothbench {
@@ -24,5 +25,14 @@ inline constexpr std::string_view kInitComposite = "composite";
 /// composite system is singular (kComposite).
 Status applyInitialGuess(BezierTemplate& bezier, InitialGuess policy,
                          const CompositeWeights& composite_weights);
+
+/// The ParamSpec "init" both optimizing baselines declare; `composite_meaning` names the weights
+/// used for init=composite, e.g. "w1=0,w2=1".
+ParamSpec initParamSpec(std::string_view composite_meaning);
+
+/// The problem's Bézier template with its movable rows set by the "init" choice (kInitLinear or
+/// kInitComposite with `composite_weights`). Errors are the template's or the start's.
+Expected<BezierTemplate> startingTemplate(const Problem& problem, std::string_view init,
+                                          const CompositeWeights& composite_weights);
 
 }  // namespace smoothbench

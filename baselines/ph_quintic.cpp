@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "baselines/nlopt_result_name.hpp"
 #include "baselines/ph_hermite.hpp"
 #include "solvers/solver.hpp"
 
@@ -95,35 +96,6 @@ Candidate bestSpatialScan(const HermiteData& data, double v0, double v1, double 
     }
   }
   return best;
-}
-
-std::string nloptResultName(nlopt::result r) {
-  switch (r) {
-    case nlopt::FAILURE:
-      return "FAILURE";
-    case nlopt::INVALID_ARGS:
-      return "INVALID_ARGS";
-    case nlopt::OUT_OF_MEMORY:
-      return "OUT_OF_MEMORY";
-    case nlopt::ROUNDOFF_LIMITED:
-      return "ROUNDOFF_LIMITED";
-    case nlopt::FORCED_STOP:
-      return "FORCED_STOP";
-    case nlopt::SUCCESS:
-      return "SUCCESS";
-    case nlopt::STOPVAL_REACHED:
-      return "STOPVAL_REACHED";
-    case nlopt::FTOL_REACHED:
-      return "FTOL_REACHED";
-    case nlopt::XTOL_REACHED:
-      return "XTOL_REACHED";
-    case nlopt::MAXEVAL_REACHED:
-      return "MAXEVAL_REACHED";
-    case nlopt::MAXTIME_REACHED:
-      return "MAXTIME_REACHED";
-    default:
-      return "UNKNOWN";
-  }
 }
 
 nlopt::algorithm algorithmByName(const std::string& name) {

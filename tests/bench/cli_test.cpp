@@ -15,6 +15,7 @@
 #include "bench/metrics.hpp"
 #include "bench/scenario_loader.hpp"
 #include "solvers/solver_registry.hpp"
+#include "support/temp_dir.hpp"
 
 namespace smoothbench {
 namespace {
@@ -43,27 +44,7 @@ std::string readFile(const std::filesystem::path& file) {
   return text.str();
 }
 
-class TempDir {
- public:
-  explicit TempDir(const std::string& purpose = "files") {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            (std::string("smoothbench-cli-test-") + std::to_string(getpid()) + "-" +
-             info->test_suite_name() + "-" + info->name() + "-" + purpose);
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path write(const std::string& name, const std::string& text) const {
-    const auto file = path_ / name;
-    std::ofstream(file) << text;
-    return file;
-  }
-
- private:
-  std::filesystem::path path_;
-};
+using TempDir = testing::ScopedTempDir;
 
 // Runs `smoothbench <args>` (args already shell-quoted where needed), capturing stdout and stderr.
 RunResult run(const std::string& args) {

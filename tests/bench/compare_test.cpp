@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "bench/results_io.hpp"
+#include "support/temp_dir.hpp"
 
 namespace smoothbench {
 namespace {
@@ -114,8 +115,8 @@ TEST(Compare, TimingOnlyWithATimeTolerance) {
 }
 
 TEST(Compare, CliExitsOneOnARegressionAndZeroOtherwise) {
-  const auto dir = std::filesystem::temp_directory_path() / "smoothbench_compare_cli_test";
-  std::filesystem::remove_all(dir);
+  const testing::ScopedTempDir temp("compare-cli");
+  const auto& dir = temp.path();
   ASSERT_TRUE(writeResultFiles(dir / "old", setOf({okRow("a", 6.0)})).ok());
   ASSERT_TRUE(writeResultFiles(dir / "same", setOf({okRow("a", 6.0)})).ok());
   ASSERT_TRUE(writeResultFiles(dir / "worse", setOf({okRow("a", 6.5)})).ok());

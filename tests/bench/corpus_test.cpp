@@ -10,6 +10,7 @@
 #include <string>
 
 #include "bench/sha256.hpp"
+#include "support/temp_dir.hpp"
 
 namespace smoothbench {
 namespace {
@@ -31,9 +32,8 @@ void writeText(const fs::path& file, const std::string& text) {
 class CorpusTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("smoothbench_corpus_test_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    temp_ = std::make_unique<testing::ScopedTempDir>("corpus");
+    dir_ = temp_->path();
     fs::remove_all(dir_);
     writeText(dir_ / "b.json", scenarioText("beta"));
     writeText(dir_ / "a.json", scenarioText("alpha"));
@@ -41,6 +41,7 @@ class CorpusTest : public ::testing::Test {
     writeText(dir_ / "notes.txt", "not a scenario");
   }
   void TearDown() override { fs::remove_all(dir_); }
+  std::unique_ptr<testing::ScopedTempDir> temp_;
   fs::path dir_;
 };
 

@@ -5,6 +5,7 @@
 #include "bench/reporter.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -130,8 +131,10 @@ ResultSet testResults() {
 const std::vector<std::string> kGoldenFiles = {"report.md", "table3.csv", "sweep.csv", "paired.csv",
                                                "failures.csv"};
 
+// A fresh directory, unique to this process (ctest runs tests in parallel).
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("smoothbench_reporter_test_" + name);
+  const fs::path dir = fs::temp_directory_path() /
+                       ("smoothbench-" + std::to_string(getpid()) + "-reporter-test-" + name);
   fs::remove_all(dir);
   return dir;
 }

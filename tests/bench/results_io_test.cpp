@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "bench/atomic_write.hpp"
+#include "support/temp_dir.hpp"
 
 namespace smoothbench {
 namespace {
@@ -208,8 +209,8 @@ TEST(ResultsJson, RejectsMalformedDocuments) {
 }
 
 TEST(ResultFiles, WriteThenReadAndOverwriteAtomically) {
-  const auto dir = std::filesystem::temp_directory_path() / "smoothbench_results_io_test";
-  std::filesystem::remove_all(dir);
+  const testing::ScopedTempDir temp("results-io");
+  const auto dir = temp / "out";
   ResultSet set;
   set.header.corpus_version = "sha256:1";
   set.rows = {fullRow()};
@@ -233,8 +234,8 @@ TEST(ResultFiles, WriteThenReadAndOverwriteAtomically) {
 }
 
 TEST(ResultFiles, FailedWriteLeavesThePreviousFileIntact) {
-  const auto dir = std::filesystem::temp_directory_path() / "smoothbench_atomic_test";
-  std::filesystem::remove_all(dir);
+  const testing::ScopedTempDir temp("atomic");
+  const auto dir = temp / "out";
   ASSERT_TRUE(writeFileAtomically(dir / "report.md", "good").ok());
   // A directory in the way of the rename makes the write fail after the temporary was written.
   std::filesystem::create_directories(dir / "blocked" / "inner");

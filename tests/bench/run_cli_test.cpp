@@ -10,6 +10,7 @@
 
 #include "bench/atomic_write.hpp"
 #include "bench/results_io.hpp"
+#include "support/temp_dir.hpp"
 
 namespace smoothbench {
 namespace {
@@ -19,11 +20,11 @@ namespace fs = std::filesystem;
 class RunCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "smoothbench_run_cli_test";
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    temp_ = std::make_unique<testing::ScopedTempDir>("run-cli");
+    dir_ = temp_->path();
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { temp_.reset(); }
+  std::unique_ptr<testing::ScopedTempDir> temp_;
 
   // Exit code of `smoothbench <arguments>`; stdout and stderr go to out.txt.
   int smoothbench(const std::string& arguments) {

@@ -10,6 +10,7 @@
 
 #include "bench/atomic_write.hpp"
 #include "bench/scenario_loader.hpp"
+#include "support/temp_dir.hpp"
 
 namespace smoothbench {
 namespace {
@@ -17,8 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(ScenarioGenerator, SameSeedGivesIdenticalFiles) {
-  const fs::path dir = fs::temp_directory_path() / "smoothbench_generator_test";
-  fs::remove_all(dir);
+  const testing::ScopedTempDir temp("generator");
+  const fs::path& dir = temp.path();
   const auto first = writeScenarioFamily("random-2d", 20, 7, dir / "first");
   const auto second = writeScenarioFamily("random-2d", 20, 7, dir / "second");
   const auto other = writeScenarioFamily("random-2d", 20, 8, dir / "other");
@@ -38,8 +39,8 @@ TEST(ScenarioGenerator, SameSeedGivesIdenticalFiles) {
 TEST(ScenarioGenerator, ScenarioDoesNotDependOnCount) {
   const auto alone = generateScenario("random-3d", 99, 5);
   ASSERT_TRUE(alone.ok());
-  const fs::path dir = fs::temp_directory_path() / "smoothbench_generator_count_test";
-  fs::remove_all(dir);
+  const testing::ScopedTempDir temp("generator-count");
+  const fs::path dir = temp / "out";
   const auto files = writeScenarioFamily("random-3d", 6, 99, dir);
   ASSERT_TRUE(files.ok());
   EXPECT_EQ(*readWholeFile(files->back()), alone->json_text);

@@ -2,6 +2,7 @@
 // hand-computed control points, and every bad input of the format's list rejected with a message
 // that names the file, the field, the value and the rule.
 #include "bench/scenario_loader.hpp"
+#include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -465,26 +466,7 @@ TEST(ScenarioLoaderErrors, SingularSystemIsLeftToTheSolver) {
 // ---------------------------------------------------------------------------------------------
 // Files
 
-class TempDir {
- public:
-  TempDir() {
-    path_ = std::filesystem::temp_directory_path() /
-            ("smoothbench-loader-test-" + std::to_string(getpid()) + "-" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path write(const std::string& name, const std::string& text) const {
-    const auto file = path_ / name;
-    std::ofstream(file) << text;
-    return file;
-  }
-
- private:
-  std::filesystem::path path_;
-};
+using TempDir = testing::ScopedTempDir;
 
 TEST(ScenarioFiles, LoadNamesTheFileInErrors) {
   TempDir dir;

@@ -15,3 +15,10 @@ foreach(test_source ${TEST_SOURCES})
   add_dependencies(${test_name} smoothbench)
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
+
+# The default corpus must still reproduce the committed reference report (timings aside).
+add_test(NAME ReferenceReport.DefaultCorpusMatchesCommittedReference
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:smoothbench> -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reference-check
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/reference_check.cmake)
+set_tests_properties(ReferenceReport.DefaultCorpusMatchesCommittedReference PROPERTIES TIMEOUT 300)

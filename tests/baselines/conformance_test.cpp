@@ -11,16 +11,12 @@
 
 #include "bench/metrics.hpp"
 #include "solvers/solver_registry.hpp"
+#include "support/points.hpp"
 
 namespace smoothbench {
 namespace {
 
-Point point(std::initializer_list<double> values) {
-  Point p(static_cast<Eigen::Index>(values.size()));
-  int i = 0;
-  for (double v : values) p(i++) = v;
-  return p;
-}
+using testing::point;
 
 Problem planarProblem(std::string name, Point goal, double goal_yaw_deg, int degree) {
   Problem problem;

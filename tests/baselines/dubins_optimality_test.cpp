@@ -8,15 +8,12 @@
 
 #include "bench/metrics.hpp"
 #include "solvers/solver_registry.hpp"
+#include "support/points.hpp"
 
 namespace smoothbench {
 namespace {
 
-Point point2(double x, double y) {
-  Point p(2);
-  p << x, y;
-  return p;
-}
+using testing::point;
 
 std::vector<Problem> planarProblems() {
   std::vector<Problem> problems;
@@ -31,9 +28,9 @@ std::vector<Problem> planarProblems() {
     problem.name = "dubins-optimality-" + std::to_string(index++);
     problem.dim = 2;
     problem.degree = c.degree;
-    problem.start.position = point2(0, 0);
+    problem.start.position = point(0, 0);
     problem.start.yaw_deg = c.start_yaw;
-    problem.goal.position = point2(c.gx, c.gy);
+    problem.goal.position = point(c.gx, c.gy);
     problem.goal.yaw_deg = c.goal_yaw;
     problem.weights = {{1.0, 0.0}, {0.5, 0.5}, {0.0, 1.0}};
     problems.push_back(problem);

@@ -14,9 +14,12 @@
 
 #include "baselines/dubins_geometry.hpp"
 #include "solvers/solver_registry.hpp"
+#include "support/points.hpp"
 
 namespace smoothbench {
 namespace {
+
+using testing::point;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = 180.0 / kPi;
@@ -59,13 +62,6 @@ PlanarPose flyCandidate(const PlanarPose& start, const DubinsCandidate& candidat
     }
   }
   return pose;
-}
-
-Point point(std::initializer_list<double> values) {
-  Point p(static_cast<Eigen::Index>(values.size()));
-  int i = 0;
-  for (double v : values) p(i++) = v;
-  return p;
 }
 
 Problem planarProblem(const PlanarPose& a, const PlanarPose& b, double radius) {
@@ -185,7 +181,7 @@ TEST(DubinsGeometry, GoalOnTheStartCircleIsOneArc) {
     const double h1 = a.heading + turn * theta;
     const PlanarPose b{a.x + turn * radius * (std::sin(h1) - std::sin(a.heading)),
                        a.y + turn * radius * (std::cos(a.heading) - std::cos(h1)), h1};
-    SCOPED_TRACE(testing::Message() << "trial " << trial);
+    SCOPED_TRACE(::testing::Message() << "trial " << trial);
     const DubinsPath2D path = shortestDubinsPath(a, b, radius);
     ASSERT_NEAR(path.length, radius * theta, 1e-9 * radius);
     // The same arc followed by a straight run, and a straight run followed by the arc.
@@ -228,7 +224,7 @@ TEST(DubinsGeometry, MatchesOmplAndEveryCandidateReachesTheGoal) {
     const PlanarPose b{a.x + spread * coordinate(rng), a.y + spread * coordinate(rng),
                        heading(rng)};
     const double radius = std::exp(log_radius(rng));
-    SCOPED_TRACE(testing::Message()
+    SCOPED_TRACE(::testing::Message()
                  << "trial " << trial << ": (" << a.x << ", " << a.y << ", " << a.heading
                  << ") -> (" << b.x << ", " << b.y << ", " << b.heading << "), radius " << radius);
 
@@ -273,7 +269,7 @@ TEST(DubinsSolver, PathChainsAndMeetsThePoses) {
     const PlanarPose b{a.x + spread * coordinate(rng), a.y + spread * coordinate(rng),
                        heading(rng)};
     const double radius = 0.5 + trial % 5;
-    SCOPED_TRACE(testing::Message() << "trial " << trial);
+    SCOPED_TRACE(::testing::Message() << "trial " << trial);
     const Problem problem = planarProblem(a, b, radius);
     const Result result = solveWith(problem);
     ASSERT_TRUE(result.ok()) << result.message;

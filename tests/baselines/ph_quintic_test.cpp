@@ -14,12 +14,15 @@
 
 #include "baselines/ph_hermite.hpp"
 #include "solvers/solver_registry.hpp"
+#include "support/points.hpp"
 
 namespace smoothbench {
 
 std::unique_ptr<Solver> makePhQuinticSolver();  // baselines/ph_quintic.cpp
 
 namespace {
+
+using testing::point;
 
 using Eigen::Vector2d;
 using Eigen::Vector3d;
@@ -296,13 +299,6 @@ Problem makeProblem(int dim, const Point& p0, double yaw0, double pitch0, const 
   problem.goal.yaw_deg = yaw5;
   problem.goal.pitch_deg = pitch5;
   return problem;
-}
-
-Point point(std::initializer_list<double> values) {
-  Point p(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index i = 0;
-  for (double v : values) p[i++] = v;
-  return p;
 }
 
 Problem planarProblem() {

@@ -1,6 +1,7 @@
 // JSON writers: the documented shapes, null for non-finite numbers, and doubles that read back
 // bit for bit.
 #include "bench/json_writer.hpp"
+#include "support/points.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,17 +14,7 @@
 namespace smoothbench {
 namespace {
 
-Point pt(double x, double y) {
-  Point p(2);
-  p << x, y;
-  return p;
-}
-
-Point pt(double x, double y, double z) {
-  Point p(3);
-  p << x, y, z;
-  return p;
-}
+using testing::point;
 
 TEST(JsonWriter, DoublesReadBackBitForBit) {
   std::mt19937_64 rng(12345);
@@ -48,15 +39,15 @@ TEST(JsonWriter, NonFiniteBecomesNull) {
   EXPECT_TRUE(numberToJson(std::nan("")).is_null());
   EXPECT_TRUE(numberToJson(std::numeric_limits<double>::infinity()).is_null());
   EXPECT_TRUE(numberToJson(std::optional<double>{}).is_null());
-  EXPECT_EQ(pointToJson(pt(1, std::nan(""))).dump(), "[1.0,null]");
+  EXPECT_EQ(pointToJson(point(1, std::nan(""))).dump(), "[1.0,null]");
 }
 
 TEST(JsonWriter, SegmentShapes) {
   ControlPoints points(3, 2);
   points << 0, 0, 1, 2, 3, 0;
   const Segment bezier = BezierSegment{BezierCurve(points)};
-  const Segment arc = ArcSegment{pt(1, 2, 3), 2.0, 0.5, -1.5, 0.25};
-  const Segment line = LineSegment{pt(0, 0), pt(4, 1)};
+  const Segment arc = ArcSegment{point(1, 2, 3), 2.0, 0.5, -1.5, 0.25};
+  const Segment line = LineSegment{point(0, 0), point(4, 1)};
   Path path;
   path.segments = {bezier, arc, line};
   const OutputJson j = pathToJson(path);

@@ -6,17 +6,14 @@
 #include <numbers>
 
 #include "solvers/quadrature.hpp"
+#include "support/points.hpp"
 
 namespace smoothbench {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using testing::point;
 
-Point point2(double x, double y) {
-  Point p(2);
-  p << x, y;
-  return p;
-}
+constexpr double kPi = std::numbers::pi;
 
 Problem problem2(Point start, double start_yaw, Point goal, double goal_yaw) {
   Problem problem;
@@ -29,7 +26,7 @@ Problem problem2(Point start, double start_yaw, Point goal, double goal_yaw) {
 }
 
 ArcSegment arc2(double cx, double cy, double radius, double start_angle, double sweep) {
-  return ArcSegment{point2(cx, cy), radius, start_angle, sweep, 0.0};
+  return ArcSegment{point(cx, cy), radius, start_angle, sweep, 0.0};
 }
 
 // Left quarter turn (radius 2) from (0,0) heading +x, straight 3 north, right quarter turn
@@ -38,13 +35,13 @@ Path arcLineArc() {
   Path path;
   path.dim = 2;
   path.segments.push_back(arc2(0, 2, 2, -kPi / 2, kPi / 2));
-  path.segments.push_back(LineSegment{point2(2, 2), point2(2, 5)});
+  path.segments.push_back(LineSegment{point(2, 2), point(2, 5)});
   path.segments.push_back(arc2(3, 5, 1, kPi, -kPi / 2));
   return path;
 }
 
 TEST(Metrics, ArcLineArcKnownAnswers) {
-  const PathMetrics m = computeMetrics(arcLineArc(), problem2(point2(0, 0), 0, point2(3, 6), 0));
+  const PathMetrics m = computeMetrics(arcLineArc(), problem2(point(0, 0), 0, point(3, 6), 0));
   EXPECT_NEAR(m.length, 1.5 * kPi + 3.0, 1e-14);
   EXPECT_EQ(m.length_error_estimate, 0.0);
   EXPECT_NEAR(m.max_curvature, 1.0, 1e-15);
@@ -67,8 +64,7 @@ TEST(Metrics, ArcLineArcKnownAnswers) {
 
 TEST(Metrics, EndPoseErrors) {
   // Goal 0.5 m off in y and 10° off in heading; start heading 90° off.
-  const PathMetrics m =
-      computeMetrics(arcLineArc(), problem2(point2(0, 0), 90, point2(3, 6.5), -10));
+  const PathMetrics m = computeMetrics(arcLineArc(), problem2(point(0, 0), 90, point(3, 6.5), -10));
   EXPECT_NEAR(m.start_position_error, 0.0, 1e-15);
   EXPECT_NEAR(m.goal_position_error, 0.5, 1e-15);
   EXPECT_NEAR(m.start_heading_error_deg, 90.0, 1e-12);
@@ -81,7 +77,7 @@ TEST(Metrics, SJoinOfEqualRadiiIsACurvatureJump) {
   path.dim = 2;
   path.segments.push_back(arc2(0, 1, 1, -kPi / 2, kPi / 2));  // (0,0) → (1,1) heading +y
   path.segments.push_back(arc2(2, 1, 1, kPi, -kPi / 2));      // (1,1) → (2,2) heading +x
-  const PathMetrics m = computeMetrics(path, problem2(point2(0, 0), 0, point2(2, 2), 0));
+  const PathMetrics m = computeMetrics(path, problem2(point(0, 0), 0, point(2, 2), 0));
   EXPECT_EQ(m.curvature_jumps, 1);
   EXPECT_NEAR(m.max_curvature_jump, 2.0, 1e-14);
   EXPECT_NEAR(m.max_tangent_jump_deg, 0.0, 1e-12);
@@ -91,9 +87,9 @@ TEST(Metrics, SJoinOfEqualRadiiIsACurvatureJump) {
 TEST(Metrics, CornerAndGap) {
   Path path;
   path.dim = 2;
-  path.segments.push_back(LineSegment{point2(0, 0), point2(1, 0)});
-  path.segments.push_back(LineSegment{point2(1, 0.25), point2(1, 2)});
-  const PathMetrics m = computeMetrics(path, problem2(point2(0, 0), 0, point2(1, 2), 90));
+  path.segments.push_back(LineSegment{point(0, 0), point(1, 0)});
+  path.segments.push_back(LineSegment{point(1, 0.25), point(1, 2)});
+  const PathMetrics m = computeMetrics(path, problem2(point(0, 0), 0, point(1, 2), 90));
   EXPECT_NEAR(m.max_tangent_jump_deg, 90.0, 1e-12);
   EXPECT_NEAR(m.max_join_gap, 0.25, 1e-15);
   EXPECT_EQ(m.curvature_jumps, 0);
@@ -147,8 +143,8 @@ TEST(Metrics, SingleBezierKnownAnswersAndInternalEnergies) {
   path.dim = 2;
   path.segments.push_back(BezierSegment{curve});
   const PathMetrics m = computeMetrics(
-      path, problem2(point2(-0.5, a * 0.25), std::atan2(-a, 1.0) * 180.0 / kPi,  // slope 2ax
-                     point2(1.0, a), std::atan2(2 * a, 1.0) * 180.0 / kPi));
+      path, problem2(point(-0.5, a * 0.25), std::atan2(-a, 1.0) * 180.0 / kPi,  // slope 2ax
+                     point(1.0, a), std::atan2(2 * a, 1.0) * 180.0 / kPi));
   // Length: 1.5 · ∫ √(1 + 4a²x²) dx over [−0.5, 1] / 1.5 = F(1) − F(−0.5), F the antiderivative.
   auto antiderivative = [a](double x) {
     const double u = 2 * a * x;
@@ -195,7 +191,7 @@ TEST(Metrics, C2JoinedBeziersHaveNoJumpsAndG1OnlyHasOne) {
   path.dim = 2;
   path.segments.push_back(BezierSegment{BezierCurve(p)});
   path.segments.push_back(BezierSegment{BezierCurve(q)});
-  const Problem problem = problem2(point2(0, 0), 0, point2(10, 2), 0);
+  const Problem problem = problem2(point(0, 0), 0, point(10, 2), 0);
   const PathMetrics smooth = computeMetrics(path, problem);
   EXPECT_EQ(smooth.curvature_jumps, 0);
   EXPECT_LT(smooth.max_curvature_jump, 1e-12);
@@ -223,7 +219,7 @@ TEST(Metrics, StoppedStartUsesFirstNonVanishingDerivative) {
   Path path;
   path.dim = 2;
   path.segments.push_back(BezierSegment{BezierCurve(p)});
-  const PathMetrics m = computeMetrics(path, problem2(point2(0, 0), 45, point2(3, 1), 0));
+  const PathMetrics m = computeMetrics(path, problem2(point(0, 0), 45, point(3, 1), 0));
   EXPECT_NEAR(m.start_heading_error_deg, 0.0, 1e-12);
   EXPECT_NEAR(m.goal_heading_error_deg, 0.0, 1e-12);
   EXPECT_NEAR(*m.min_speed, 0.0, 1e-15);

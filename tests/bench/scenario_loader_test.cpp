@@ -2,6 +2,7 @@
 // hand-computed control points, and every bad input of the format's list rejected with a message
 // that names the file, the field, the value and the rule.
 #include "bench/scenario_loader.hpp"
+#include "support/points.hpp"
 #include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -16,6 +17,8 @@
 
 namespace smoothbench {
 namespace {
+
+using testing::point;
 
 using Json = nlohmann::json;
 
@@ -63,18 +66,6 @@ void expectError(const Json& json, const std::string& field, const std::string& 
   expectError(json.dump(), field, value, rule_words);
 }
 
-Point pt(double x, double y) {
-  Point p(2);
-  p << x, y;
-  return p;
-}
-
-Point pt(double x, double y, double z) {
-  Point p(3);
-  p << x, y, z;
-  return p;
-}
-
 void expectRowNear(const ControlPoints& points, int row, const Point& expected) {
   ASSERT_EQ(points.cols(), expected.size());
   for (Eigen::Index c = 0; c < expected.size(); ++c) {
@@ -108,10 +99,10 @@ TEST(ScenarioLoader, DefaultSpeedIsTheChordLength) {
   // Chord |(3,4) − (0,0)| = 5, n = 5: p1 = p0 + (5/5)·(1, 0), p4 = p5 − (5/5)·(0, 1).
   auto tmpl = bezierTemplate(load(minimal2d()));
   ASSERT_TRUE(tmpl.ok()) << tmpl.error();
-  expectRowNear(tmpl->points, 0, pt(0, 0));
-  expectRowNear(tmpl->points, 1, pt(1, 0));
-  expectRowNear(tmpl->points, 4, pt(3, 3));
-  expectRowNear(tmpl->points, 5, pt(3, 4));
+  expectRowNear(tmpl->points, 0, point(0, 0));
+  expectRowNear(tmpl->points, 1, point(1, 0));
+  expectRowNear(tmpl->points, 4, point(3, 3));
+  expectRowNear(tmpl->points, 5, point(3, 4));
   EXPECT_EQ(tmpl->movable, (1u << 2) | (1u << 3));
 }
 
@@ -125,8 +116,8 @@ TEST(ScenarioLoader, GivenSpeedsSetTheInnerControlPoints) {
   EXPECT_EQ(p.start.speed, 10.0);
   auto tmpl = bezierTemplate(p);
   ASSERT_TRUE(tmpl.ok()) << tmpl.error();
-  expectRowNear(tmpl->points, 1, pt(0, 2));
-  expectRowNear(tmpl->points, 4, pt(3.5, 4));
+  expectRowNear(tmpl->points, 1, point(0, 2));
+  expectRowNear(tmpl->points, 4, point(3.5, 4));
 }
 
 TEST(ScenarioLoader, ZeroCurvatureEndsFixP2AndPnMinus2OnTheTangents) {
@@ -139,10 +130,10 @@ TEST(ScenarioLoader, ZeroCurvatureEndsFixP2AndPnMinus2OnTheTangents) {
   EXPECT_TRUE(p.end_curvature_zero);
   auto tmpl = bezierTemplate(p);
   ASSERT_TRUE(tmpl.ok()) << tmpl.error();
-  expectRowNear(tmpl->points, 1, pt(2, 0));
-  expectRowNear(tmpl->points, 2, pt(4, 0));
-  expectRowNear(tmpl->points, 4, pt(3, 2));
-  expectRowNear(tmpl->points, 5, pt(3, 3));
+  expectRowNear(tmpl->points, 1, point(2, 0));
+  expectRowNear(tmpl->points, 2, point(4, 0));
+  expectRowNear(tmpl->points, 4, point(3, 2));
+  expectRowNear(tmpl->points, 5, point(3, 3));
   EXPECT_EQ(tmpl->movable, 1u << 3);
 }
 
@@ -154,9 +145,9 @@ TEST(ScenarioLoader, ThreeDimensionalPosesUseYawAndPitch) {
   auto tmpl = bezierTemplate(p);
   ASSERT_TRUE(tmpl.ok()) << tmpl.error();
   // u_s = (cos30 cos90, cos30 sin90, sin30) = (0, √3/2, 1/2); v_s/n = 7/7 = 1.
-  expectRowNear(tmpl->points, 1, pt(1, 2 + std::sqrt(3.0) / 2, 3.5));
+  expectRowNear(tmpl->points, 1, point(1, 2 + std::sqrt(3.0) / 2, 3.5));
   // Goal: yaw 0, pitch 0 (default), speed = chord |(3, 4, 0)| = 5: p6 = p7 − (5/7)·(1, 0, 0).
-  expectRowNear(tmpl->points, 6, pt(4 - 5.0 / 7.0, 6, 3));
+  expectRowNear(tmpl->points, 6, point(4 - 5.0 / 7.0, 6, 3));
 }
 
 TEST(ScenarioLoader, OptionalFieldsAreRead) {
@@ -175,7 +166,7 @@ TEST(ScenarioLoader, OptionalFieldsAreRead) {
   EXPECT_EQ(p.turning_radius, 2.5);
   EXPECT_EQ(p.max_climb_deg, 20.0);
   ASSERT_EQ(p.obstacles.size(), 1u);
-  EXPECT_EQ(p.obstacles[0].center, pt(1, 1));
+  EXPECT_EQ(p.obstacles[0].center, point(1, 1));
   EXPECT_EQ(p.obstacles[0].radius, 0.25);
   EXPECT_EQ(p.tags, (std::vector<std::string>{"table1", "2d"}));
 }
@@ -187,11 +178,11 @@ TEST(ScenarioLoader, ExplicitControlPointsWithNullsAreMovable) {
   ASSERT_EQ(p.control_points.size(), 6u);
   EXPECT_FALSE(p.control_points[2].has_value());
   ASSERT_TRUE(p.control_points[3].has_value());
-  EXPECT_EQ(*p.control_points[3], pt(2, 2));
+  EXPECT_EQ(*p.control_points[3], point(2, 2));
   auto tmpl = bezierTemplate(p);
   ASSERT_TRUE(tmpl.ok()) << tmpl.error();
   EXPECT_EQ(tmpl->movable, (1u << 2) | (1u << 4));
-  expectRowNear(tmpl->points, 3, pt(2, 2));
+  expectRowNear(tmpl->points, 3, point(2, 2));
 }
 
 TEST(ScenarioLoader, ExtensionKeysAreAcceptedEverywhere) {

@@ -11,30 +11,21 @@
 
 #include "solvers/solver_registry.hpp"
 #include "support/exact_composite.hpp"
+#include "support/points.hpp"
 
 namespace smoothbench {
 namespace {
 
-Point point2(double x, double y) {
-  Point p(2);
-  p << x, y;
-  return p;
-}
-
-Point point3(double x, double y, double z) {
-  Point p(3);
-  p << x, y, z;
-  return p;
-}
+using testing::point;
 
 Problem planarProblem() {
   Problem problem;
   problem.name = "test-2d";
   problem.dim = 2;
   problem.degree = 6;
-  problem.start.position = point2(0.0, 0.0);
+  problem.start.position = point(0.0, 0.0);
   problem.start.yaw_deg = 0.0;
-  problem.goal.position = point2(10.0, 5.0);
+  problem.goal.position = point(10.0, 5.0);
   problem.goal.yaw_deg = 45.0;
   problem.weights = {{0.2, 0.8}};
   return problem;
@@ -153,10 +144,10 @@ TEST(CompositeSolverTest, SolvesASpatialProblemWithPitch) {
   Problem problem;
   problem.dim = 3;
   problem.degree = 8;
-  problem.start.position = point3(0.0, 0.0, 1.0);
+  problem.start.position = point(0.0, 0.0, 1.0);
   problem.start.yaw_deg = 30.0;
   problem.start.pitch_deg = 10.0;
-  problem.goal.position = point3(12.0, -4.0, 6.0);
+  problem.goal.position = point(12.0, -4.0, 6.0);
   problem.goal.yaw_deg = -60.0;
   problem.goal.pitch_deg = -5.0;
   const Result result =
@@ -198,11 +189,11 @@ TEST(CompositeSolverTest, ExplicitControlPointsWithNullsAreTheMovableOnes) {
   Problem problem;
   problem.dim = 2;
   problem.degree = 5;
-  problem.control_points = {point2(0, 0), point2(1, 0), std::nullopt,
-                            point2(3, 2), std::nullopt, point2(5, 1)};
+  problem.control_points = {point(0, 0), point(1, 0),  std::nullopt,
+                            point(3, 2), std::nullopt, point(5, 1)};
   // start/goal are ignored when control_points are present.
-  problem.start.position = point2(100, 100);
-  problem.goal.position = point2(-100, 7);
+  problem.start.position = point(100, 100);
+  problem.goal.position = point(-100, 7);
   const Result result = solver->solve(problem, resolved(*solver, {{"w1", 1.0}, {"w2", 2.0}}));
   ASSERT_TRUE(result.ok()) << result.message;
   const ControlPoints& points = bezierPoints(result);
@@ -259,8 +250,8 @@ TEST(CompositeSolverTest, BadProblemsGiveClearFailuresNotCrashes) {
   Problem all_movable;
   all_movable.dim = 2;
   all_movable.degree = 5;
-  all_movable.start.position = point2(0, 0);
-  all_movable.goal.position = point2(5, 1);
+  all_movable.start.position = point(0, 0);
+  all_movable.goal.position = point(5, 1);
   all_movable.control_points.assign(6, std::nullopt);
   const Result singular = solver->solve(all_movable, resolved(*solver, {{"w2", 1.0}}));
   EXPECT_EQ(singular.status, SolveStatus::kSingular);
@@ -289,7 +280,7 @@ TEST(CompositeSolverTest, BadProblemsGiveClearFailuresNotCrashes) {
 
   // Non-finite fixed point.
   Problem not_finite = planarProblem();
-  not_finite.goal.position = point2(std::numeric_limits<double>::infinity(), 1.0);
+  not_finite.goal.position = point(std::numeric_limits<double>::infinity(), 1.0);
   const Result infinite = solver->solve(not_finite, resolved(*solver, {{"w2", 1.0}}));
   EXPECT_FALSE(infinite.ok());
   EXPECT_NE(infinite.status, SolveStatus::kInternalError) << infinite.message;

@@ -12,37 +12,37 @@
 namespace smoothbench {
 namespace {
 
+// P_n(x) and P_n'(x) by the three-term recurrence (n ≥ 1, |x| < 1).
+struct LegendreValue {
+  double p;
+  double derivative;
+};
+LegendreValue legendre(int n, double x) {
+  double p_previous = 1.0;
+  double p = x;
+  for (int k = 2; k <= n; ++k) {
+    const double p_next = ((2.0 * k - 1.0) * x * p - (k - 1.0) * p_previous) / k;
+    p_previous = p;
+    p = p_next;
+  }
+  return {p, n * (x * p - p_previous) / (x * x - 1.0)};
+}
+
 // Gauss–Legendre nodes and weights on [−1, 1]: Newton on P_points from the Chebyshev-like guess
-// cos(π(i + 3/4)/(points + 1/2)); P and P' by the three-term recurrence.
+// cos(π(i + 3/4)/(points + 1/2)).
 void gaussLegendreOnSymmetricInterval(int points, std::vector<double>& nodes,
                                       std::vector<double>& weights) {
   nodes.assign(static_cast<size_t>(points), 0.0);
   weights.assign(static_cast<size_t>(points), 0.0);
   for (int i = 0; i < points; ++i) {
     double x = std::cos(std::numbers::pi * (i + 0.75) / (points + 0.5));
-    double derivative = 1.0;
     for (int iteration = 0; iteration < 100; ++iteration) {
-      double p_previous = 1.0;
-      double p = x;
-      for (int k = 2; k <= points; ++k) {
-        const double p_next = ((2.0 * k - 1.0) * x * p - (k - 1.0) * p_previous) / k;
-        p_previous = p;
-        p = p_next;
-      }
-      derivative = points * (x * p - p_previous) / (x * x - 1.0);
-      const double step = p / derivative;
+      const LegendreValue value = legendre(points, x);
+      const double step = value.p / value.derivative;
       x -= step;
       if (std::abs(step) <= 1e-16) break;
     }
-    // Recompute P' at the converged node for the weight.
-    double p_previous = 1.0;
-    double p = x;
-    for (int k = 2; k <= points; ++k) {
-      const double p_next = ((2.0 * k - 1.0) * x * p - (k - 1.0) * p_previous) / k;
-      p_previous = p;
-      p = p_next;
-    }
-    derivative = points * (x * p - p_previous) / (x * x - 1.0);
+    const double derivative = legendre(points, x).derivative;  // at the converged node
     nodes[static_cast<size_t>(i)] = x;
     weights[static_cast<size_t>(i)] = 2.0 / ((1.0 - x * x) * derivative * derivative);
   }

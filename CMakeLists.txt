@@ -2,10 +2,17 @@ cmake_minimum_required(VERSION 3.25)
 project(smoothbench VERSION 0.1.0 LANGUAGES CXX)
 
 # smoothbench: a benchmarking harness for smooth UAV path planning (Cao et al., Mathematics 2025).
-# One library target per top-level folder:
-#   smoothbench_solvers   (solvers/)   geometry, path, problem, solver interface, composite method
-#   smoothbench_baselines (baselines/) the compared methods, one file each, plus the solver list
-#   smoothbench_bench     (bench/)     scenarios, metrics, runner, reporter; the `smoothbench` CLI
+# Static libraries whose links point downward only (README, "Layout"):
+#   smoothbench_solvers    solvers/        geometry, path, problem, solver interface, composite method
+#   smoothbench_baselines  baselines/      the compared methods; public header builtin_solvers.hpp
+#   smoothbench_io         bench/io        files, hashes, JSON and path text forms
+#   smoothbench_measure    bench/measure   the harness's metrics of a path
+#   smoothbench_scenario   bench/scenario  scenario files, corpus, generated families
+#   smoothbench_results    bench/results   result rows, their schema, CSV/JSON, compare, merge
+#   smoothbench_tables     bench/tables    table definitions (data/tables)
+#   smoothbench_run        bench/run       the runner: work list, quality pass, timing pass
+#   smoothbench_report     bench/report    report.md, table CSVs, SVG figures
+# Executables: smoothbench (bench/cli), smoothbench_microbench (bench/microbench), tests.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -47,6 +54,46 @@ find_library(SMOOTHBENCH_OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIR} REQUI
 add_library(smoothbench_ompl INTERFACE)
 target_include_directories(smoothbench_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(smoothbench_ompl INTERFACE ${SMOOTHBENCH_OMPL_LIBRARY} Eigen3::Eigen)
+
+# Layering is enforced by include roots: a library's headers are reachable only through a symlink
+# to its folder in the build tree, added to the include path of the library and of whatever links
+# it. A target therefore sees exactly the headers of the libraries it links (transitively), and an
+# upward include (bench/measure including bench/report, bench/ including baselines/...) does not
+# compile.
+set(SMOOTHBENCH_INCLUDE_ROOTS ${CMAKE_BINARY_DIR}/include)
+
+# smoothbench_expose(<target> <PUBLIC|PRIVATE|INTERFACE> <path> [<root name>]): makes
+# <source dir>/<path> (a folder or one header) includable as "<path>" by <target> (and, when
+# PUBLIC/INTERFACE, by what links it).
+function(smoothbench_expose target scope path)
+  set(root_name ${target})
+  if(ARGC GREATER 3)
+    set(root_name ${ARGV3})
+  endif()
+  set(root ${SMOOTHBENCH_INCLUDE_ROOTS}/${root_name})
+  get_filename_component(parent ${root}/${path} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  if(NOT EXISTS ${root}/${path})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${path} ${root}/${path} SYMBOLIC)
+  endif()
+  target_include_directories(${target} ${scope} ${root})
+endfunction()
+
+# smoothbench_library(<target> <folder> SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
+function(smoothbench_library target folder)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(${target} STATIC ${ARG_SOURCES})
+  smoothbench_expose(${target} PUBLIC ${folder})
+  target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS}
+                        smoothbench_warnings)
+endfunction()
+
+# Build facts compiled into the tools (version, build type, compiler, source tree).
+configure_file(bench/build_info.hpp.in ${SMOOTHBENCH_INCLUDE_ROOTS}/smoothbench_build_info/bench/build_info.hpp
+               @ONLY)
+add_library(smoothbench_build_info INTERFACE)
+target_include_directories(smoothbench_build_info INTERFACE
+  ${SMOOTHBENCH_INCLUDE_ROOTS}/smoothbench_build_info)
 
 add_subdirectory(solvers)
 add_subdirectory(baselines)

@@ -1,6 +1,23 @@
-# The compared methods, one file each, and solver_list.cpp which registers every solver.
-file(GLOB BASELINES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(smoothbench_baselines STATIC ${BASELINES_SOURCES})
+# The compared methods, one file each, and solver_list.cpp which registers every solver. Only
+# builtin_solvers.hpp is public; the other headers are the baselines' own (tests reach them through
+# smoothbench_baselines_internals).
+add_library(smoothbench_baselines STATIC
+  arc_length_hessian.cpp
+  dubins.cpp
+  dubins_geometry.cpp
+  exact_bending.cpp
+  exact_length.cpp
+  graded_rule.cpp
+  initial_guess.cpp
+  movable_coordinates.cpp
+  nlopt_result_name.cpp
+  ph_hermite.cpp
+  ph_quintic.cpp
+  solver_list.cpp)
+smoothbench_expose(smoothbench_baselines PUBLIC baselines/builtin_solvers.hpp)
+add_library(smoothbench_baselines_internals INTERFACE)
+smoothbench_expose(smoothbench_baselines_internals INTERFACE baselines)
 target_link_libraries(smoothbench_baselines
   PUBLIC smoothbench_solvers
-  PRIVATE smoothbench_warnings ${SMOOTHBENCH_NLOPT_TARGET} PkgConfig::IPOPT smoothbench_ompl)
+  PRIVATE smoothbench_baselines_internals smoothbench_warnings ${SMOOTHBENCH_NLOPT_TARGET}
+          PkgConfig::IPOPT smoothbench_ompl)

@@ -1,17 +1,12 @@
-// The list of every solver smoothbench ships. Adding a baseline: write baselines/<name>.cpp
-// defining its factory, then add one line below (declaration and registration together).
+// The list of every solver smoothbench ships, in registration order (factories declared in
+// baselines/builtin_solvers.hpp). Adding a baseline adds its factory to the list below.
 #include <cstdio>
 #include <cstdlib>
 
+#include "baselines/builtin_solvers.hpp"
 #include "solvers/composite_solver.hpp"
-#include "solvers/solver_registry.hpp"
 
 namespace smoothbench {
-
-std::unique_ptr<Solver> makeExactBendingSolver();  // baselines/exact_bending.cpp
-std::unique_ptr<Solver> makeExactLengthSolver();   // baselines/exact_length.cpp
-std::unique_ptr<Solver> makeDubinsSolver();        // baselines/dubins.cpp
-std::unique_ptr<Solver> makePhQuinticSolver();     // baselines/ph_quintic.cpp
 
 void registerBuiltinSolvers(SolverRegistry& registry) {
   for (auto* make : {&makeCompositeSolver, &makeExactBendingSolver, &makeExactLengthSolver,

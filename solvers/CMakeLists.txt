@@ -1,6 +1,18 @@
 # The ground floor: geometry, path, problem, solver interface and registry, composite method.
-# Includes nothing from baselines/ or bench/.
-file(GLOB SOLVERS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(smoothbench_solvers STATIC ${SOLVERS_SOURCES})
-target_include_directories(smoothbench_solvers PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(smoothbench_solvers PUBLIC Eigen3::Eigen PRIVATE smoothbench_warnings)
+# Links and includes nothing from baselines/ or bench/.
+smoothbench_library(smoothbench_solvers solvers
+  SOURCES
+    bernstein_polynomial.cpp
+    bezier.cpp
+    composite_energy.cpp
+    composite_solver.cpp
+    curve_geometry.cpp
+    energy_matrices.cpp
+    exact_functionals.cpp
+    parameters.cpp
+    path.cpp
+    problem.cpp
+    quadrature.cpp
+    solver.cpp
+    solver_registry.cpp
+  PUBLIC_DEPS Eigen3::Eigen)

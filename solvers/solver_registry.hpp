@@ -1,8 +1,7 @@
-// SolverRegistry: the solvers a harness run can use, by name.
+// SolverRegistry: the solvers a harness run can use, by name, in registration order.
 //
-// builtinSolvers() and registerBuiltinSolvers() are declared here and defined in
-// baselines/solver_list.cpp, the one place where every solver is registered (one line each). solvers/ and bench/ never include baselines/: the
-// list joins them when an executable links smoothbench_baselines.
+// The built-in list (builtinSolvers()) is declared in baselines/builtin_solvers.hpp; bench/'s
+// libraries never see it: they take a registry from the executable that calls them.
 #pragma once
 
 #include <memory>
@@ -26,11 +25,5 @@ class SolverRegistry {
  private:
   std::vector<std::unique_ptr<Solver>> solvers_;
 };
-
-/// Every solver shipped with smoothbench (composite first, then the baselines).
-const SolverRegistry& builtinSolvers();
-
-/// Appends the built-in solvers to `registry` (for registries that add test-only solvers).
-void registerBuiltinSolvers(SolverRegistry& registry);
 
 }  // namespace smoothbench

@@ -9,7 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "bench/metrics.hpp"
+#include "baselines/builtin_solvers.hpp"
+#include "bench/measure/metrics.hpp"
 #include "solvers/solver_registry.hpp"
 #include "support/points.hpp"
 

@@ -12,6 +12,7 @@
 #include <random>
 #include <string>
 
+#include "baselines/builtin_solvers.hpp"
 #include "baselines/dubins_geometry.hpp"
 #include "solvers/solver_registry.hpp"
 #include "support/points.hpp"

@@ -12,13 +12,12 @@
 
 #include <Eigen/Geometry>
 
+#include "baselines/builtin_solvers.hpp"
 #include "baselines/ph_hermite.hpp"
 #include "solvers/solver_registry.hpp"
 #include "support/points.hpp"
 
 namespace smoothbench {
-
-std::unique_ptr<Solver> makePhQuinticSolver();  // baselines/ph_quintic.cpp
 
 namespace {
 

@@ -12,8 +12,9 @@
 #include <sstream>
 #include <string>
 
-#include "bench/metrics.hpp"
-#include "bench/scenario_loader.hpp"
+#include "baselines/builtin_solvers.hpp"
+#include "bench/measure/metrics.hpp"
+#include "bench/scenario/scenario_loader.hpp"
 #include "solvers/solver_registry.hpp"
 #include "support/temp_dir.hpp"
 

@@ -1,6 +1,6 @@
 // Regression mode: changes beyond tolerance are regressions, changes within it are not; status,
 // missing and new rows; timing only with a time tolerance; the CLI's exit code.
-#include "bench/result_compare.hpp"
+#include "bench/results/result_compare.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <limits>
 
-#include "bench/results_io.hpp"
+#include "bench/results/results_io.hpp"
 #include "support/temp_dir.hpp"
 
 namespace smoothbench {

@@ -1,7 +1,7 @@
 // The corpus: bad files are reported by name and skipped, duplicate names are refused, the
 // version is a SHA-256 of names and contents (checked against an independent sha256Hex of the
 // documented encoding) and changes whenever a file changes.
-#include "bench/corpus.hpp"
+#include "bench/scenario/corpus.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "bench/sha256.hpp"
+#include "bench/io/sha256.hpp"
 #include "support/temp_dir.hpp"
 
 namespace smoothbench {

@@ -1,6 +1,6 @@
 // JSON writers: the documented shapes, null for non-finite numbers, and doubles that read back
 // bit for bit.
-#include "bench/json_writer.hpp"
+#include "bench/results/json_writer.hpp"
 #include "support/points.hpp"
 
 #include <gtest/gtest.h>

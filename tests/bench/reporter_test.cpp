@@ -2,7 +2,7 @@
 // committed golden files (tests/bench/golden/report/; regenerate with SMOOTHBENCH_UPDATE_GOLDEN=1
 // and inspect the diff by eye), SVG figures well-formed, output deterministic, and the numbers
 // that matter (speed-up ratios, paired wins/losses) checked against values worked out by hand.
-#include "bench/reporter.hpp"
+#include "bench/report/reporter.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "bench/path_json.hpp"
-#include "bench/svg_figure.hpp"
-#include "bench/table_definition.hpp"
+#include "bench/io/path_json.hpp"
+#include "bench/report/svg_figure.hpp"
+#include "bench/tables/table_definition.hpp"
 
 namespace smoothbench {
 namespace {

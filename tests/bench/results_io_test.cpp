@@ -1,7 +1,7 @@
 // results.csv / results.json: exact round trips, RFC 4180 quoting, absent values and NaN, and
 // atomic writes. The expected CSV text is written out by hand from the RFC rules, not produced by
 // the code under test.
-#include "bench/results_io.hpp"
+#include "bench/results/results_io.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <fstream>
 #include <limits>
 
-#include "bench/atomic_write.hpp"
+#include "bench/io/atomic_write.hpp"
 #include "support/temp_dir.hpp"
 
 namespace smoothbench {

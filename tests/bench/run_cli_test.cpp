@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <string>
 
-#include "bench/atomic_write.hpp"
-#include "bench/results_io.hpp"
+#include "bench/io/atomic_write.hpp"
+#include "bench/results/results_io.hpp"
 #include "support/temp_dir.hpp"
 
 namespace smoothbench {

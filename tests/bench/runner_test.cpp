@@ -2,7 +2,8 @@
 // order and deduplication, derived table parameters, --jobs and --shard invariance, timing.
 // Expected row counts and derived values are computed here from the registry and geometry (an
 // arc of radius r has curvature 1/r), not read from the runner.
-#include "bench/runner.hpp"
+#include "bench/run/runner.hpp"
+#include "baselines/builtin_solvers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,10 +13,10 @@
 #include <limits>
 #include <stdexcept>
 
-#include "bench/result_merge.hpp"
-#include "bench/results_io.hpp"
-#include "bench/scenario_generator.hpp"
-#include "bench/scenario_loader.hpp"
+#include "bench/results/result_merge.hpp"
+#include "bench/results/results_io.hpp"
+#include "bench/scenario/scenario_generator.hpp"
+#include "bench/scenario/scenario_loader.hpp"
 
 namespace smoothbench {
 namespace {

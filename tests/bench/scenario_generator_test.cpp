@@ -1,6 +1,6 @@
 // Generated families: same seed ⇒ byte-identical files, every scenario loads and validates with the
 // scenario loader, values lie in the documented ranges, unknown families list the known ones.
-#include "bench/scenario_generator.hpp"
+#include "bench/scenario/scenario_generator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <set>
 
-#include "bench/atomic_write.hpp"
-#include "bench/scenario_loader.hpp"
+#include "bench/io/atomic_write.hpp"
+#include "bench/scenario/scenario_loader.hpp"
 #include "support/temp_dir.hpp"
 
 namespace smoothbench {

@@ -1,7 +1,7 @@
 // Scenario loading: the format's semantics (poses → fixed control points, defaults) checked against
 // hand-computed control points, and every bad input of the format's list rejected with a message
 // that names the file, the field, the value and the rule.
-#include "bench/scenario_loader.hpp"
+#include "bench/scenario/scenario_loader.hpp"
 #include "support/points.hpp"
 #include "support/temp_dir.hpp"
 

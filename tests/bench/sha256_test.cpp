@@ -1,6 +1,6 @@
 // Known-answer vectors from FIPS 180-4 / NIST CAVP examples, plus block-boundary lengths checked
 // against `sha256sum` (coreutils) output recorded in the comments.
-#include "bench/sha256.hpp"
+#include "bench/io/sha256.hpp"
 
 #include <gtest/gtest.h>
 

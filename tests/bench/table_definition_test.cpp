@@ -1,13 +1,14 @@
 // Table definitions: parsing, validation (every error names the field and value), derived
 // parameters, and the committed data/tables/*.json against the built-in solvers and the corpus.
-#include "bench/table_definition.hpp"
+#include "bench/tables/table_definition.hpp"
+#include "baselines/builtin_solvers.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
 
-#include "bench/scenario_loader.hpp"
+#include "bench/scenario/scenario_loader.hpp"
 #include "solvers/solver_registry.hpp"
 
 namespace smoothbench {

@@ -1,6 +1,7 @@
 // The "composite" Solver: problems built in code (2D, 3D, zero end curvature, explicit control
 // points), results against the exact minimizer, scenario settings and parameter errors.
 #include "solvers/composite_solver.hpp"
+#include "baselines/builtin_solvers.hpp"
 
 #include <gtest/gtest.h>
 

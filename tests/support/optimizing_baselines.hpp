@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "bench/scenario_loader.hpp"
+#include "baselines/builtin_solvers.hpp"
+#include "bench/scenario/scenario_loader.hpp"
 #include "solvers/composite_energy.hpp"
 #include "solvers/exact_functionals.hpp"
 #include "solvers/problem.hpp"

@@ -1,0 +1,184 @@
+// `smoothbench list`: the registered solvers with their parameters, and the scenarios of a corpus.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "baselines/builtin_solvers.hpp"
+#include "bench/cli/commands.hpp"
+#include "bench/cli/run_output.hpp"
+#include "bench/results/json_writer.hpp"
+#include "bench/scenario/scenario_loader.hpp"
+#include "solvers/solver_registry.hpp"
+
+namespace smoothbench {
+namespace {
+
+constexpr std::string_view kCommand = "list";
+
+struct ListOptions {
+  std::string corpus;  // empty: the default corpus
+  std::string format = "text";
+};
+
+std::string typeName(ParamType type) {
+  switch (type) {
+    case ParamType::kReal:
+      return "real";
+    case ParamType::kInteger:
+      return "integer";
+    case ParamType::kChoice:
+      return "choice";
+  }
+  return "real";
+}
+
+std::string defaultText(const ParamSpec& spec) {
+  return spec.type == ParamType::kChoice ? spec.default_choice : formatNumber(spec.default_number);
+}
+
+std::string domainText(const ParamSpec& spec) {
+  if (spec.type != ParamType::kChoice) {
+    return "[" + formatNumber(spec.min) + ", " + formatNumber(spec.max) + "]";
+  }
+  std::string out;
+  for (const auto& c : spec.choices) out += (out.empty() ? "" : "|") + c;
+  return "{" + out + "}";
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "" : " ") + item;
+  return out;
+}
+
+struct ScenarioEntry {
+  std::filesystem::path file;
+  std::optional<Problem> problem;  // empty when the file is invalid
+};
+
+OutputJson solversToJson() {
+  OutputJson solvers = OutputJson::array();
+  for (const Solver* solver : builtinSolvers().all()) {
+    OutputJson entry;
+    entry["name"] = std::string(solver->name());
+    entry["description"] = std::string(solver->description());
+    entry["parameters"] = OutputJson::array();
+    for (const auto& spec : solver->parameters()) {
+      OutputJson p;
+      p["name"] = spec.name;
+      p["type"] = typeName(spec.type);
+      if (spec.type == ParamType::kChoice) {
+        p["default"] = spec.default_choice;
+        p["choices"] = spec.choices;
+      } else {
+        p["default"] = numberToJson(spec.default_number);
+        p["min"] = numberToJson(spec.min);
+        p["max"] = numberToJson(spec.max);
+      }
+      p["description"] = spec.description;
+      entry["parameters"].push_back(std::move(p));
+    }
+    solvers.push_back(std::move(entry));
+  }
+  return solvers;
+}
+
+void printJson(const std::filesystem::path& corpus, const std::vector<ScenarioEntry>& scenarios) {
+  OutputJson out;
+  out["solvers"] = solversToJson();
+  out["corpus"] = corpus.string();
+  out["scenarios"] = OutputJson::array();
+  for (const auto& entry : scenarios) {
+    OutputJson s;
+    s["file"] = entry.file.filename().string();
+    if (entry.problem) {
+      s["name"] = entry.problem->name;
+      s["dim"] = entry.problem->dim;
+      s["degree"] = entry.problem->degree;
+      s["tags"] = entry.problem->tags;
+      s["valid"] = true;
+    } else {
+      s["valid"] = false;
+    }
+    out["scenarios"].push_back(std::move(s));
+  }
+  std::printf("%s\n", out.dump(2).c_str());
+}
+
+void printText(const std::filesystem::path& corpus, const std::vector<ScenarioEntry>& scenarios) {
+  std::string text = "Solvers (set parameters with solve --set name=value):\n";
+  for (const Solver* solver : builtinSolvers().all()) {
+    text += fmt::format("  {}: {}\n", solver->name(), solver->description());
+    if (solver->parameters().empty()) text += "      (no parameters)\n";
+    for (const auto& spec : solver->parameters()) {
+      text +=
+          fmt::format("      {:<16} {:<8} default {:<10} {:<24} {}\n", spec.name,
+                      typeName(spec.type), defaultText(spec), domainText(spec), spec.description);
+    }
+  }
+  text += fmt::format("\nScenarios in {}:\n", corpus.string());
+  if (scenarios.empty()) text += "  (none)\n";
+  for (const auto& entry : scenarios) {
+    if (entry.problem) {
+      text += fmt::format("  {:<32} {}D  degree {:<3} tags: {}\n", entry.problem->name,
+                          entry.problem->dim, entry.problem->degree, joined(entry.problem->tags));
+    } else {
+      text += fmt::format("  {:<32} INVALID (see stderr)\n", entry.file.filename().string());
+    }
+  }
+  std::fputs(text.c_str(), stdout);
+}
+
+int runList(const ListOptions& options) {
+  const std::filesystem::path corpus =
+      options.corpus.empty() ? defaultCorpusDirectory() : std::filesystem::path(options.corpus);
+  std::error_code ec;
+  if (!std::filesystem::is_directory(corpus, ec)) {
+    reportError(kCommand, "--corpus '" + corpus.string() + "': not an existing directory");
+    return kExitInputError;
+  }
+  std::vector<ScenarioEntry> scenarios;
+  std::vector<std::string> errors;
+  for (const auto& file : listScenarioFiles(corpus)) {
+    auto problem = loadScenarioFile(file);
+    if (problem) {
+      scenarios.push_back({file, std::move(problem).value()});
+    } else {
+      scenarios.push_back({file, std::nullopt});
+      errors.push_back(problem.error());
+    }
+  }
+  if (options.format == "json") {
+    printJson(corpus, scenarios);
+  } else {
+    printText(corpus, scenarios);
+  }
+  std::fflush(stdout);
+  for (const auto& error : errors) reportError(kCommand, error);
+  return errors.empty() ? kExitOk : kExitInputError;
+}
+
+}  // namespace
+
+void addListCommand(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<ListOptions>();
+  CLI::App* command = app.add_subcommand(
+      "list", "List the solvers with their parameters, and the scenarios of a corpus directory.");
+  command->footer(
+      "Exit codes: 0 ok; 1 the corpus directory is missing or a scenario file in it is invalid "
+      "(the listing is still printed; one line per invalid file on stderr).");
+  command->add_option("--corpus", options->corpus,
+                      "Scenario directory (default: the source tree's data/scenarios, else "
+                      "./data/scenarios)");
+  command->add_option("--format", options->format, "Output format")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
+  command->callback([options, &exit_code] { exit_code = runList(*options); });
+}
+
+}  // namespace smoothbench

@@ -1,0 +1,76 @@
+// `smoothbench report`: the report of a finished run, from its results.json and the table
+// definitions (data/tables by default).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "bench/cli/commands.hpp"
+#include "bench/cli/report_command.hpp"
+#include "bench/cli/run_output.hpp"
+#include "bench/report/reporter.hpp"
+#include "bench/results/results_io.hpp"
+#include "bench/tables/table_definition.hpp"
+
+namespace smoothbench {
+namespace {
+
+constexpr std::string_view kCommand = "report";
+
+struct ReportOptions {
+  std::string in;
+  std::string out;     // empty: write into `in`
+  std::string tables;  // empty: the default tables directory
+};
+
+int runReport(const ReportOptions& options) {
+  auto results = readResultSet(options.in);
+  if (!results) {
+    reportError(kCommand, results.error());
+    return kExitInputError;
+  }
+  const std::filesystem::path tables_dir =
+      options.tables.empty() ? defaultTablesDirectory() : std::filesystem::path(options.tables);
+  auto tables = loadTableDefinitions(tables_dir);
+  if (!tables) {
+    reportError(kCommand, tables.error());
+    return kExitInputError;
+  }
+  std::filesystem::path out_dir = options.out;
+  if (out_dir.empty()) {
+    const std::filesystem::path in = options.in;
+    std::error_code ec;
+    out_dir = std::filesystem::is_regular_file(in, ec) ? in.parent_path() : in;
+  }
+  if (auto status = writeReport(*results, *tables, out_dir); !status) {
+    reportError(kCommand, status.error());
+    return kExitInternalError;
+  }
+  std::printf("report written to %s (%zu result rows, %zu tables)\n",
+              (out_dir / "report.md").string().c_str(), results->rows.size(), tables->size());
+  return kExitOk;
+}
+
+}  // namespace
+
+void addReportCommand(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<ReportOptions>();
+  CLI::App* command = app.add_subcommand(
+      "report", "Write report.md, table CSVs and SVG figures from a run's results.json");
+  command->add_option("--in", options->in, "Run directory holding results.json (or the file)")
+      ->required();
+  command->add_option("--out", options->out, "Output directory (default: the --in directory)");
+  command->add_option("--tables", options->tables,
+                      "Directory of table definitions (default: data/tables)");
+  command->callback([options, &exit_code] {
+    try {
+      exit_code = runReport(*options);
+    } catch (const std::exception& e) {
+      reportError(kCommand, std::string("internal error: ") + e.what());
+      exit_code = kExitInternalError;
+    }
+  });
+}
+
+}  // namespace smoothbench

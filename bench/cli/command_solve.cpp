@@ -1,0 +1,206 @@
+// `smoothbench solve`: one scenario, one solver, one parameter setting; prints the result.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "baselines/builtin_solvers.hpp"
+#include "bench/cli/commands.hpp"
+#include "bench/measure/metrics.hpp"
+#include "bench/results/json_writer.hpp"
+#include "bench/scenario/scenario_loader.hpp"
+#include "solvers/solver_registry.hpp"
+
+namespace smoothbench {
+namespace {
+
+constexpr std::string_view kCommand = "solve";
+
+struct SolveOptions {
+  std::string scenario_file;
+  std::string solver_name;
+  std::vector<std::string> assignments;
+  std::string format = "json";
+};
+
+std::string knownSolverNames() {
+  std::string out;
+  for (auto name : builtinSolvers().names()) out += (out.empty() ? "" : ", ") + std::string(name);
+  return out;
+}
+
+std::string diagnosticText(const DiagnosticValue& value) {
+  if (const auto* i = std::get_if<std::int64_t>(&value)) return std::to_string(*i);
+  if (const auto* d = std::get_if<double>(&value)) return formatNumber(*d);
+  return std::get<std::string>(value);
+}
+
+std::string pointText(const Point& p) {
+  std::string out = "(";
+  for (Eigen::Index i = 0; i < p.size(); ++i) out += (i ? ", " : "") + formatNumber(p[i]);
+  return out + ")";
+}
+
+std::string optionalText(const std::optional<double>& value) {
+  return value ? formatNumber(*value) : std::string("n/a");
+}
+
+void printJson(const Problem& problem, const Solver& solver, const ParamSettings& setting,
+               const Result& result, const std::optional<PathMetrics>& metrics, double time_us) {
+  OutputJson out;
+  out["scenario"] = problem.name;
+  out["solver"] = std::string(solver.name());
+  out["params"] = paramsToJson(setting);
+  out["status"] = std::string(statusName(result.status));
+  out["message"] = result.ok() ? std::string() : result.message;
+  if (OutputJson points = singleCurveControlPointsToJson(result.path); !points.is_null()) {
+    out["control_points"] = std::move(points);
+  }
+  out["segments"] = pathToJson(result.path);
+  out["metrics"] = metrics ? metricsToJson(*metrics) : OutputJson(nullptr);
+  out["diagnostics"] = diagnosticsToJson(result.diagnostics);
+  out["time_us"] = numberToJson(time_us);
+  std::printf("%s\n", dumpOneMemberPerLine(out).c_str());
+}
+
+void printText(const Problem& problem, const Solver& solver, const ParamSettings& setting,
+               const ParamValues& resolved, const Result& result,
+               const std::optional<PathMetrics>& metrics, double time_us) {
+  std::string text;
+  text += fmt::format("scenario        {} ({}D, degree {})\n", problem.name, problem.dim,
+                      problem.degree);
+  text += fmt::format("solver          {}\n", solver.name());
+  text += fmt::format("params          {}   (resolved: {})\n",
+                      setting.empty() ? std::string("(defaults)") : formatParams(setting),
+                      formatParams(resolved.all()));
+  text += fmt::format("status          {}{}\n", statusName(result.status),
+                      result.ok() ? std::string() : ": " + result.message);
+  text += fmt::format("time            {} us\n", formatNumber(time_us));
+  if (metrics) {
+    text += fmt::format("length          {} m\n", formatNumber(metrics->length));
+    text += fmt::format("max curvature   {} 1/m at t = {}\n", formatNumber(metrics->max_curvature),
+                        formatNumber(metrics->max_curvature_t));
+    text += fmt::format("bending energy  {} 1/m\n", formatNumber(metrics->bending_energy));
+    text += fmt::format("E1, E2, E3      {}, {}, {}\n", optionalText(metrics->e1),
+                        optionalText(metrics->e2), optionalText(metrics->e3));
+    text += fmt::format("min speed       {} m\n", optionalText(metrics->min_speed));
+  }
+  for (std::size_t s = 0; s < result.path.segments.size(); ++s) {
+    const Segment& segment = result.path.segments[s];
+    text += fmt::format("segment {}       {}\n", s, segmentTypeName(segment));
+    if (const auto* bezier = std::get_if<BezierSegment>(&segment)) {
+      for (int i = 0; i <= bezier->curve.degree(); ++i) {
+        text += fmt::format("  p{:<3} {}\n", i, pointText(bezier->curve.controlPoint(i)));
+      }
+    } else if (const auto* arc = std::get_if<ArcSegment>(&segment)) {
+      text += fmt::format("  center {} radius {} start_angle {} sweep {} climb {}\n",
+                          pointText(arc->center), formatNumber(arc->radius),
+                          formatNumber(arc->start_angle), formatNumber(arc->sweep),
+                          formatNumber(arc->climb));
+    } else if (const auto* line = std::get_if<LineSegment>(&segment)) {
+      text += fmt::format("  from {} to {}\n", pointText(line->start), pointText(line->end));
+    }
+  }
+  for (const auto& [key, value] : result.diagnostics.entries()) {
+    text += fmt::format("diagnostic      {} = {}\n", key, diagnosticText(value));
+  }
+  std::fputs(text.c_str(), stdout);
+}
+
+int runSolve(const SolveOptions& options) {
+  auto problem = loadScenarioFile(options.scenario_file);
+  if (!problem) {
+    reportError(kCommand, problem.error());
+    return kExitInputError;
+  }
+  const Solver* solver = builtinSolvers().find(options.solver_name);
+  if (!solver) {
+    reportError(kCommand, "--solver '" + options.solver_name +
+                              "': unknown solver; known solvers: " + knownSolverNames());
+    return kExitInputError;
+  }
+
+  // The scenario's first setting (for composite: its first weights entry), then --set key by key.
+  const std::vector<ParamSettings> scenario_settings = solver->scenarioSettings(*problem);
+  ParamSettings setting = scenario_settings.empty() ? ParamSettings{} : scenario_settings.front();
+  for (const auto& assignment : options.assignments) {
+    if (auto status = parseParamAssignment(solver->parameters(), assignment, setting); !status) {
+      reportError(kCommand, status.error());
+      return kExitInputError;
+    }
+  }
+  auto resolved = resolveParams(solver->parameters(), setting);
+  if (!resolved) {
+    reportError(kCommand, "solver '" + options.solver_name + "': " + resolved.error());
+    return kExitInputError;
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  const Result result = solver->solve(*problem, *resolved);
+  const auto stop = std::chrono::steady_clock::now();
+  const double time_us = std::chrono::duration<double, std::micro>(stop - start).count();
+
+  std::optional<PathMetrics> metrics;
+  if (result.ok()) {
+    try {
+      metrics = computeMetrics(result.path, *problem);
+    } catch (const std::exception& e) {
+      reportError(kCommand, std::string("internal error: computing metrics failed: ") + e.what());
+      return kExitInternalError;
+    }
+  }
+
+  if (options.format == "json") {
+    printJson(*problem, *solver, setting, result, metrics, time_us);
+  } else {
+    printText(*problem, *solver, setting, *resolved, result, metrics, time_us);
+  }
+  std::fflush(stdout);
+  if (!result.ok()) {
+    reportError(kCommand, "solver '" + options.solver_name + "' on scenario '" + problem->name +
+                              "' returned status " + std::string(statusName(result.status)) + ": " +
+                              result.message);
+    return kExitSolveFailed;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void addSolveCommand(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<SolveOptions>();
+  CLI::App* command = app.add_subcommand(
+      "solve",
+      "Solve one scenario with one solver and print the result (JSON object or text summary).");
+  command->footer(
+      "Without --set the solver runs with the scenario's first setting (composite: the first "
+      "'weights' entry); each --set overrides one parameter of it.\n"
+      "Exit codes: 0 ok; 1 bad command line, scenario, solver name or parameter; 2 the solver's "
+      "status is not ok (the result, with status and message, is still printed on stdout); "
+      "3 internal error. Errors are one line on stderr.\n"
+      "time_us is the wall time of this single solve() call (steady clock), cold: it includes "
+      "first-use caches such as the energy matrices; `smoothbench run` times with warm-up and "
+      "repetitions.");
+  command
+      ->add_option("--scenario", options->scenario_file, "Scenario file (JSON, see data/README.md)")
+      ->required();
+  command->add_option("--solver", options->solver_name, "Solver name (see `smoothbench list`)")
+      ->required();
+  command
+      ->add_option("--set", options->assignments,
+                   "Parameter override name=value, repeatable (e.g. --set w1=0.2 --set w2=0.8)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  command->add_option("--format", options->format, "Output format")
+      ->check(CLI::IsMember({"json", "text"}))
+      ->capture_default_str();
+  command->callback([options, &exit_code] { exit_code = runSolve(*options); });
+}
+
+}  // namespace smoothbench

@@ -1,0 +1,35 @@
+// The `smoothbench` subcommands. Each lives in its own file bench/command_<name>.cpp and is added
+// to the application by one line in bench/main.cpp:
+//
+//   void add<Name>Command(CLI::App& app, int& exit_code);
+//
+// The function registers a subcommand with its options; the subcommand's callback does the work
+// and stores the process exit code in `exit_code` (the callback must not throw; main() still turns
+// an escaped exception into an internal error). Conventions shared by every command:
+//  - results go to stdout; an error is ONE line on stderr, printed with reportError();
+//  - exit codes are the constants below.
+#pragma once
+
+#include <string_view>
+
+namespace CLI {
+class App;
+}
+
+namespace smoothbench {
+
+inline constexpr int kExitOk = 0;
+/// Bad command line, unreadable or invalid scenario, unknown solver, bad parameter value.
+inline constexpr int kExitInputError = 1;
+/// The solver ran but its status is not "ok" (solve prints its result before exiting).
+inline constexpr int kExitSolveFailed = 2;
+/// A bug: an exception escaped, or the harness could not measure a result.
+inline constexpr int kExitInternalError = 3;
+
+/// Prints "smoothbench <command>: <message>" as one line on stderr (newlines become spaces).
+void reportError(std::string_view command, std::string_view message);
+
+void addSolveCommand(CLI::App& app, int& exit_code);
+void addListCommand(CLI::App& app, int& exit_code);
+
+}  // namespace smoothbench

@@ -1,0 +1,44 @@
+#include "bench/cli/run_output.hpp"
+
+#include <system_error>
+
+#include "bench/io/source_tree.hpp"
+#include "bench/report/reporter.hpp"
+#include "bench/results/results_io.hpp"
+
+namespace smoothbench {
+
+std::filesystem::path defaultCorpusDirectory() {
+  return inSourceTree("data/scenarios");
+}
+std::filesystem::path defaultTablesDirectory() {
+  return inSourceTree("data/tables");
+}
+std::filesystem::path defaultOutputDirectory() {
+  return "reports/latest";
+}
+
+Expected<std::vector<TableDefinition>> loadTablesOrNone(const std::filesystem::path& directory) {
+  if (directory.empty()) return std::vector<TableDefinition>{};
+  return loadTableDefinitions(directory);
+}
+
+Expected<std::string> writeRunOutputs(const ResultSet& results,
+                                      const std::vector<TableDefinition>& tables,
+                                      const std::filesystem::path& out_dir, bool with_report) {
+  if (auto status = writeResultFiles(out_dir, results); !status) return Error{status.error()};
+  std::size_t ok = 0;
+  for (const auto& row : results.rows) ok += row.status == "ok" ? 1 : 0;
+  std::string summary = std::to_string(results.rows.size()) + " rows (" + std::to_string(ok) +
+                        " ok, " + std::to_string(results.rows.size() - ok) + " not ok) in " +
+                        (out_dir / "results.csv").string() + " and results.json";
+  if (with_report) {
+    if (auto status = writeReport(results, tables, out_dir); !status) {
+      return Error{"results written, but the report failed: " + status.error()};
+    }
+    summary += ", report in " + (out_dir / "report.md").string();
+  }
+  return summary;
+}
+
+}  // namespace smoothbench

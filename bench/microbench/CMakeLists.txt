@@ -1,0 +1,11 @@
+# Google Benchmark microbenchmarks (smoothbench_microbench --benchmark_filter=...).
+find_package(benchmark REQUIRED)
+add_executable(smoothbench_microbench
+  microbench_composite.cpp
+  microbench_dubins.cpp
+  microbench_metrics.cpp
+  microbench_optim.cpp
+  microbench_ph.cpp)
+target_link_libraries(smoothbench_microbench PRIVATE
+  smoothbench_measure smoothbench_scenario smoothbench_baselines benchmark::benchmark_main
+  smoothbench_warnings)

@@ -1,0 +1,113 @@
+// Microbenchmarks of the dubins baseline (target ≤ 2 µs per query), through Solver::solve exactly
+// as the runner calls it (parameters resolved once, outside the loop), which includes building the
+// path (arcs and lines) and the diagnostics: on 256 random planar pose pairs taken in turn, on
+// ex-basic-2d-deg6 and on ex-basic-3d-deg7 (Dubins airplane, end_pitch=path since its end pitches
+// differ). Microbenchmarks see only the solvers' public interface (baselines/builtin_solvers.hpp).
+// Problems are built in code with the scenario files' values.
+// Run: smoothbench_microbench --benchmark_filter=Dubins
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "baselines/builtin_solvers.hpp"
+#include "solvers/solver.hpp"
+
+namespace smoothbench {
+
+namespace {
+
+Point point(std::initializer_list<double> values) {
+  Point p(static_cast<Eigen::Index>(values.size()));
+  int i = 0;
+  for (double v : values) p(i++) = v;
+  return p;
+}
+
+Problem basicProblem(int dim) {
+  Problem problem;
+  problem.dim = dim;
+  if (dim == 2) {  // ex-basic-2d-deg6
+    problem.name = "ex-basic-2d-deg6";
+    problem.start.position = point({0.0, 0.0});
+    problem.goal.position = point({10.0, 6.0});
+    problem.goal.yaw_deg = 90.0;
+    problem.turning_radius = 2.0;
+  } else {  // ex-basic-3d-deg7
+    problem.name = "ex-basic-3d-deg7";
+    problem.start.position = point({0.0, 0.0, 0.0});
+    problem.start.pitch_deg = 10.0;
+    problem.goal.position = point({20.0, 10.0, 5.0});
+    problem.goal.yaw_deg = 90.0;
+    problem.turning_radius = 3.0;
+    problem.max_climb_deg = 20.0;
+  }
+  return problem;
+}
+
+// Solver::solve on 256 random planar pose pairs taken in turn (every word occurs).
+void BM_DubinsSolveRandom2D(benchmark::State& state) {
+  const auto solver = makeDubinsSolver();
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> coordinate(-10.0, 10.0);
+  std::uniform_real_distribution<double> heading(-180.0, 180.0);
+  std::vector<Problem> problems(256);
+  for (auto& problem : problems) {
+    problem.dim = 2;
+    problem.start.position = point({coordinate(rng), coordinate(rng)});
+    problem.start.yaw_deg = heading(rng);
+    problem.goal.position = point({coordinate(rng), coordinate(rng)});
+    problem.goal.yaw_deg = heading(rng);
+    problem.turning_radius = 1.5;
+  }
+  const auto params = resolveParams(solver->parameters(), solver->scenarioSettings(problems[0])[0]);
+  if (!params.ok()) {
+    state.SkipWithError(params.error().c_str());
+    return;
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Result result = solver->solve(problems[i++ & 255u], *params);
+    benchmark::DoNotOptimize(result.path.segments.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+void solveBenchmark(benchmark::State& state, int dim) {
+  const auto solver = makeDubinsSolver();
+  const Problem problem = basicProblem(dim);
+  ParamSettings settings = solver->scenarioSettings(problem).front();
+  if (dim == 3) settings["end_pitch"] = std::string("path");
+  const auto params = resolveParams(solver->parameters(), settings);
+  if (!params.ok()) {
+    state.SkipWithError(params.error().c_str());
+    return;
+  }
+  const Result check = solver->solve(problem, *params);
+  if (!check.ok()) {
+    state.SkipWithError(check.message.c_str());
+    return;
+  }
+  for (auto _ : state) {
+    Result result = solver->solve(problem, *params);
+    benchmark::DoNotOptimize(result.path.segments.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+void BM_DubinsSolveBasic2D(benchmark::State& state) {
+  solveBenchmark(state, 2);
+}
+void BM_DubinsSolveBasic3D(benchmark::State& state) {
+  solveBenchmark(state, 3);
+}
+
+BENCHMARK(BM_DubinsSolveRandom2D);
+BENCHMARK(BM_DubinsSolveBasic2D);
+BENCHMARK(BM_DubinsSolveBasic3D);
+
+}  // namespace
+}  // namespace smoothbench

@@ -1,0 +1,119 @@
+#include "bench/run/run_header.hpp"
+
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "bench/build_info.hpp"
+
+namespace smoothbench {
+namespace {
+
+// Quotes a path for /bin/sh: single quotes, with embedded single quotes closed and escaped.
+std::string shellQuote(const std::string& text) {
+  std::string out = "'";
+  for (char ch : text) {
+    if (ch == '\'') {
+      out += "'\\''";
+    } else {
+      out += ch;
+    }
+  }
+  return out + "'";
+}
+
+// Standard output of `command` (stderr discarded), or nothing when it cannot run or fails.
+std::optional<std::string> commandOutput(const std::string& command) {
+  FILE* pipe = ::popen((command + " 2>/dev/null").c_str(), "r");
+  if (!pipe) return std::nullopt;
+  std::string output;
+  char buffer[4096];
+  std::size_t count = 0;
+  while ((count = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) output.append(buffer, count);
+  if (::pclose(pipe) != 0) return std::nullopt;
+  return output;
+}
+
+std::string trim(std::string text) {
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) return "";
+  const auto last = text.find_last_not_of(" \t\r\n");
+  return text.substr(first, last - first + 1);
+}
+
+}  // namespace
+
+std::string gitRevision(const std::filesystem::path& source_dir) {
+  const std::string git = "git -C " + shellQuote(source_dir.string());
+  const auto revision = commandOutput(git + " rev-parse --short HEAD");
+  if (!revision || trim(*revision).empty()) return "unknown";
+  std::string result = trim(*revision);
+  const auto status = commandOutput(git + " status --porcelain");
+  if (status && !trim(*status).empty()) result += "-dirty";
+  return result;
+}
+
+std::string cpuDescription() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string model;
+  std::string line;
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) model = trim(line.substr(colon + 1));
+      break;
+    }
+  }
+  if (model.empty()) model = "unknown";
+  const unsigned cpus = std::thread::hardware_concurrency();
+  if (cpus > 0) model += " (" + std::to_string(cpus) + " logical CPUs)";
+  return model;
+}
+
+std::string currentDateUtc() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  ::gmtime_r(&now, &utc);
+  char buffer[32];
+  std::strftime(buffer, sizeof(buffer), "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return buffer;
+}
+
+std::string currentCommandLine(const std::string& fallback) {
+  std::ifstream in("/proc/self/cmdline", std::ios::binary);
+  std::string raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (raw.empty()) return fallback;
+  std::string line;
+  std::size_t start = 0;
+  bool first = true;
+  while (start < raw.size()) {
+    std::size_t end = raw.find('\0', start);
+    if (end == std::string::npos) end = raw.size();
+    std::string argument = raw.substr(start, end - start);
+    if (first) {
+      argument = std::filesystem::path(argument).filename().string();  // not the build path
+      first = false;
+    }
+    if (!line.empty()) line += ' ';
+    line += argument.find_first_of(" '\"") == std::string::npos ? argument : shellQuote(argument);
+    start = end + 1;
+  }
+  return line;
+}
+
+RunHeader makeRunHeader() {
+  RunHeader header;
+  header.tool_version = std::string(kToolVersion);
+  header.git_revision = gitRevision(std::filesystem::path(kSourceDirectory));
+  header.build_type = std::string(kBuildType);
+  header.compiler = std::string(kCompiler);
+  header.cpu = cpuDescription();
+  header.date_utc = currentDateUtc();
+  return header;
+}
+
+}  // namespace smoothbench

@@ -1,0 +1,32 @@
+// The run header: where and how a bench run was made, recorded with every results set so that two
+// runs can be compared knowing whether code, build, machine or corpus changed.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "bench/results/results.hpp"
+
+namespace smoothbench {
+
+/// `git rev-parse --short HEAD` in `source_dir`, plus "-dirty" when `git status --porcelain`
+/// lists anything; "unknown" when git or the repository is absent.
+std::string gitRevision(const std::filesystem::path& source_dir);
+
+/// The "model name" of the first processor in /proc/cpuinfo, plus the number of logical CPUs,
+/// e.g. "AMD EPYC 7B13 (2 logical CPUs)"; "unknown" when not available.
+std::string cpuDescription();
+
+/// Current UTC time as ISO 8601, e.g. "2025-03-14T09:26:53Z".
+std::string currentDateUtc();
+
+/// This process's command line from /proc/self/cmdline, arguments separated by spaces (quoted
+/// when they hold a space or a quote); `fallback` when it cannot be read.
+std::string currentCommandLine(const std::string& fallback);
+
+/// Header for a run made now from this build: tool version, git revision of the compiled
+/// source tree (SMOOTHBENCH_SOURCE_DIR), build type and compiler as compiled in, CPU, date.
+/// The caller fills corpus_version, command_line, timing_method and shard.
+RunHeader makeRunHeader();
+
+}  // namespace smoothbench

@@ -1,0 +1,4 @@
+# Scenario files (data/README.md), the corpus of a run and its version, generated families.
+smoothbench_library(smoothbench_scenario bench/scenario
+  SOURCES corpus.cpp scenario_generator.cpp scenario_loader.cpp
+  PUBLIC_DEPS smoothbench_io)

@@ -1,0 +1,474 @@
+#include "bench/tables/table_definition.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "bench/results/result_columns.hpp"
+
+namespace smoothbench {
+namespace {
+
+using nlohmann::json;
+
+// Text of a JSON value for messages, shortened so a huge value does not swamp the message.
+std::string shown(const json& value) {
+  std::string text = value.dump();
+  if (text.size() > 60) text = text.substr(0, 57) + "...";
+  return text;
+}
+
+Error fieldError(const std::string& source, const std::string& field, const json& value,
+                 const std::string& rule) {
+  return Error{source + ": field '" + field + "' = " + shown(value) + ": " + rule};
+}
+
+Error missingField(const std::string& source, const std::string& field, const std::string& rule) {
+  return Error{source + ": field '" + field + "' is missing: " + rule};
+}
+
+bool isExtensionKey(const std::string& key) {
+  return key.rfind("x-", 0) == 0;
+}
+
+Status checkKeys(const json& object, const std::vector<std::string>& known,
+                 const std::string& source, const std::string& where) {
+  for (const auto& [key, value] : object.items()) {
+    if (isExtensionKey(key)) continue;
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    const std::string field = where.empty() ? key : where + "." + key;
+    return fieldError(source, field, value,
+                      "unknown key (known: " + list + "; extensions must start with \"x-\")");
+  }
+  return okStatus();
+}
+
+Expected<std::string> readString(const json& object, const std::string& key, bool required,
+                                 const std::string& source, const std::string& field) {
+  const auto it = object.find(key);
+  if (it == object.end()) {
+    if (required) return missingField(source, field, "must be a string");
+    return std::string();
+  }
+  if (!it->is_string()) return fieldError(source, field, *it, "must be a string");
+  return it->get<std::string>();
+}
+
+Expected<std::vector<std::string>> readStringList(const json& object, const std::string& key,
+                                                  const std::string& source) {
+  const auto it = object.find(key);
+  if (it == object.end()) return missingField(source, key, "must be a non-empty list of strings");
+  if (!it->is_array() || it->empty()) {
+    return fieldError(source, key, *it, "must be a non-empty list of strings");
+  }
+  std::vector<std::string> out;
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < it->size(); ++i) {
+    const json& item = (*it)[i];
+    const std::string field = key + "[" + std::to_string(i) + "]";
+    if (!item.is_string() || item.get<std::string>().empty()) {
+      return fieldError(source, field, item, "must be a non-empty string");
+    }
+    if (!seen.insert(item.get<std::string>()).second) {
+      return fieldError(source, field, item, "appears twice in '" + key + "'");
+    }
+    out.push_back(item.get<std::string>());
+  }
+  return out;
+}
+
+Expected<double> readFiniteNumber(const json& value, const std::string& source,
+                                  const std::string& field) {
+  if (!value.is_number()) return fieldError(source, field, value, "must be a number");
+  const double number = value.get<double>();
+  if (!std::isfinite(number)) return fieldError(source, field, value, "must be finite");
+  return number;
+}
+
+Expected<DerivedParam> parseDerived(const json& object, const std::string& source,
+                                    const std::string& field) {
+  if (auto status = checkKeys(object, {"from_row", "metric", "transform"}, source, field);
+      !status) {
+    return Error{status.error()};
+  }
+  DerivedParam derived;
+  auto from_row = readString(object, "from_row", true, source, field + ".from_row");
+  if (!from_row) return Error{from_row.error()};
+  auto metric = readString(object, "metric", true, source, field + ".metric");
+  if (!metric) return Error{metric.error()};
+  auto transform = readString(object, "transform", false, source, field + ".transform");
+  if (!transform) return Error{transform.error()};
+  derived.from_row = *from_row;
+  derived.metric = *metric;
+  derived.transform = transform->empty() ? "identity" : *transform;
+  if (derived.from_row.empty()) {
+    return fieldError(source, field + ".from_row", object["from_row"],
+                      "must name another row of this table");
+  }
+  if (!isNumericResultColumn(derived.metric)) {
+    return fieldError(source, field + ".metric", object["metric"],
+                      "must be a numeric result column (e.g. max_curvature, length)");
+  }
+  if (derived.transform != "identity" && derived.transform != "reciprocal") {
+    return fieldError(source, field + ".transform", object["transform"],
+                      "must be \"identity\" or \"reciprocal\"");
+  }
+  return derived;
+}
+
+Expected<TableRowDefinition> parseRow(const json& object, const std::string& source,
+                                      const std::string& field) {
+  if (!object.is_object()) return fieldError(source, field, object, "must be an object");
+  if (auto status = checkKeys(object, {"label", "solver", "params", "paper"}, source, field);
+      !status) {
+    return Error{status.error()};
+  }
+  TableRowDefinition row;
+  auto label = readString(object, "label", true, source, field + ".label");
+  if (!label) return Error{label.error()};
+  if (label->empty()) return fieldError(source, field + ".label", "", "must not be empty");
+  row.label = *label;
+  auto solver = readString(object, "solver", true, source, field + ".solver");
+  if (!solver) return Error{solver.error()};
+  row.solver = *solver;
+
+  if (const auto params = object.find("params"); params != object.end()) {
+    if (!params->is_object()) {
+      return fieldError(source, field + ".params", *params, "must be an object");
+    }
+    for (const auto& [name, value] : params->items()) {
+      const std::string param_field = field + ".params." + name;
+      if (value.is_object()) {
+        auto derived = parseDerived(value, source, param_field);
+        if (!derived) return Error{derived.error()};
+        row.derived[name] = *derived;
+      } else if (value.is_string()) {
+        row.params[name] = value.get<std::string>();
+      } else if (value.is_number()) {
+        auto number = readFiniteNumber(value, source, param_field);
+        if (!number) return Error{number.error()};
+        row.params[name] = *number;
+      } else {
+        return fieldError(source, param_field, value,
+                          "must be a number, a string, or a derived-parameter object");
+      }
+    }
+  }
+
+  if (const auto paper = object.find("paper"); paper != object.end()) {
+    if (!paper->is_object()) {
+      return fieldError(source, field + ".paper", *paper, "must be an object of numbers");
+    }
+    for (const auto& [name, value] : paper->items()) {
+      auto number = readFiniteNumber(value, source, field + ".paper." + name);
+      if (!number) return Error{number.error()};
+      row.paper[name] = *number;
+    }
+  }
+  return row;
+}
+
+// The table column a paper value is quoted beside: "time_s" (the paper's Matlab seconds) goes
+// beside our time_median_us; any other key is a column name itself.
+std::string paperColumn(const std::string& paper_key) {
+  return paper_key == "time_s" ? "time_median_us" : paper_key;
+}
+
+const TableRowDefinition* findRow(const TableDefinition& table, const std::string& label) {
+  for (const auto& row : table.rows) {
+    if (row.label == label) return &row;
+  }
+  return nullptr;
+}
+
+std::string tableName(const TableDefinition& table) {
+  return (table.source.empty() ? std::string() : table.source + ": ") + "table '" + table.id + "'";
+}
+
+const ResultRow* findRowResultAtDepth(const TableDefinition& table, const TableRowDefinition& row,
+                                      const std::string& scenario,
+                                      const std::vector<ResultRow>& results, int depth);
+
+Expected<ParamSettings> resolveAtDepth(const TableDefinition& table, const TableRowDefinition& row,
+                                       const std::string& scenario,
+                                       const std::vector<ResultRow>& results, int depth) {
+  // A validated table has no cycles; the bound keeps an unvalidated one from recursing forever.
+  if (depth > static_cast<int>(table.rows.size())) {
+    return Error{tableName(table) + " row '" + row.label + "': derived parameters form a cycle"};
+  }
+  ParamSettings settings = row.params;
+  for (const auto& [name, derived] : row.derived) {
+    const std::string what = tableName(table) + " row '" + row.label + "' parameter '" + name +
+                             "' for scenario '" + scenario + "'";
+    const TableRowDefinition* source_row = findRow(table, derived.from_row);
+    if (!source_row) {
+      return Error{what + ": from_row '" + derived.from_row + "' is not a row of this table"};
+    }
+    const ResultRow* source_result =
+        findRowResultAtDepth(table, *source_row, scenario, results, depth + 1);
+    if (!source_result) {
+      return Error{what + ": row '" + derived.from_row + "' has no result for this scenario"};
+    }
+    if (source_result->status != "ok") {
+      return Error{what + ": row '" + derived.from_row + "' failed (" + source_result->status +
+                   (source_result->message.empty() ? "" : ": " + source_result->message) + ")"};
+    }
+    const auto value = numericResultValue(*source_result, derived.metric);
+    if (!value) {
+      return Error{what + ": row '" + derived.from_row + "' has no value for '" + derived.metric +
+                   "'"};
+    }
+    double number = *value;
+    if (derived.transform == "reciprocal") {
+      if (number == 0.0 || !std::isfinite(number)) {
+        return Error{what + ": reciprocal of " + derived.metric + " = " + formatNumber(number) +
+                     " is not a finite number"};
+      }
+      number = 1.0 / number;
+    }
+    settings[name] = number;
+  }
+  return settings;
+}
+
+bool settingNamesRow(const TableDefinition& table, const TableRowDefinition& row,
+                     const std::string& setting) {
+  return setting == row.label || setting == table.id + "/" + row.label ||
+         setting == table.id + ":" + row.label;
+}
+
+const ResultRow* findRowResultAtDepth(const TableDefinition& table, const TableRowDefinition& row,
+                                      const std::string& scenario,
+                                      const std::vector<ResultRow>& results, int depth) {
+  const auto settings = resolveAtDepth(table, row, scenario, results, depth);
+  if (settings) {
+    const std::string params = formatParams(*settings);
+    for (const auto& result : results) {
+      if (result.scenario == scenario && result.solver == row.solver && result.params == params) {
+        return &result;
+      }
+    }
+  }
+  // A row whose derived parameters could not be computed (its dependency failed) is still
+  // recorded by the runner, as a failure labelled with the row; find it by that label.
+  for (const auto& result : results) {
+    if (result.scenario == scenario && result.solver == row.solver &&
+        settingNamesRow(table, row, result.setting)) {
+      return &result;
+    }
+  }
+  return nullptr;
+}
+
+// Depth-first search for a cycle through derived parameters starting at `label`.
+bool reachesCycle(const TableDefinition& table, const std::string& label,
+                  std::set<std::string>& on_stack, std::set<std::string>& done) {
+  if (done.count(label)) return false;
+  if (on_stack.count(label)) return true;
+  on_stack.insert(label);
+  if (const TableRowDefinition* row = findRow(table, label)) {
+    for (const auto& [name, derived] : row->derived) {
+      if (reachesCycle(table, derived.from_row, on_stack, done)) return true;
+    }
+  }
+  on_stack.erase(label);
+  done.insert(label);
+  return false;
+}
+
+}  // namespace
+
+Expected<TableDefinition> parseTableDefinition(std::string_view json_text,
+                                               const std::string& source) {
+  json root;
+  try {
+    root = json::parse(json_text);
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
+    return Error{source + ": not valid JSON: " + e.what()};
+  }
+  if (!root.is_object()) return Error{source + ": the top level must be a JSON object"};
+  if (auto status = checkKeys(
+          root, {"id", "kind", "title", "paper_reference", "notes", "scenarios", "columns", "rows"},
+          source, "");
+      !status) {
+    return Error{status.error()};
+  }
+
+  TableDefinition table;
+  table.source = source;
+  auto id = readString(root, "id", true, source, "id");
+  if (!id) return Error{id.error()};
+  static const std::regex id_pattern("[a-z0-9-]+");
+  if (!std::regex_match(*id, id_pattern)) {
+    return fieldError(source, "id", *id, "must be non-empty and use only [a-z0-9-]");
+  }
+  table.id = *id;
+  auto kind = readString(root, "kind", false, source, "kind");
+  if (!kind) return Error{kind.error()};
+  table.kind = kind->empty() ? "table" : *kind;
+  if (table.kind != "table" && table.kind != "sweep") {
+    return fieldError(source, "kind", *kind, "must be \"table\" or \"sweep\"");
+  }
+  for (auto [key, target] :
+       {std::pair{"title", &table.title}, std::pair{"paper_reference", &table.paper_reference},
+        std::pair{"notes", &table.notes}}) {
+    auto text = readString(root, key, false, source, key);
+    if (!text) return Error{text.error()};
+    *target = *text;
+  }
+  if (table.title.empty()) table.title = table.id;
+
+  auto scenarios = readStringList(root, "scenarios", source);
+  if (!scenarios) return Error{scenarios.error()};
+  table.scenarios = *scenarios;
+  auto columns = readStringList(root, "columns", source);
+  if (!columns) return Error{columns.error()};
+  table.columns = *columns;
+  for (std::size_t i = 0; i < table.columns.size(); ++i) {
+    if (!isNumericResultColumn(table.columns[i])) {
+      std::string known;
+      for (const auto& name : numericResultColumns()) known += (known.empty() ? "" : ", ") + name;
+      return fieldError(source, "columns[" + std::to_string(i) + "]", table.columns[i],
+                        "must be a numeric result column (" + known + ")");
+    }
+  }
+
+  const auto rows = root.find("rows");
+  if (rows == root.end()) return missingField(source, "rows", "must be a non-empty list of rows");
+  if (!rows->is_array() || rows->empty()) {
+    return fieldError(source, "rows", *rows, "must be a non-empty list of rows");
+  }
+  std::set<std::string> labels;
+  for (std::size_t i = 0; i < rows->size(); ++i) {
+    const std::string field = "rows[" + std::to_string(i) + "]";
+    auto row = parseRow((*rows)[i], source, field);
+    if (!row) return Error{row.error()};
+    if (!labels.insert(row->label).second) {
+      return fieldError(source, field + ".label", row->label, "two rows have this label");
+    }
+    for (const auto& [key, value] : row->paper) {
+      const std::string column = paperColumn(key);
+      if (std::find(table.columns.begin(), table.columns.end(), column) == table.columns.end()) {
+        return fieldError(source, field + ".paper." + key, value,
+                          "quotes a column the table does not have ('" + column +
+                              "'); \"time_s\" goes beside time_median_us");
+      }
+    }
+    table.rows.push_back(std::move(*row));
+  }
+  return table;
+}
+
+Expected<std::vector<TableDefinition>> loadTableDefinitions(
+    const std::filesystem::path& directory) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(directory, ec)) {
+    return Error{directory.string() + ": not a directory of table definitions"};
+  }
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(directory, ec)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".json") {
+      files.push_back(entry.path());
+    }
+  }
+  if (ec) return Error{directory.string() + ": cannot list: " + ec.message()};
+  std::sort(files.begin(), files.end());
+
+  std::vector<TableDefinition> tables;
+  std::set<std::string> ids;
+  for (const auto& file : files) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return Error{file.string() + ": cannot open"};
+    std::ostringstream text;
+    text << in.rdbuf();
+    auto table = parseTableDefinition(text.str(), file.string());
+    if (!table) return Error{table.error()};
+    if (!ids.insert(table->id).second) {
+      return Error{file.string() + ": field 'id' = \"" + table->id +
+                   "\": another table file in this folder has the same id"};
+    }
+    tables.push_back(std::move(*table));
+  }
+  return tables;
+}
+
+Status validateTableDefinition(const TableDefinition& table, const SolverRegistry& registry,
+                               const std::vector<std::string>& scenario_names) {
+  const std::string where = tableName(table);
+  for (std::size_t i = 0; i < table.scenarios.size(); ++i) {
+    const auto& name = table.scenarios[i];
+    if (std::find(scenario_names.begin(), scenario_names.end(), name) == scenario_names.end()) {
+      return Error{where + ": field 'scenarios[" + std::to_string(i) + "]' = \"" + name +
+                   "\": no scenario of that name in the corpus"};
+    }
+  }
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const auto& row = table.rows[i];
+    const std::string field = "rows[" + std::to_string(i) + "]";
+    const Solver* solver = registry.find(row.solver);
+    if (!solver) {
+      std::string known;
+      for (auto name : registry.names()) known += (known.empty() ? "" : ", ") + std::string(name);
+      return Error{where + ": field '" + field + ".solver' = \"" + row.solver +
+                   "\": unknown solver (known: " + known + ")"};
+    }
+    const auto& specs = solver->parameters();
+    if (auto resolved = resolveParams(specs, row.params); !resolved) {
+      return Error{where + ": field '" + field + ".params': " + resolved.error()};
+    }
+    for (const auto& [name, derived] : row.derived) {
+      const std::string param_field = field + ".params." + name;
+      const auto spec = std::find_if(specs.begin(), specs.end(),
+                                     [&](const ParamSpec& s) { return s.name == name; });
+      if (spec == specs.end()) {
+        return Error{where + ": field '" + param_field + "': solver '" + row.solver +
+                     "' has no parameter '" + name + "'"};
+      }
+      if (spec->type == ParamType::kChoice) {
+        return Error{where + ": field '" + param_field + "': parameter '" + name +
+                     "' is a choice and cannot be derived from a number"};
+      }
+      if (row.params.count(name)) {
+        return Error{where + ": field '" + param_field + "': parameter '" + name +
+                     "' is both fixed and derived"};
+      }
+      if (derived.from_row == row.label) {
+        return Error{where + ": field '" + param_field + ".from_row' = \"" + derived.from_row +
+                     "\": a row cannot derive a parameter from itself"};
+      }
+      if (!findRow(table, derived.from_row)) {
+        return Error{where + ": field '" + param_field + ".from_row' = \"" + derived.from_row +
+                     "\": no row of this table has that label"};
+      }
+    }
+  }
+  std::set<std::string> done;
+  for (const auto& row : table.rows) {
+    std::set<std::string> on_stack;
+    if (reachesCycle(table, row.label, on_stack, done)) {
+      return Error{where + ": row '" + row.label +
+                   "': its derived parameters depend on themselves through a cycle of rows"};
+    }
+  }
+  return okStatus();
+}
+
+Expected<ParamSettings> resolveRowSettings(const TableDefinition& table,
+                                           const TableRowDefinition& row,
+                                           const std::string& scenario,
+                                           const std::vector<ResultRow>& results) {
+  return resolveAtDepth(table, row, scenario, results, 0);
+}
+
+const ResultRow* findRowResult(const TableDefinition& table, const TableRowDefinition& row,
+                               const std::string& scenario, const std::vector<ResultRow>& results) {
+  return findRowResultAtDepth(table, row, scenario, results, 0);
+}
+
+}  // namespace smoothbench

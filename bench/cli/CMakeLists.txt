@@ -17,3 +17,5 @@ target_link_libraries(smoothbench PRIVATE
 if(TARGET CLI11::CLI11)
   target_link_libraries(smoothbench PRIVATE CLI11::CLI11)
 endif()
+# Keep the documented location build/<preset>/bench/smoothbench.
+set_target_properties(smoothbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

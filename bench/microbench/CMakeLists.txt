@@ -9,3 +9,5 @@ add_executable(smoothbench_microbench
 target_link_libraries(smoothbench_microbench PRIVATE
   smoothbench_measure smoothbench_scenario smoothbench_baselines benchmark::benchmark_main
   smoothbench_warnings)
+set_target_properties(smoothbench_microbench PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

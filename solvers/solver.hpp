@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -47,14 +48,65 @@ class Diagnostics {
   std::vector<std::pair<std::string, DiagnosticValue>> entries_;
 };
 
+/// What `Result::path` holds.
+enum class PathKind {
+  kNone,         // no path (typical for a failure)
+  kAnswer,       // the solver's answer (always, when the status is kOk)
+  kLastIterate,  // a failed iterative run's last iterate, kept for inspection; never measured
+};
+
+/// Typed facts every solver may report, one meaning across solvers (results columns
+/// `iterations`, `evaluations`, `objective`). Empty means "not applicable or not counted".
+struct SolveSummary {
+  /// Iterations of the method itself (optimizer iterations, exchange rounds, search steps), not
+  /// function evaluations. Empty for a direct method (closed form, one linear solve).
+  std::optional<long> iterations;
+  /// Evaluations of the objective (with or without its gradient).
+  std::optional<long> evaluations;
+  /// Final value of the objective the solver minimized, in the solver's own terms (the harness's
+  /// metrics, not this, are what the report compares).
+  std::optional<double> objective;
+  PathKind path_kind = PathKind::kNone;
+};
+
+/// What a solver is and what it can take, as data: the runner and the reporter read this and never
+/// name a solver.
+struct SolverCapabilities {
+  enum class Method {
+    kDirect,     // closed form or one linear solve: cost known in advance
+    kIterative,  // an optimizer or search whose cost depends on convergence
+  };
+  /// One sentence for the report: what the method minimizes or computes, over which family.
+  std::string_view minimizes;
+  Method method = Method::kDirect;
+  /// Whether several solves may run at the same time on different threads (the runner's --jobs).
+  /// False for a solver built on a library with global state (Ipopt with MUMPS is one); the
+  /// runner then never runs two of its solves at once.
+  bool thread_safe = true;
+  bool planar = true;   // accepts 2D problems
+  bool spatial = true;  // accepts 3D problems
+  /// Honours Problem::control_points (fixed explicit control points) rather than only the poses.
+  bool explicit_control_points = false;
+  /// Honours Problem::end_curvature_zero (zero curvature at both ends).
+  bool zero_curvature_ends = false;
+  /// Passes through Problem::waypoints. A solver without it is never given a problem with
+  /// waypoints: Solver::solve answers kUnsupported.
+  bool waypoints = false;
+  /// Avoids Problem::obstacles. A solver without it still solves; the harness's clearance metric
+  /// shows whether its path collides.
+  bool obstacles = false;
+};
+
 struct Result {
   /// Defaults make an unfilled result obvious: not ok, with a message saying so.
   SolveStatus status = SolveStatus::kInternalError;
   std::string message = "no result set";  // short: fits the small-string buffer, no allocation
   /// The path. On success it is non-empty and starts and ends at the problem's poses. On failure
-  /// it may be empty or hold the last iterate (then message says so); the harness measures it
-  /// only when status is kOk.
+  /// it may be empty or hold the last iterate (summary.path_kind says which); the harness
+  /// measures it only when status is kOk.
   Path path;
+  SolveSummary summary;
+  /// Solver-specific facts beyond the summary (library return codes, tolerances, words, ...).
   Diagnostics diagnostics;
 
   bool ok() const { return status == SolveStatus::kOk; }

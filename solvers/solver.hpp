@@ -127,6 +127,10 @@ class Solver {
   /// composite solver returns one setting per entry of the scenario's `weights`.
   virtual std::vector<ParamSettings> scenarioSettings(const Problem& problem) const;
 
+  /// What the solver is and what it can take (see SolverCapabilities). Every solver says so.
+  /// (Default only until every solver overrides it; then pure virtual.)
+  virtual SolverCapabilities capabilities() const { return {}; }
+
   /// Whether several solves of this solver may run at the same time on different threads (the
   /// runner's --jobs). False for a solver built on a library with global state (Ipopt with MUMPS
   /// is one); the runner then never runs two of its solves at once. Default: true.

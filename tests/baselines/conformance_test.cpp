@@ -7,6 +7,8 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <string_view>
+#include <variant>
 #include <vector>
 
 #include "bench/metrics.hpp"
@@ -54,6 +56,15 @@ double angleBetweenRad(const Point& a, const Point& b) {
   const double s = (a.normalized() - b.normalized()).norm();
   // Accurate for small angles: chord length s = 2 sin(θ/2).
   return c > 0.0 ? 2.0 * std::asin(std::min(1.0, s / 2.0)) : std::acos(std::max(-1.0, c));
+}
+
+// A solver may declare that its path's end pitch is not the pose's (the Dubins airplane with
+// end_pitch=path, what 3D scenarios run it with: its message says so): diagnostic
+// `key` = path pitch − pose pitch, degrees. The ends are then checked against the declared pitch.
+double declaredPitchError(const Result& result, std::string_view key) {
+  const DiagnosticValue* value = result.diagnostics.find(key);
+  return value != nullptr && std::holds_alternative<double>(*value) ? std::get<double>(*value)
+                                                                    : 0.0;
 }
 
 bool sameSegments(const Path& a, const Path& b) {
@@ -104,8 +115,12 @@ TEST_P(SolverConformance, MeetsPosesAndGivesFiniteMetrics) {
     const double scale = 1.0 + (problem.goal.position - problem.start.position).norm();
     EXPECT_LE((pathStartPoint(result.path) - problem.start.position).norm(), 1e-9 * scale);
     EXPECT_LE((pathEndPoint(result.path) - problem.goal.position).norm(), 1e-9 * scale);
-    const Point u0 = headingVector(problem.start.yaw_deg, problem.start.pitch_deg, problem.dim);
-    const Point u1 = headingVector(problem.goal.yaw_deg, problem.goal.pitch_deg, problem.dim);
+    const Point u0 = headingVector(
+        problem.start.yaw_deg,
+        problem.start.pitch_deg + declaredPitchError(result, "start_pitch_error_deg"), problem.dim);
+    const Point u1 = headingVector(
+        problem.goal.yaw_deg,
+        problem.goal.pitch_deg + declaredPitchError(result, "goal_pitch_error_deg"), problem.dim);
     EXPECT_LE(angleBetweenRad(pathStartTangent(result.path), u0), 1e-9);
     EXPECT_LE(angleBetweenRad(pathEndTangent(result.path), u1), 1e-9);
 

@@ -2,7 +2,8 @@
 // known lengths in algorithms.md and against OMPL's DubinsStateSpace (a second, independent
 // implementation) on random pose pairs; every candidate word integrated forward must reach the
 // goal; the Solver's path must chain continuously with curvature 1/ρ on its arcs; the 3D
-// low-altitude Dubins airplane length √(L_h² + Δz²), and the unsupported and invalid cases.
+// low-altitude Dubins airplane length √(L_h² + Δz²), the end-pitch modes and the invalid cases
+// (medium and high altitude: dubins_airplane_test.cpp).
 #include <gtest/gtest.h>
 
 #include <ompl/base/spaces/DubinsStateSpace.h>
@@ -392,19 +393,22 @@ TEST(DubinsAirplane, LowAltitudeLengthAndConstantClimb) {
   Problem problem = spatialProblem(a, 2.0, b, 2.0 + dz, radius);
   const double climb_deg = std::atan2(dz, horizontal) * kDeg;
 
-  // Level end poses cannot be met at a constant climb angle: unsupported unless end_pitch=path.
-  const Result strict = solveWith(problem);
+  // Level end poses cannot be met at a constant climb angle: end_pitch=match refuses; the 3D
+  // scenario setting, end_pitch=path, accepts the climb angle as the end pitch and says so.
+  const Result strict = solveWith(problem, {{"end_pitch", std::string("match")}});
   EXPECT_EQ(strict.status, SolveStatus::kUnsupported);
   EXPECT_NE(strict.message.find("pitch"), std::string::npos) << strict.message;
 
-  const Result accepted = solveWith(problem, {{"end_pitch", std::string("path")}});
+  const Result accepted = solveWith(problem);
   ASSERT_TRUE(accepted.ok()) << accepted.message;
   EXPECT_NEAR(diagnosticNumber(accepted, "start_pitch_error_deg"), climb_deg, 1e-9);
+  EXPECT_NE(accepted.message.find("end pitch is the climb angle"), std::string::npos)
+      << accepted.message;
 
-  // With the climb angle as the end pitch, the default mode solves and meets the poses.
+  // With the climb angle as the end pitch, end_pitch=match solves and meets the poses.
   problem.start.pitch_deg = climb_deg;
   problem.goal.pitch_deg = climb_deg;
-  const Result result = solveWith(problem);
+  const Result result = solveWith(problem, {{"end_pitch", std::string("match")}});
   ASSERT_TRUE(result.ok()) << result.message;
   ASSERT_EQ(result.path.dim, 3);
   const double expected = std::hypot(horizontal, dz);
@@ -428,35 +432,44 @@ TEST(DubinsAirplane, LowAltitudeLengthAndConstantClimb) {
   }
 }
 
-TEST(DubinsAirplane, ClimbBeyondTheBoundNeedsHelixTurns) {
+TEST(DubinsAirplane, ClimbBeyondTheLowAltitudeBoundFliesAtTheBound) {
   const PlanarPose a{0, 0, 0};
   const PlanarPose b{6, 2, 1.0};
   const double horizontal = omplDubinsLength(a, b, 1.0);
   const double limit = horizontal * std::tan(15.0 / kDeg);
   const Problem high = spatialProblem(a, 0.0, b, 1.01 * limit, 1.0);
-  const Result result = solveWith(high, {{"end_pitch", std::string("path")}});
-  EXPECT_EQ(result.status, SolveStatus::kUnsupported);
-  EXPECT_NE(result.message.find("needs helix turns"), std::string::npos) << result.message;
-  // A steeper bound makes the same climb feasible.
-  const Result steeper =
-      solveWith(high, {{"end_pitch", std::string("path")}, {"max_climb_deg", 30.0}});
-  EXPECT_TRUE(steeper.ok()) << steeper.message;
+  // Medium altitude: an intermediate arc lengthens the path until the climb fits at 15°.
+  const Result result = solveWith(high);
+  ASSERT_TRUE(result.ok()) << result.message;
+  EXPECT_EQ(diagnosticText(result, "altitude_case"), "medium");
+  EXPECT_NEAR(diagnosticNumber(result, "climb_angle_deg"), 15.0, 1e-9);
+  const double shortest = 1.01 * limit / std::sin(15.0 / kDeg);
+  EXPECT_NEAR(pathLength(result.path), shortest, 1e-9 * shortest);
+  // A steeper bound makes the same climb a low-altitude one.
+  const Result steeper = solveWith(high, {{"max_climb_deg", 30.0}});
+  ASSERT_TRUE(steeper.ok()) << steeper.message;
+  EXPECT_EQ(diagnosticText(steeper, "altitude_case"), "low");
+  EXPECT_NEAR(pathLength(steeper.path), std::hypot(horizontal, 1.01 * limit), 1e-9);
   // And the scenario's bound is the default.
   Problem scenario_bound = high;
   scenario_bound.max_climb_deg = 30.0;
-  EXPECT_TRUE(solveWith(scenario_bound, {{"end_pitch", std::string("path")}}).ok());
+  EXPECT_EQ(diagnosticText(solveWith(scenario_bound), "altitude_case"), "low");
 }
 
-TEST(DubinsAirplane, VerticalClimbAndCoincidentPosesFailClearly) {
-  // Same xy and yaw: L_h = 0, so any climb needs helix turns; no climb at all is "coincide".
+TEST(DubinsAirplane, VerticalClimbIsAHelixAndCoincidentPosesFailClearly) {
+  // Same xy and yaw: L_h = 0, so the climb of 3 m is flown in helix turns (3 / tan 15° = 11.2 m
+  // of horizontal path: one turn of radius 11.2 / 2π); no climb at all is "coincide".
   Problem vertical = spatialProblem({1, 1, 0.5}, 0.0, {1, 1, 0.5}, 3.0, 1.0);
   vertical.goal.pitch_deg = 20.0;
-  const Result climb = solveWith(vertical, {{"end_pitch", std::string("path")}});
-  EXPECT_EQ(climb.status, SolveStatus::kUnsupported);
-  EXPECT_NE(climb.message.find("needs helix turns"), std::string::npos) << climb.message;
+  const Result climb = solveWith(vertical);
+  ASSERT_TRUE(climb.ok()) << climb.message;
+  EXPECT_EQ(diagnosticText(climb, "altitude_case"), "high");
+  EXPECT_NEAR(pathLength(climb.path), 3.0 / std::sin(15.0 / kDeg), 1e-9);
+  EXPECT_NEAR(diagnosticNumber(climb, "helix_radius"), 3.0 / std::tan(15.0 / kDeg) / (2 * kPi),
+              1e-12);
   Problem same = spatialProblem({1, 1, 0.5}, 2.0, {1, 1, 0.5}, 2.0, 1.0);
   same.goal.pitch_deg = 20.0;
-  const Result coincide = solveWith(same, {{"end_pitch", std::string("path")}});
+  const Result coincide = solveWith(same);
   EXPECT_EQ(coincide.status, SolveStatus::kInvalidInput);
   EXPECT_NE(coincide.message.find("coincide"), std::string::npos) << coincide.message;
 }

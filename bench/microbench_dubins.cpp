@@ -3,11 +3,14 @@
 //    data/scenarios/ex-basic-2d-deg6.json and on 256 random pose pairs taken in turn,
 //  - Solver::solve exactly as the runner calls it (parameters resolved once, outside the loop),
 //    which adds the path (arcs and lines) and the diagnostics text, on ex-basic-2d-deg6 and on
-//    ex-basic-3d-deg7 (low-altitude Dubins airplane, end_pitch=path since its end pitches differ).
+//    ex-basic-3d-deg7 (low-altitude Dubins airplane, end_pitch=path since its end pitches differ),
+//    and on ex-basic-3d-deg7 with the goal raised into the medium-altitude case (L_req = L_d + πρ:
+//    the intermediate-arc search) and the high-altitude case (L_req = L_d + 5πρ: two helix turns).
 // Problems are built in code with the scenario files' values.
 // Run: smoothbench_microbench --benchmark_filter=Dubins
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <memory>
 #include <numbers>
 #include <random>
@@ -84,9 +87,25 @@ void BM_DubinsGeometryRandom(benchmark::State& state) {
   }
 }
 
-void solveBenchmark(benchmark::State& state, int dim) {
+// ex-basic-3d-deg7 with the goal height set so that L_req = |Δz| / tan γ̄ = L_d + extra·2πρ.
+Problem raisedProblem(double extra_turns) {
+  Problem problem = basicProblem(3);
+  const Point& a = problem.start.position;
+  const Point& b = problem.goal.position;
+  const double planar_length =
+      shortestDubinsPath({a(0), a(1), problem.start.yaw_deg * std::numbers::pi / 180},
+                         {b(0), b(1), problem.goal.yaw_deg * std::numbers::pi / 180},
+                         problem.turning_radius)
+          .length;
+  const double required =
+      planar_length + extra_turns * 2 * std::numbers::pi * problem.turning_radius;
+  problem.goal.position(2) = required * std::tan(problem.max_climb_deg * std::numbers::pi / 180);
+  return problem;
+}
+
+void solveBenchmark(benchmark::State& state, int dim, double extra_turns = 0.0) {
   const auto solver = makeDubinsSolver();
-  const Problem problem = basicProblem(dim);
+  const Problem problem = extra_turns > 0.0 ? raisedProblem(extra_turns) : basicProblem(dim);
   ParamSettings settings = solver->scenarioSettings(problem).front();
   if (dim == 3) settings["end_pitch"] = std::string("path");
   const auto params = resolveParams(solver->parameters(), settings);
@@ -112,11 +131,19 @@ void BM_DubinsSolveBasic2D(benchmark::State& state) {
 void BM_DubinsSolveBasic3D(benchmark::State& state) {
   solveBenchmark(state, 3);
 }
+void BM_DubinsSolveMedium3D(benchmark::State& state) {
+  solveBenchmark(state, 3, 0.5);
+}
+void BM_DubinsSolveHigh3D(benchmark::State& state) {
+  solveBenchmark(state, 3, 2.5);
+}
 
 BENCHMARK(BM_DubinsGeometryBasic2D);
 BENCHMARK(BM_DubinsGeometryRandom);
 BENCHMARK(BM_DubinsSolveBasic2D);
 BENCHMARK(BM_DubinsSolveBasic3D);
+BENCHMARK(BM_DubinsSolveMedium3D);
+BENCHMARK(BM_DubinsSolveHigh3D);
 
 }  // namespace
 }  // namespace smoothbench

@@ -14,13 +14,18 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <numbers>
 #include <random>
 #include <string>
 #include <tuple>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "baselines/dubins_airplane.hpp"
@@ -269,7 +274,7 @@ TEST(DubinsAirplane, EveryCaseMeetsThePosesWithinTheClimbBound) {
     if (c.altitude == DubinsAltitude::kHigh) {
       const double turns_real = (c.required - c.planar_length) / (kTwoPi * problem.turning_radius);
       const auto turns = diagnosticInteger(result, "helix_turns");
-      EXPECT_NEAR(static_cast<double>(turns), std::floor(turns_real), 0.0);
+      EXPECT_EQ(static_cast<double>(turns), std::floor(turns_real));
       const double helix_radius = diagnosticNumber(result, "helix_radius");
       EXPECT_GE(helix_radius, problem.turning_radius);
       EXPECT_LT(helix_radius, problem.turning_radius * (1.0 + 1.0 / static_cast<double>(turns)));
@@ -279,7 +284,7 @@ TEST(DubinsAirplane, EveryCaseMeetsThePosesWithinTheClimbBound) {
                 diagnosticInteger(result, "helix_turns") == 0 ? 4u : 3u);
     }
   }
-  // Far apart poses always meet the bound; close ones can fall where the lengths jump.
+  // Most medium cases meet the bound; close poses can fall where the planar lengths jump.
   EXPECT_GE(medium_at_bound, 0.8 * medium);
 }
 

@@ -4,6 +4,7 @@
 add_library(smoothbench_baselines STATIC
   arc_length_hessian.cpp
   dubins.cpp
+  dubins_airplane.cpp
   dubins_geometry.cpp
   exact_bending.cpp
   exact_length.cpp

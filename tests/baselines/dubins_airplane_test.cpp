@@ -30,7 +30,8 @@
 
 #include "baselines/dubins_airplane.hpp"
 #include "baselines/dubins_geometry.hpp"
-#include "bench/metrics.hpp"
+#include "baselines/builtin_solvers.hpp"
+#include "bench/measure/metrics.hpp"
 #include "solvers/solver_registry.hpp"
 #include "support/points.hpp"
 

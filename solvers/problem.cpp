@@ -10,9 +10,13 @@
 namespace smoothbench {
 namespace {
 
-double chordLength(const Problem& problem) {
-  return (problem.goal.position - problem.start.position).norm();
-}
+constexpr const char* kSpeedNeedsHeadingRule =
+    "needs a heading (yaw_deg, and pitch_deg in 3D): a speed fixes |P'| along a given tangent, "
+    "and at a free-heading waypoint the solver chooses the tangent";
+constexpr const char* kDistinctPointsRule =
+    "consecutive points of the path (start, waypoints, goal) must differ";
+constexpr const char* kControlPointsWithWaypointsRule =
+    "cannot be combined with waypoints (explicit control points describe one curve)";
 
 std::string where(const Problem& problem) {
   return problem.source.empty() ? std::string("problem '" + problem.name + "'") : problem.source;
@@ -20,6 +24,13 @@ std::string where(const Problem& problem) {
 
 bool finitePoint(const Point& p) {
   return p.allFinite();
+}
+
+// Junction j (0 start, last goal) by its field name, for messages.
+std::string junctionName(const Problem& problem, int junction) {
+  if (junction == 0) return "start";
+  if (junction == segmentCount(problem)) return "goal";
+  return "waypoints[" + std::to_string(junction - 1) + "]";
 }
 
 std::string fieldError(const Problem& problem, const std::string& field, const std::string& rule) {
@@ -51,6 +62,39 @@ Status validateProblem(const Problem& problem) {
       return Error{fieldError(problem, base + ".speed",
                               "= " + formatNumber(*pose->speed) + ": must be finite and > 0")};
     }
+  }
+  for (size_t i = 0; i < problem.waypoints.size(); ++i) {
+    const Waypoint& waypoint = problem.waypoints[i];
+    const std::string base = "waypoints[" + std::to_string(i) + "]";
+    if (auto s = check_point(waypoint.position, base + ".position"); !s) return s;
+    if (waypoint.heading) {
+      if (!std::isfinite(waypoint.heading->yaw_deg))
+        return Error{fieldError(problem, base + ".yaw_deg", "must be finite")};
+      if (!std::isfinite(waypoint.heading->pitch_deg))
+        return Error{fieldError(problem, base + ".pitch_deg", "must be finite")};
+    }
+    if (waypoint.speed) {
+      if (!(std::isfinite(*waypoint.speed) && *waypoint.speed > 0.0)) {
+        return Error{fieldError(problem, base + ".speed",
+                                "= " + formatNumber(*waypoint.speed) + ": must be finite and > 0")};
+      }
+      if (!waypoint.heading) {
+        return Error{fieldError(problem, base + ".speed", kSpeedNeedsHeadingRule)};
+      }
+    }
+  }
+  // Consecutive points of the path must differ: a segment between equal points has no chord
+  // (default speeds 0) and no direction.
+  for (int j = 0; j < segmentCount(problem) && !problem.waypoints.empty(); ++j) {
+    if (junctionPosition(problem, j) == junctionPosition(problem, j + 1)) {
+      const int waypoint = j < static_cast<int>(problem.waypoints.size()) ? j : j - 1;
+      return Error{fieldError(problem, "waypoints[" + std::to_string(waypoint) + "].position",
+                              "coincides with " + junctionName(problem, waypoint == j ? j : j + 1) +
+                                  ".position: " + kDistinctPointsRule)};
+    }
+  }
+  if (!problem.waypoints.empty() && !problem.control_points.empty()) {
+    return Error{fieldError(problem, "control_points", kControlPointsWithWaypointsRule)};
   }
   for (size_t i = 0; i < problem.control_points.size(); ++i) {
     if (problem.control_points[i]) {
@@ -103,12 +147,73 @@ Point headingVector(double yaw_deg, double pitch_deg, int dim) {
   return u;
 }
 
+int segmentCount(const Problem& problem) {
+  return static_cast<int>(problem.waypoints.size()) + 1;
+}
+
+const Point& junctionPosition(const Problem& problem, int junction) {
+  if (junction == 0) return problem.start.position;
+  if (junction == segmentCount(problem)) return problem.goal.position;
+  return problem.waypoints[static_cast<size_t>(junction - 1)].position;
+}
+
+double segmentChord(const Problem& problem, int segment) {
+  return (junctionPosition(problem, segment + 1) - junctionPosition(problem, segment)).norm();
+}
+
 double startSpeed(const Problem& problem) {
-  return problem.start.speed.value_or(chordLength(problem));
+  return problem.start.speed.value_or(segmentChord(problem, 0));
 }
 
 double goalSpeed(const Problem& problem) {
-  return problem.goal.speed.value_or(chordLength(problem));
+  return problem.goal.speed.value_or(segmentChord(problem, segmentCount(problem) - 1));
+}
+
+double waypointSpeed(const Problem& problem, int index) {
+  const Waypoint& waypoint = problem.waypoints[static_cast<size_t>(index)];
+  return waypoint.speed.value_or(0.5 *
+                                 (segmentChord(problem, index) + segmentChord(problem, index + 1)));
+}
+
+Expected<Point> waypointTangent(const Problem& problem, int index) {
+  const Waypoint& waypoint = problem.waypoints[static_cast<size_t>(index)];
+  if (waypoint.heading) {
+    return headingVector(waypoint.heading->yaw_deg, waypoint.heading->pitch_deg, problem.dim);
+  }
+  const Point& before = junctionPosition(problem, index);
+  const Point& after = junctionPosition(problem, index + 2);
+  const Point sum =
+      (waypoint.position - before).normalized() + (after - waypoint.position).normalized();
+  const double norm = sum.norm();
+  // |e_in + e_out| = 2 cos(θ/2) for a turn by θ: below 1e-9 the path turns back on itself within
+  // ~2e-9 rad and the bisector's direction is round-off.
+  if (!(norm >= 1e-9)) {
+    return Error{where(problem) + ": field 'waypoints[" + std::to_string(index) +
+                 "]': free heading undefined: the path reverses there (the legs in and out are "
+                 "antiparallel, so their bisector vanishes); give yaw_deg" +
+                 std::string(problem.dim == 3 ? " and pitch_deg" : "")};
+  }
+  return Point(sum / norm);
+}
+
+EndControlPoints startControlPoints(const Problem& problem) {
+  const int n = problem.degree;
+  const Point u = headingVector(problem.start.yaw_deg, problem.start.pitch_deg, problem.dim);
+  EndControlPoints points;
+  points.p0 = problem.start.position;
+  points.p1 = points.p0 + (startSpeed(problem) / n) * u;
+  points.p2 = 2.0 * points.p1 - points.p0;
+  return points;
+}
+
+EndControlPoints goalControlPoints(const Problem& problem) {
+  const int n = problem.degree;
+  const Point u = headingVector(problem.goal.yaw_deg, problem.goal.pitch_deg, problem.dim);
+  EndControlPoints points;
+  points.p0 = problem.goal.position;
+  points.p1 = points.p0 - (goalSpeed(problem) / n) * u;
+  points.p2 = 2.0 * points.p1 - points.p0;
+  return points;
 }
 
 Expected<BezierTemplate> bezierTemplate(const Problem& problem) {
@@ -121,6 +226,12 @@ Expected<BezierTemplate> bezierTemplate(const Problem& problem) {
   BezierTemplate result;
   result.points = ControlPoints::Zero(n + 1, problem.dim);
 
+  if (!problem.waypoints.empty()) {
+    return Error{
+        where(problem) + ": field 'waypoints' has " + std::to_string(problem.waypoints.size()) +
+        " entries: a single Bézier curve cannot pass through waypoints (a chain of " +
+        std::to_string(segmentCount(problem)) + " segments is built by solvers/bezier_chain.hpp)"};
+  }
   if (!problem.control_points.empty()) {
     if (static_cast<int>(problem.control_points.size()) != n + 1) {
       return Error{where(problem) + ": field 'control_points' has " +
@@ -142,21 +253,17 @@ Expected<BezierTemplate> bezierTemplate(const Problem& problem) {
     return Error{where(problem) + ": field 'end_curvature_zero' = true with 'degree' = " +
                  std::to_string(n) + ": needs degree >= 5 so that p2 and p_{n-2} are distinct"};
   }
-  const Point u_start = headingVector(problem.start.yaw_deg, problem.start.pitch_deg, problem.dim);
-  const Point u_goal = headingVector(problem.goal.yaw_deg, problem.goal.pitch_deg, problem.dim);
-  const Point& p0 = problem.start.position;
-  const Point& pn = problem.goal.position;
-  const Point p1 = p0 + (startSpeed(problem) / n) * u_start;
-  const Point pn1 = pn - (goalSpeed(problem) / n) * u_goal;
-  result.points.row(0) = p0.transpose();
-  result.points.row(1) = p1.transpose();
-  result.points.row(n - 1) = pn1.transpose();
-  result.points.row(n) = pn.transpose();
+  const EndControlPoints start = startControlPoints(problem);
+  const EndControlPoints goal = goalControlPoints(problem);
+  result.points.row(0) = start.p0.transpose();
+  result.points.row(1) = start.p1.transpose();
+  result.points.row(n - 1) = goal.p1.transpose();
+  result.points.row(n) = goal.p0.transpose();
   MovableMask fixed = (MovableMask{1} << 0) | (MovableMask{1} << 1) | (MovableMask{1} << (n - 1)) |
                       (MovableMask{1} << n);
   if (problem.end_curvature_zero) {
-    result.points.row(2) = (2.0 * p1 - p0).transpose();
-    result.points.row(n - 2) = (2.0 * pn1 - pn).transpose();
+    result.points.row(2) = start.p2.transpose();
+    result.points.row(n - 2) = goal.p2.transpose();
     fixed |= (MovableMask{1} << 2) | (MovableMask{1} << (n - 2));
   }
   result.movable = lowBits(n + 1) & ~fixed;

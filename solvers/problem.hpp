@@ -18,7 +18,28 @@ struct Pose {
   Point position;
   double yaw_deg = 0.0;
   double pitch_deg = 0.0;
-  /// |P'| at this end; empty means the chord length |p_n − p_0|.
+  /// |P'| at this end; empty means the chord length of the adjacent segment (|goal − start|
+  /// without waypoints; |first waypoint − start| at the start of a chain, mirrored at the goal).
+  std::optional<double> speed;
+};
+
+/// A given heading u(yaw, pitch), as for a Pose (pitch is ignored in 2D).
+struct Heading {
+  double yaw_deg = 0.0;
+  double pitch_deg = 0.0;
+};
+
+/// A point the path passes through between start and goal. With S = waypoints + 1 segments, the
+/// path is a chain of S Bézier curves of the problem's degree, C2 at every waypoint in the
+/// segments' own parameters: P(1) = Q(0), P'(1) = Q'(0), P''(1) = Q''(0) (eq. 11 of the paper).
+struct Waypoint {
+  Point position;
+  /// Given: the tangent at the join is this heading. Empty: free (each solver says how it
+  /// chooses it; the composite joint solve optimizes it, the sequential one takes the bisector of
+  /// the adjacent legs).
+  std::optional<Heading> heading;
+  /// |P'| at the join (the same in both adjacent segments, C1 in their own parameters); needs a
+  /// heading. Empty: the mean of the two adjacent chord lengths (waypointSpeed).
   std::optional<double> speed;
 };
 
@@ -35,10 +56,13 @@ struct Problem {
   int dim = 2;
   int degree = 6;
   Pose start;
+  /// Ordered points between start and goal; empty for a one-curve problem.
+  std::vector<Waypoint> waypoints;
   Pose goal;
   bool end_curvature_zero = false;
   /// Optional explicit control points (degree + 1 entries, empty optional = movable). When
-  /// present they replace start/goal/end_curvature_zero for Bézier solvers.
+  /// present they replace start/goal/end_curvature_zero for Bézier solvers. One curve only: not
+  /// together with waypoints.
   std::vector<std::optional<Point>> control_points;
   /// Composite weight settings this scenario is run with; each entry is (w1, w2[, w3[, w4]]).
   std::vector<std::vector<double>> weights{{0.0, 1.0}};
@@ -49,7 +73,9 @@ struct Problem {
 };
 
 /// Checks what every solver relies on: every number finite, every point of size `dim` (2 or 3),
-/// speeds, turning radius and obstacle radii > 0, weights ≥ 0, max_climb_deg in (0, 90).
+/// speeds, turning radius and obstacle radii > 0, weights ≥ 0, max_climb_deg in (0, 90);
+/// waypoints: consecutive points of the path (start, waypoints, goal) distinct, a waypoint speed
+/// only with a heading, no explicit control_points together with waypoints.
 /// Solver::solve() calls it before any solver runs; the scenario loader reports the same rules
 /// with file names first.
 Status validateProblem(const Problem& problem);
@@ -57,9 +83,36 @@ Status validateProblem(const Problem& problem);
 /// Unit heading u(yaw, pitch) in `dim` dimensions (pitch ignored in 2D).
 Point headingVector(double yaw_deg, double pitch_deg, int dim);
 
-/// Speed |P'| used at the start and at the goal: pose.speed or the chord length.
+/// Number of segments of the path: waypoints + 1.
+int segmentCount(const Problem& problem);
+/// Junction j of the path, 0 ≤ j ≤ segmentCount: 0 the start, j the waypoint j − 1, last the goal.
+const Point& junctionPosition(const Problem& problem, int junction);
+/// Chord length of segment s: |junction(s + 1) − junction(s)|.
+double segmentChord(const Problem& problem, int segment);
+
+/// Speed |P'| used at the start and at the goal: pose.speed or the adjacent segment's chord length
+/// (without waypoints: |goal − start|).
 double startSpeed(const Problem& problem);
 double goalSpeed(const Problem& problem);
+/// Speed at waypoints[index]: its speed or the mean of the chord lengths of the two segments it
+/// joins.
+double waypointSpeed(const Problem& problem, int index);
+/// Unit tangent at waypoints[index]: its heading, or for a free heading the unit bisector
+/// (e_in + e_out)/|e_in + e_out| of the directions of the legs into and out of it (the paper's
+/// choice for a waypoint given as a point). Fails, naming the waypoint, when the bisector is
+/// undefined: the path reverses there (|e_in + e_out| < 1e-9).
+Expected<Point> waypointTangent(const Problem& problem, int index);
+
+/// The control points a pose fixes on a Bézier curve of degree n. At the start: p0 = position,
+/// p1 = p0 + (v_s/n) u_s and p2 = 2 p1 − p0 (fixed only with end_curvature_zero: P''(0) ∥ P'(0)).
+/// At the goal, mirrored: p0 holds p_n, p1 holds p_{n−1} = p_n − (v_f/n) u_f, p2 holds p_{n−2}.
+struct EndControlPoints {
+  Point p0;
+  Point p1;
+  Point p2;
+};
+EndControlPoints startControlPoints(const Problem& problem);
+EndControlPoints goalControlPoints(const Problem& problem);
 
 /// The control polygon a Bézier solver starts from: fixed rows set, movable rows zero.
 struct BezierTemplate {
@@ -72,10 +125,11 @@ struct BezierTemplate {
 };
 
 /// Fixed control points from the poses (p0, p1, p_{n−1}, p_n; with end_curvature_zero also p2 and
-/// p_{n−2}) or from explicit control_points. Fails with a message naming the field and rule when the
-/// problem cannot define a Bézier template (degree out of range, zero-curvature ends on a degree < 5
-/// where p2 and p_{n−2} cannot be fixed separately, explicit control points of the wrong count).
-/// A template with no movable point is valid: the curve is then fully determined.
+/// p_{n−2}) or from explicit control_points. Fails with a message naming the field and rule when
+/// the problem cannot define a Bézier template (degree out of range, zero-curvature ends on a
+/// degree < 5 where p2 and p_{n−2} cannot be fixed separately, explicit control points of the wrong
+/// count). A template with no movable point is valid: the curve is then fully determined. A problem
+/// with waypoints has no one-curve template (error; see solvers/bezier_chain.hpp).
 Expected<BezierTemplate> bezierTemplate(const Problem& problem);
 
 /// Mask with bits [0, count) set.

@@ -1,6 +1,7 @@
 #include "solvers/solver.hpp"
 
 #include <exception>
+#include <string>
 
 namespace smoothbench {
 
@@ -61,6 +62,11 @@ Result Solver::solve(const Problem& problem, const ParamValues& params) const no
   try {
     if (auto valid = validateProblem(problem); !valid) {
       return Result::failure(SolveStatus::kInvalidInput, valid.error());
+    }
+    if (!problem.waypoints.empty() && !supportsWaypoints()) {
+      return Result::failure(SolveStatus::kUnsupported,
+                             std::string(name()) + " does not support waypoints (the problem has " +
+                                 std::to_string(problem.waypoints.size()) + ")");
     }
     Result result = solveImpl(problem, params);
     if (result.ok() && result.path.empty()) {

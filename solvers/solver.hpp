@@ -80,6 +80,10 @@ class Solver {
   /// is one); the runner then never runs two of its solves at once. Default: true.
   virtual bool allowsConcurrentSolves() const { return true; }
 
+  /// Whether this solver follows problem.waypoints. solve() answers kUnsupported for a problem
+  /// with waypoints when it does not, so no solver returns a path that skips them. Default: false.
+  virtual bool supportsWaypoints() const { return false; }
+
   /// Solves `problem` with resolved `params` (see resolveParams). Never throws.
   Result solve(const Problem& problem, const ParamValues& params) const noexcept;
 

@@ -16,7 +16,7 @@ constexpr int kMaxPoints = kMaxDegree + 1;
 // A pivot d_j of the Cholesky factorization of an SPD matrix A satisfies λ_min ≤ d_j ≤ A_jj, so
 // d_j / A_jj ≥ 1/cond(A). A ratio below this bound means cond(Q_MM) > 1e14: the answer would
 // carry no trustworthy digits, and the system is treated as singular.
-constexpr double kMinPivotRatio = 1e-14;
+constexpr double kMinPivotRatio = kMinCholeskyPivotRatio;
 
 // (Appending instead of "p" + std::to_string(...) avoids a GCC 12 -Wrestrict false positive.)
 std::string pointName(int index) {
@@ -306,6 +306,7 @@ Expected<PreparedComposite> PreparedComposite::prepare(int degree, MovableMask m
   prepared.fixed_index_ = split.fixed;
   prepared.movable_count_ = split.movable_count;
   prepared.fixed_count_ = split.fixed_count;
+  prepared.min_pivot_ratio_ = system.min_pivot_ratio;
   prepared.gain_.resize(split.movable_count, split.fixed_count);
   if (split.movable_count == 0) {
     prepared.rcond_ = 1.0;

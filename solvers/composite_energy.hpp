@@ -16,6 +16,11 @@
 
 namespace smoothbench {
 
+/// Smallest accepted Cholesky pivot ratio d_j / A_jj (≥ 1/cond(A) for an SPD A): below it the
+/// system counts as singular (cond > 1e14, no trustworthy digits left). Shared by the one-curve
+/// and the chain solves.
+inline constexpr double kMinCholeskyPivotRatio = 1e-14;
+
 /// weights[k-1] multiplies E_k. All ≥ 0 and finite, at least one > 0.
 struct CompositeWeights {
   std::array<double, 4> w{0.0, 0.0, 0.0, 0.0};
@@ -63,6 +68,8 @@ class PreparedComposite {
   MovableMask movable() const { return movable_; }
   /// Reciprocal condition estimate of Q_MM (1-norm), computed once in prepare().
   double rcond() const { return rcond_; }
+  /// min over the Cholesky pivots of d_j / (Q_MM)_jj, as CompositeSolveInfo (1 when nothing moves).
+  double minPivotRatio() const { return min_pivot_ratio_; }
 
  private:
   using Gain = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor,
@@ -70,6 +77,7 @@ class PreparedComposite {
   int degree_ = 0;
   MovableMask movable_ = 0;
   double rcond_ = 0.0;
+  double min_pivot_ratio_ = 1.0;
   std::array<int, kMaxDegree + 1> movable_index_{};
   std::array<int, kMaxDegree + 1> fixed_index_{};
   int movable_count_ = 0;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <string>
 
+#include "solvers/bezier_chain.hpp"
+#include "solvers/chain_composite.hpp"
 #include "solvers/composite_energy.hpp"
 #include "solvers/energy_matrices.hpp"
 
@@ -10,6 +12,19 @@ namespace smoothbench {
 namespace {
 
 constexpr const char* kWeightNames[kMaxEnergyOrder] = {"w1", "w2", "w3", "w4"};
+constexpr const char* kJoiningJoint = "joint";
+constexpr const char* kJoiningSequential = "sequential";
+
+SolveStatus chainStatus(ChainSolveInfo::Failure failure) {
+  switch (failure) {
+    case ChainSolveInfo::Failure::kSingular:
+      return SolveStatus::kSingular;
+    case ChainSolveInfo::Failure::kNumericalFailure:
+      return SolveStatus::kNumericalFailure;
+    default:
+      return SolveStatus::kInvalidInput;
+  }
+}
 
 class CompositeSolver final : public Solver {
  public:
@@ -29,6 +44,10 @@ class CompositeSolver final : public Solver {
         ParamSpec::real("w3", 0.0, 0.0, 1e6,
                         "weight of the jerk energy E3 = int |P'''|^2 dt (curvature variation)"),
         ParamSpec::real("w4", 0.0, 0.0, 1e6, "weight of the snap energy E4 = int |P''''|^2 dt"),
+        ParamSpec::choice("joining", {kJoiningJoint, kJoiningSequential}, kJoiningJoint,
+                          "segments at waypoints: joint (one minimizer of the total energy over "
+                          "every free point, C2 joins) or sequential (the paper's Fig. 9: "
+                          "bisector headings, zero curvature at joins); ignored without waypoints"),
     };
     return specs;
   }
@@ -50,15 +69,15 @@ class CompositeSolver final : public Solver {
     return settings;
   }
 
+  bool supportsWaypoints() const override { return true; }
+
  protected:
   Result solveImpl(const Problem& problem, const ParamValues& params) const override {
+    if (!problem.waypoints.empty()) return solveChain(problem, params);
     auto bezier = bezierTemplate(problem);
     if (!bezier) return Result::failure(SolveStatus::kInvalidInput, bezier.error());
 
-    CompositeWeights weights;
-    for (int k = 0; k < kMaxEnergyOrder; ++k) {
-      weights.w[static_cast<size_t>(k)] = params.real(kWeightNames[k]);
-    }
+    const CompositeWeights weights = weightsOf(params);
     if (auto status = validateWeights(weights); !status) {
       return Result::failure(SolveStatus::kInvalidInput, status.error());
     }
@@ -78,6 +97,53 @@ class CompositeSolver final : public Solver {
     result.diagnostics.set("movable_points", static_cast<std::int64_t>(info.movable_count));
     result.diagnostics.set("min_pivot_ratio", info.min_pivot_ratio);
     result.path.segments.push_back(BezierSegment{BezierCurve(std::move(curve.points))});
+    return result;
+  }
+
+ private:
+  static CompositeWeights weightsOf(const ParamValues& params) {
+    CompositeWeights weights;
+    for (int k = 0; k < kMaxEnergyOrder; ++k) {
+      weights.w[static_cast<size_t>(k)] = params.real(kWeightNames[k]);
+    }
+    return weights;
+  }
+
+  // A chain through the waypoints, one segment per leg (chain_composite.hpp).
+  static Result solveChain(const Problem& problem, const ParamValues& params) {
+    if (!problem.control_points.empty()) {  // also refused by validateProblem
+      return Result::failure(SolveStatus::kInvalidInput,
+                             "composite: explicit control_points cannot be combined with "
+                             "waypoints (they describe one curve)");
+    }
+    const CompositeWeights weights = weightsOf(params);
+    if (auto status = validateWeights(weights); !status) {
+      return Result::failure(SolveStatus::kInvalidInput, status.error());
+    }
+    ChainSolveInfo info;
+    std::vector<ControlPoints> segments;
+    if (params.choice("joining") == kJoiningSequential) {
+      auto solved = solveChainSequential(problem, weights, &info);
+      if (!solved) return Result::failure(chainStatus(info.failure), solved.error());
+      segments = std::move(*solved);
+    } else {
+      auto chain = ChainParametrization::build(problem);
+      if (!chain) return Result::failure(SolveStatus::kInvalidInput, chain.error());
+      auto z = solveChainJoint(*chain, weights, &info);
+      if (!z) return Result::failure(chainStatus(info.failure), z.error());
+      chain->apply(*z, segments);
+    }
+
+    Result result;
+    result.status = SolveStatus::kOk;
+    result.message.clear();
+    result.diagnostics.set("degree", static_cast<std::int64_t>(problem.degree));
+    result.diagnostics.set("segments", static_cast<std::int64_t>(segments.size()));
+    result.diagnostics.set("movable_points", static_cast<std::int64_t>(info.free_points));
+    result.diagnostics.set("movable_unknowns",
+                           static_cast<std::int64_t>(info.free_points) * problem.dim);
+    result.diagnostics.set("min_pivot_ratio", info.min_pivot_ratio);
+    result.path = chainPath(segments);
     return result;
   }
 };

@@ -6,6 +6,15 @@
 // kInvalidInput (bad weights, degree or template; the message names the field), kSingular
 // (minimizer not unique). Diagnostics: "degree", "movable_points" (integers), "min_pivot_ratio"
 // (≥ 1/cond(Q_MM)). "iterations" is not set: the method is one direct linear solve.
+//
+// With waypoints the path is a chain of one BezierSegment per segment, C2 at every waypoint
+// (solvers/chain_composite.hpp), and the parameter "joining" chooses how: "joint" (default, the
+// global minimizer over the chain's free points) or "sequential" (the paper's Fig. 9). Without
+// waypoints "joining" is ignored and the result is the one-curve solve above, unchanged.
+// Extra failures: explicit control_points with waypoints, degree < 5 (kInvalidInput); sequential:
+// a free heading where the path reverses (kInvalidInput). Diagnostics: "degree", "segments",
+// "movable_points" (free points: joint, rows of z; sequential, summed over segments),
+// "movable_unknowns" (movable_points · dim: the dimension of z), "min_pivot_ratio".
 #pragma once
 
 #include <memory>

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "solvers/bezier_chain.hpp"
 #include "solvers/parameters.hpp"
 
 namespace smoothbench {
@@ -135,8 +136,13 @@ class ScenarioReader {
     problem.source = source_;
     if (!readAll(root, problem)) return Error{*error_};
     // The Bézier template check is the solvers' own; running it here makes a template error
-    // (e.g. a control polygon the solvers cannot use) surface when the file is loaded.
-    if (auto tmpl = bezierTemplate(problem); !tmpl) return Error{tmpl.error()};
+    // (e.g. a control polygon the solvers cannot use) surface when the file is loaded. With
+    // waypoints the template is the chain's (solvers/bezier_chain.hpp).
+    if (problem.waypoints.empty()) {
+      if (auto tmpl = bezierTemplate(problem); !tmpl) return Error{tmpl.error()};
+    } else if (auto chain = ChainParametrization::build(problem); !chain) {
+      return Error{chain.error()};
+    }
     // Safety net: the rules every solver checks again before it runs (a subset of the above).
     if (auto valid = validateProblem(problem); !valid) return Error{valid.error()};
     return problem;
@@ -231,6 +237,94 @@ class ScenarioReader {
       if (!readNumber(object["speed"], speed_path, speed)) return false;
       if (speed <= 0.0) return fail(speed_path, object["speed"], "must be > 0 (|P'| at this end)");
       pose.speed = speed;
+    }
+    return true;
+  }
+
+  // One waypoint: a pose whose heading is given whole (yaw_deg, and pitch_deg in 3D) or not at
+  // all (free), whose speed needs a heading, and whose position differs from the previous point.
+  bool readWaypoint(const Json& item, const std::string& path, const Point& previous,
+                    const std::string& previous_name, Problem& problem) {
+    const std::string shape =
+        "must be an object {\"position\": [...], \"yaw_deg\", \"pitch_deg\", \"speed\"}";
+    if (!item.is_object()) return fail(path, item, shape);
+    if (!checkKeys(item, path, {"position", "yaw_deg", "pitch_deg", "speed"})) return false;
+    Waypoint waypoint;
+    const std::string position_path = member(path, "position");
+    if (!item.contains("position")) {
+      return missing(position_path, "an array of 2 or 3 numbers (x, y[, z]) in metres");
+    }
+    if (!readPoint(item["position"], position_path, problem.dim, "start.position",
+                   waypoint.position)) {
+      return false;
+    }
+    if (waypoint.position == previous) {
+      return fail(position_path, item["position"],
+                  "coincides with the previous point " + previous_name +
+                      ".position: consecutive points of the path (start, waypoints, goal) must "
+                      "differ");
+    }
+    const bool has_yaw = item.contains("yaw_deg");
+    const bool has_pitch = item.contains("pitch_deg");
+    Heading heading;
+    if (has_yaw && !readNumber(item["yaw_deg"], member(path, "yaw_deg"), heading.yaw_deg)) {
+      return false;
+    }
+    if (has_pitch && !readNumber(item["pitch_deg"], member(path, "pitch_deg"), heading.pitch_deg)) {
+      return false;
+    }
+    if (has_pitch && !has_yaw) {
+      return fail(member(path, "pitch_deg"), item["pitch_deg"],
+                  "given without yaw_deg: a waypoint's heading is given whole (yaw_deg, and "
+                  "pitch_deg in 3D) or not at all (free heading)");
+    }
+    if (has_yaw && !has_pitch && problem.dim == 3) {
+      return fail(member(path, "yaw_deg"), item["yaw_deg"],
+                  "given without pitch_deg: in 3D a waypoint's heading needs both yaw_deg and "
+                  "pitch_deg, or neither (free heading)");
+    }
+    if (has_yaw) waypoint.heading = heading;
+    if (item.contains("speed")) {
+      double speed = 0.0;
+      const std::string speed_path = member(path, "speed");
+      if (!readNumber(item["speed"], speed_path, speed)) return false;
+      if (speed <= 0.0) return fail(speed_path, item["speed"], "must be > 0 (|P'| at the join)");
+      if (!waypoint.heading) {
+        return fail(speed_path, item["speed"],
+                    "needs a heading (yaw_deg" +
+                        std::string(problem.dim == 3 ? " and pitch_deg" : "") +
+                        "): a speed fixes |P'| along a given tangent, and at a free-heading "
+                        "waypoint the solver chooses the tangent");
+      }
+      waypoint.speed = speed;
+    }
+    problem.waypoints.push_back(std::move(waypoint));
+    return true;
+  }
+
+  bool readWaypoints(const Json& value, Problem& problem) {
+    const std::string path = "waypoints";
+    if (!value.is_array()) {
+      return fail(path, value,
+                  "must be an array of poses {\"position\": [...], \"yaw_deg\", \"pitch_deg\", "
+                  "\"speed\"} between start and goal");
+    }
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      const bool first = problem.waypoints.empty();
+      const Point previous = first ? problem.start.position : problem.waypoints.back().position;
+      const std::string previous_name = first ? "start" : index(path, i - 1);
+      if (!readWaypoint(value[i], index(path, i), previous, previous_name, problem)) return false;
+    }
+    if (!problem.waypoints.empty() && problem.waypoints.back().position == problem.goal.position) {
+      const std::size_t last = problem.waypoints.size() - 1;
+      return fail(member(index(path, last), "position"), value[last]["position"],
+                  "coincides with the next point goal.position: consecutive points of the path "
+                  "(start, waypoints, goal) must differ");
+    }
+    if (problem.degree < 5) {
+      return fail("degree", std::to_string(problem.degree),
+                  "must be >= 5 with waypoints (at each join q0, q1, q2 of the next segment follow "
+                  "from p_{n-2}, p_{n-1}, p_n of the previous one, six distinct control points)");
     }
     return true;
   }
@@ -336,9 +430,9 @@ class ScenarioReader {
 
   bool readAll(const Json& root, Problem& problem) {
     if (!checkKeys(root, "",
-                   {"name", "description", "degree", "start", "goal", "end_curvature_zero",
-                    "control_points", "weights", "turning_radius", "max_climb_deg", "obstacles",
-                    "tags"})) {
+                   {"name", "description", "degree", "start", "waypoints", "goal",
+                    "end_curvature_zero", "control_points", "weights", "turning_radius",
+                    "max_climb_deg", "obstacles", "tags"})) {
       return false;
     }
 
@@ -361,7 +455,8 @@ class ScenarioReader {
     if (!readPose(root, "start", dim, problem.start)) return false;
     if (!readPose(root, "goal", dim, problem.goal)) return false;
     problem.dim = dim;
-    if (problem.goal.position == problem.start.position &&
+    if (root.contains("waypoints") && !readWaypoints(root["waypoints"], problem)) return false;
+    if (problem.waypoints.empty() && problem.goal.position == problem.start.position &&
         (!problem.start.speed || !problem.goal.speed)) {
       const std::string which = problem.start.speed ? "goal.speed" : "start.speed";
       return fail(which, std::string("(missing)"),
@@ -382,6 +477,11 @@ class ScenarioReader {
 
     if (root.contains("control_points") && !readControlPoints(root["control_points"], problem)) {
       return false;
+    }
+    if (!problem.control_points.empty() && !problem.waypoints.empty()) {
+      return fail("control_points", root["control_points"],
+                  "cannot be combined with waypoints (explicit control points describe one "
+                  "curve)");
     }
     if (root.contains("weights") && !readWeights(root["weights"], problem)) return false;
 

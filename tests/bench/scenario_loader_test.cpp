@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
@@ -452,6 +453,209 @@ TEST(ScenarioLoaderErrors, SingularSystemIsLeftToTheSolver) {
   auto tmpl = bezierTemplate(*problem);
   ASSERT_TRUE(tmpl.ok());
   EXPECT_EQ(tmpl->movable, lowBits(6));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Waypoints
+
+Json withWaypoints2d() {
+  Json j = minimal2d();
+  j["degree"] = 6;
+  j["goal"]["position"] = Json::parse("[12, 0]");
+  j["waypoints"] = Json::parse(R"([
+    {"position": [4, 2]},
+    {"position": [8, -1], "yaw_deg": 30, "speed": 5}
+  ])");
+  return j;
+}
+
+Json withWaypoints3d() {
+  Json j = minimal3d();
+  j["goal"]["position"] = Json::parse("[9, 9, 3]");
+  j["waypoints"] = Json::parse(R"([
+    {"position": [3, 5, 4], "yaw_deg": 10, "pitch_deg": -5},
+    {"position": [6, 7, 5]}
+  ])");
+  return j;
+}
+
+TEST(ScenarioLoaderWaypoints, AreReadInOrderWithTheirOptionalFields) {
+  const Problem p = load(withWaypoints2d());
+  ASSERT_EQ(p.waypoints.size(), 2u);
+  EXPECT_EQ(p.waypoints[0].position, point(4, 2));
+  EXPECT_FALSE(p.waypoints[0].heading.has_value());
+  EXPECT_FALSE(p.waypoints[0].speed.has_value());
+  EXPECT_EQ(p.waypoints[1].position, point(8, -1));
+  ASSERT_TRUE(p.waypoints[1].heading.has_value());
+  EXPECT_EQ(p.waypoints[1].heading->yaw_deg, 30.0);
+  EXPECT_EQ(p.waypoints[1].heading->pitch_deg, 0.0);
+  EXPECT_EQ(p.waypoints[1].speed, 5.0);
+
+  const Problem q = load(withWaypoints3d());
+  ASSERT_EQ(q.waypoints.size(), 2u);
+  ASSERT_TRUE(q.waypoints[0].heading.has_value());
+  EXPECT_EQ(q.waypoints[0].heading->yaw_deg, 10.0);
+  EXPECT_EQ(q.waypoints[0].heading->pitch_deg, -5.0);
+  EXPECT_FALSE(q.waypoints[1].heading.has_value());
+
+  Json none = minimal2d();
+  none["waypoints"] = Json::array();
+  EXPECT_TRUE(load(none).waypoints.empty());
+}
+
+TEST(ScenarioLoaderWaypoints, DefaultSpeedsComeFromTheAdjacentLegs) {
+  // Legs: |(4,2) − (0,0)| = √20, |(8,−1) − (4,2)| = 5, |(12,0) − (8,−1)| = √17.
+  const Problem p = load(withWaypoints2d());
+  EXPECT_DOUBLE_EQ(startSpeed(p), std::sqrt(20.0));
+  EXPECT_DOUBLE_EQ(goalSpeed(p), std::sqrt(17.0));
+  EXPECT_DOUBLE_EQ(waypointSpeed(p, 0), 0.5 * (std::sqrt(20.0) + 5.0));
+  EXPECT_DOUBLE_EQ(waypointSpeed(p, 1), 5.0);  // given
+}
+
+TEST(ScenarioLoaderWaypoints, CoincidentStartAndGoalNeedNoSpeedsWithWaypoints) {
+  Json j = withWaypoints2d();
+  j["goal"]["position"] = Json::parse("[0, 0]");  // a loop: every leg still has a length
+  EXPECT_TRUE(parseScenario(j.dump(), kSource).ok());
+}
+
+TEST(ScenarioLoaderWaypointErrors, NotAnArrayOrNotAnObject) {
+  Json j = withWaypoints2d();
+  j["waypoints"] = Json::parse(R"({"position": [1, 1]})");
+  expectError(j, "waypoints", R"({"position":[1,1]})", "must be an array of poses");
+  j["waypoints"] = Json::parse("[[1, 1]]");
+  expectError(j, "waypoints[0]", "[1,1]", "must be an object");
+}
+
+TEST(ScenarioLoaderWaypointErrors, MissingPositionAndUnknownKeys) {
+  Json j = withWaypoints2d();
+  j["waypoints"][1].erase("position");
+  expectError(j, "waypoints[1].position", "(missing)", "required");
+  j = withWaypoints2d();
+  j["waypoints"][0]["heading"] = 3;
+  expectError(j, "waypoints[0].heading", "3", "unknown key");
+  j = withWaypoints2d();
+  j["waypoints"][0]["x-note"] = "free for tools";
+  EXPECT_TRUE(parseScenario(j.dump(), kSource).ok());
+}
+
+TEST(ScenarioLoaderWaypointErrors, NonFiniteAndNonNumericValues) {
+  std::string text = withWaypoints2d().dump();
+  text.replace(text.find("[8,-1]"), 6, "[8,1e999]");
+  expectError(text, "waypoints[1].position[1]", "1e999", "must be a finite number");
+
+  text = withWaypoints2d().dump();
+  text.replace(text.find("\"yaw_deg\":30"), 12, "\"yaw_deg\":-1e400");
+  expectError(text, "waypoints[1].yaw_deg", "-1e400", "must be a finite number");
+
+  Json j = withWaypoints2d();
+  j["waypoints"][0]["position"] = Json::parse(R"(["NaN", 2])");
+  expectError(j, "waypoints[0].position[0]", "\"NaN\"", "must be a number");
+  j = withWaypoints2d();
+  j["waypoints"][1]["speed"] = "fast";
+  expectError(j, "waypoints[1].speed", "\"fast\"", "must be a number");
+}
+
+TEST(ScenarioLoaderWaypointErrors, WrongDimension) {
+  Json j = withWaypoints2d();
+  j["waypoints"][1]["position"] = Json::parse("[8, -1, 0]");
+  expectError(j, "waypoints[1].position", "[8,-1,0]", "mixed 2D/3D");
+  j = withWaypoints3d();
+  j["waypoints"][0]["position"] = Json::parse("[3, 5]");
+  expectError(j, "waypoints[0].position", "[3,5]", "mixed 2D/3D");
+}
+
+TEST(ScenarioLoaderWaypointErrors, CoincidentConsecutivePoints) {
+  Json j = withWaypoints2d();
+  j["waypoints"][0]["position"] = Json::parse("[0, 0]");
+  expectError(j, "waypoints[0].position", "[0,0]", "coincides with the previous point start");
+  j = withWaypoints2d();
+  j["waypoints"][1]["position"] = Json::parse("[4, 2]");
+  expectError(j, "waypoints[1].position", "[4,2]",
+              "coincides with the previous point waypoints[0]");
+  j = withWaypoints2d();
+  j["waypoints"][1]["position"] = Json::parse("[12, 0]");
+  expectError(j, "waypoints[1].position", "[12,0]", "coincides with the next point goal");
+  // Equal points that are not consecutive are fine (the path may cross itself).
+  j = withWaypoints2d();
+  j["waypoints"].push_back(Json::parse(R"({"position": [4, 2]})"));
+  EXPECT_TRUE(parseScenario(j.dump(), kSource).ok());
+}
+
+TEST(ScenarioLoaderWaypointErrors, HeadingGivenHalf) {
+  Json j = withWaypoints2d();
+  j["waypoints"][0]["pitch_deg"] = 5;
+  expectError(j, "waypoints[0].pitch_deg", "5", "given without yaw_deg");
+  j = withWaypoints3d();
+  j["waypoints"][1]["yaw_deg"] = 20;
+  expectError(j, "waypoints[1].yaw_deg", "20", "needs both yaw_deg and pitch_deg");
+  j = withWaypoints3d();
+  j["waypoints"][0].erase("yaw_deg");
+  expectError(j, "waypoints[0].pitch_deg", "-5", "given without yaw_deg");
+  // 2D: yaw alone fixes the heading; a pitch beside it is ignored as at the ends.
+  j = withWaypoints2d();
+  j["waypoints"][1]["pitch_deg"] = 7;
+  const Problem p = load(j);
+  ASSERT_TRUE(p.waypoints[1].heading.has_value());
+  EXPECT_EQ(p.waypoints[1].heading->yaw_deg, 30.0);
+}
+
+TEST(ScenarioLoaderWaypointErrors, SpeedMustBePositiveAndNeedsAHeading) {
+  for (const char* speed : {"0", "-3"}) {
+    Json j = withWaypoints2d();
+    j["waypoints"][1]["speed"] = Json::parse(speed);
+    expectError(j, "waypoints[1].speed", speed, "must be > 0");
+  }
+  Json j = withWaypoints2d();
+  j["waypoints"][0]["speed"] = 4;
+  expectError(j, "waypoints[0].speed", "4", "needs a heading");
+}
+
+TEST(ScenarioLoaderWaypointErrors, DegreeBelowFiveAndControlPoints) {
+  Json j = withWaypoints2d();
+  j["degree"] = 4;
+  expectError(j, "degree", "4", "must be >= 5 with waypoints");
+  j = withWaypoints2d();
+  j["control_points"] = Json::parse("[[0, 0], null, null, null, null, null, [12, 0]]");
+  expectError(j, "control_points", j["control_points"].dump(), "cannot be combined with waypoints");
+}
+
+TEST(ScenarioLoaderWaypointErrors, TheSameRulesHoldInValidateProblem) {
+  // Problems built in code meet the same rules, with the field named (Solver::solve checks them).
+  Problem p = load(withWaypoints2d());
+  const auto expect_invalid = [](const Problem& problem, const std::string& field,
+                                 const std::string& words) {
+    auto valid = validateProblem(problem);
+    ASSERT_FALSE(valid.ok()) << field;
+    EXPECT_NE(valid.error().find("field '" + field + "'"), std::string::npos) << valid.error();
+    EXPECT_NE(valid.error().find(words), std::string::npos) << valid.error();
+  };
+  Problem bad = p;
+  bad.waypoints[0].position = point(4, std::nan(""));
+  expect_invalid(bad, "waypoints[0].position", "finite coordinates");
+  bad = p;
+  bad.waypoints[1].position = point(8, -1, 0);
+  expect_invalid(bad, "waypoints[1].position", "must have 2 finite coordinates");
+  bad = p;
+  bad.waypoints[1].position = bad.waypoints[0].position;
+  expect_invalid(bad, "waypoints[1].position", "coincides with waypoints[0].position");
+  bad = p;
+  bad.waypoints[1].position = bad.goal.position;
+  expect_invalid(bad, "waypoints[1].position", "coincides with goal.position");
+  bad = p;
+  bad.waypoints[0].position = bad.start.position;
+  expect_invalid(bad, "waypoints[0].position", "coincides with start.position");
+  bad = p;
+  bad.waypoints[1].speed = 0.0;
+  expect_invalid(bad, "waypoints[1].speed", "must be finite and > 0");
+  bad = p;
+  bad.waypoints[1].heading.reset();
+  expect_invalid(bad, "waypoints[1].speed", "needs a heading");
+  bad = p;
+  bad.waypoints[1].heading->yaw_deg = std::numeric_limits<double>::infinity();
+  expect_invalid(bad, "waypoints[1].yaw_deg", "must be finite");
+  bad = p;
+  bad.control_points.assign(7, std::nullopt);
+  expect_invalid(bad, "control_points", "cannot be combined with waypoints");
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -103,7 +103,7 @@ TEST(CompositeSolverTest, DeclaresItsNameAndWeightParameters) {
   EXPECT_EQ(solver->name(), "composite");
   EXPECT_FALSE(solver->description().empty());
   const auto& specs = solver->parameters();
-  ASSERT_EQ(specs.size(), 4u);
+  ASSERT_EQ(specs.size(), 5u);
   for (int k = 0; k < 4; ++k) {
     EXPECT_EQ(specs[k].name, "w" + std::to_string(k + 1));
     EXPECT_EQ(specs[k].type, ParamType::kReal);
@@ -112,6 +112,10 @@ TEST(CompositeSolverTest, DeclaresItsNameAndWeightParameters) {
     EXPECT_EQ(specs[k].max, 1e6);
     EXPECT_NE(specs[k].description.find("E" + std::to_string(k + 1)), std::string::npos);
   }
+  EXPECT_EQ(specs[4].name, "joining");
+  EXPECT_EQ(specs[4].type, ParamType::kChoice);
+  EXPECT_EQ(specs[4].choices, (std::vector<std::string>{"joint", "sequential"}));
+  EXPECT_EQ(specs[4].default_choice, "joint");
   const Solver* registered = builtinSolvers().find("composite");
   ASSERT_NE(registered, nullptr);
   EXPECT_EQ(registered->name(), "composite");

@@ -13,27 +13,28 @@ constexpr int kMinChainDegree = 5;
 
 // One control point as an affine expression: constant + Σ coefficient · z.row(free_point). A
 // derived point (q1, q2) combines at most the previous segment's p_{n−1} and p_{n−2}.
+// Plain arrays, not Eigen vectors: building a chain of 1000 segments makes ~10⁴ of these, and a
+// copy of a dynamic-size Eigen vector is a memmove call.
 struct RowExpression {
-  Point constant;
+  std::array<double, kMaxDim> constant{};
   int count = 0;
   std::array<int, 3> free_point{};
   std::array<double, 3> coefficient{};
 
   static RowExpression fixed(const Point& p) {
     RowExpression e;
-    e.constant = p;
+    for (Eigen::Index c = 0; c < p.size(); ++c) e.constant[static_cast<size_t>(c)] = p[c];
     return e;
   }
-  static RowExpression free(int index, int dim) {
+  static RowExpression free(int index) {
     RowExpression e;
-    e.constant = Point::Zero(dim);
     e.count = 1;
     e.free_point[0] = index;
     e.coefficient[0] = 1.0;
     return e;
   }
   void add(double scale, const RowExpression& other) {
-    constant += scale * other.constant;
+    for (size_t c = 0; c < kMaxDim; ++c) constant[c] += scale * other.constant[c];
     for (int t = 0; t < other.count; ++t) {
       int slot = 0;
       while (slot < count && free_point[slot] != other.free_point[t]) ++slot;
@@ -68,6 +69,8 @@ Expected<ChainParametrization> ChainParametrization::build(const Problem& proble
   chain.read_count_.reserve(static_cast<size_t>(segments));
   chain.terms_.reserve(static_cast<size_t>(segments) * static_cast<size_t>(n + 3));
   chain.locations_.reserve(static_cast<size_t>(segments) * static_cast<size_t>(n));
+  chain.segment_start_.reserve(static_cast<size_t>(segments));
+  chain.segment_end_.reserve(static_cast<size_t>(segments));
   for (int s = 0; s < segments; ++s) {
     chain.segment_start_.push_back(junctionPosition(problem, s));
     chain.segment_end_.push_back(junctionPosition(problem, s + 1));
@@ -77,12 +80,12 @@ Expected<ChainParametrization> ChainParametrization::build(const Problem& proble
   std::vector<RowExpression> previous(static_cast<size_t>(n + 1));
   const auto add_segment = [&]() {
     chain.term_begin_.push_back(static_cast<int>(chain.terms_.size()));
-    ControlPoints constant(n + 1, dim);
+    ControlPoints& constant = chain.constants_.emplace_back(n + 1, dim);
     int first = 0;
     int last = -1;
     for (int i = 0; i <= n; ++i) {
       const RowExpression& e = rows[static_cast<size_t>(i)];
-      constant.row(i) = e.constant.transpose();
+      for (int c = 0; c < dim; ++c) constant(i, c) = e.constant[static_cast<size_t>(c)];
       for (int t = 0; t < e.count; ++t) {
         chain.terms_.push_back(ChainTerm{i, e.free_point[t], e.coefficient[t]});
         if (last < first) first = last = e.free_point[t];
@@ -90,7 +93,6 @@ Expected<ChainParametrization> ChainParametrization::build(const Problem& proble
         last = std::max(last, e.free_point[t]);
       }
     }
-    chain.constants_.push_back(std::move(constant));
     chain.first_read_.push_back(last >= first ? first : 0);
     chain.read_count_.push_back(last >= first ? last - first + 1 : 0);
     chain.bandwidth_ = std::max(chain.bandwidth_, chain.read_count_.back() - 1);
@@ -98,7 +100,7 @@ Expected<ChainParametrization> ChainParametrization::build(const Problem& proble
   const auto new_free = [&](int s, int i) {
     const int index = static_cast<int>(chain.locations_.size());
     chain.locations_.push_back(ChainLocation{s, i});
-    return RowExpression::free(index, dim);
+    return RowExpression::free(index);
   };
 
   if (segments == 1) {
@@ -137,18 +139,18 @@ Expected<ChainParametrization> ChainParametrization::build(const Problem& proble
       const RowExpression& pn = previous[static_cast<size_t>(n)];
       const RowExpression& pn1 = previous[static_cast<size_t>(n - 1)];
       const RowExpression& pn2 = previous[static_cast<size_t>(n - 2)];
-      RowExpression q0 = RowExpression::fixed(Point::Zero(dim));
+      RowExpression q0;
       q0.add(1.0, pn);
-      RowExpression q1 = RowExpression::fixed(Point::Zero(dim));
+      RowExpression q1;
       q1.add(2.0, pn);
       q1.add(-1.0, pn1);
-      RowExpression q2 = RowExpression::fixed(Point::Zero(dim));
+      RowExpression q2;
       q2.add(4.0, pn);
       q2.add(-4.0, pn1);
       q2.add(1.0, pn2);
-      rows[0] = std::move(q0);
-      rows[1] = std::move(q1);
-      rows[2] = std::move(q2);
+      rows[0] = q0;
+      rows[1] = q1;
+      rows[2] = q2;
       kind[0] = kind[1] = kind[2] = Kind::kDerived;
     }
     if (s == segments - 1) {

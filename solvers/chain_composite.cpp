@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -157,17 +158,17 @@ Expected<std::vector<ControlPoints>> solveChainSequential(const Problem& problem
             "] (a middle segment fixes p0, p1, p2 and p_{n-2}, p_{n-1}, p_n, six distinct points)");
   }
 
-  // One prepared operator per distinct movable set: first, middle and last segments.
-  struct Prepared {
-    MovableMask movable = 0;
-    PreparedComposite composite;
-  };
-  std::array<Prepared, 3> prepared{};
-  int prepared_count = 0;
+  const auto bit = [](int i) { return MovableMask{1} << i; };
+  // Every middle segment (and with end_curvature_zero the first and last too) has the movable set
+  // p3..p_{n−3}: when it repeats, one prepared operator serves them all; a set used once gets the
+  // cold solve, which is cheaper than preparing.
+  const MovableMask middle_movable =
+      lowBits(n + 1) & ~(bit(0) | bit(1) | bit(2) | bit(n - 2) | bit(n - 1) | bit(n));
+  const bool prepare_middle = segments - 2 + (problem.end_curvature_zero ? 2 : 0) >= 2;
+  std::optional<PreparedComposite> middle;
 
   const EndControlPoints start = startControlPoints(problem);
   const EndControlPoints goal = goalControlPoints(problem);
-  const auto bit = [](int i) { return MovableMask{1} << i; };
   Segments result(static_cast<size_t>(segments));
   int movable_total = 0;
   double min_pivot_ratio = 1.0;
@@ -206,21 +207,26 @@ Expected<std::vector<ControlPoints>> solveChainSequential(const Problem& problem
       fixed |= bit(n - 2);
     }
     const MovableMask movable = lowBits(n + 1) & ~fixed;
-    int slot = 0;
-    while (slot < prepared_count && prepared[static_cast<size_t>(slot)].movable != movable) ++slot;
-    if (slot == prepared_count) {
-      auto made = PreparedComposite::prepare(n, movable, weights);
-      if (!made) {
-        return chainFailure<Segments>(
-            info, Failure::kSingular,
-            "composite chain (sequential), segment " + std::to_string(s) + ": " + made.error());
+    const auto segment_failure = [&](const std::string& message) {
+      return chainFailure<Segments>(
+          info, Failure::kSingular,
+          "composite chain (sequential), segment " + std::to_string(s) + ": " + message);
+    };
+    if (movable == middle_movable && prepare_middle) {
+      if (!middle) {
+        auto made = PreparedComposite::prepare(n, movable, weights);
+        if (!made) return segment_failure(made.error());
+        middle = std::move(*made);
+        min_pivot_ratio = std::min(min_pivot_ratio, middle->minPivotRatio());
       }
-      prepared[static_cast<size_t>(slot)] = Prepared{movable, std::move(*made)};
-      min_pivot_ratio =
-          std::min(min_pivot_ratio, prepared[static_cast<size_t>(slot)].composite.minPivotRatio());
-      ++prepared_count;
+      middle->apply(points);
+    } else {
+      CompositeSolveInfo one;
+      if (auto solved = solveCompositeInPlace(points, movable, weights, &one); !solved) {
+        return segment_failure(solved.error());
+      }
+      min_pivot_ratio = std::min(min_pivot_ratio, one.min_pivot_ratio);
     }
-    prepared[static_cast<size_t>(slot)].composite.apply(points);
     movable_total += std::popcount(movable);
     result[static_cast<size_t>(s)] = std::move(points);
   }

@@ -13,7 +13,8 @@
 //    speed, or the mean of the two adjacent chord lengths):
 //      p_n = w,  p_{n−1} = w − (v/n) u,  p_{n−2} = 2 p_{n−1} − p_n   (zero curvature at the join);
 //    the next segment's q0, q1, q2 follow by eq. 11, and each segment's remaining points are its
-//    one-curve composite minimizer (a PreparedComposite per distinct movable set, reused). The
+//    one-curve composite minimizer (the movable set p3..p_{n−3} of the middle segments repeats:
+//    one PreparedComposite serves them all; a set used once gets the cold one-curve solve). The
 //    sequential chain is one of the chains the joint solve ranges over, so its energy is never
 //    lower.
 #pragma once

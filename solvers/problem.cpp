@@ -37,6 +37,35 @@ std::string fieldError(const Problem& problem, const std::string& field, const s
   return where(problem) + ": field '" + field + "': " + rule;
 }
 
+std::string dimensionRule(const Problem& problem) {
+  return "must have " + std::to_string(problem.dim) + " finite coordinates";
+}
+
+// Names are built only on failure: a chain of 1000 waypoints is validated before every solve.
+Status validateWaypoint(const Problem& problem, size_t index) {
+  const Waypoint& waypoint = problem.waypoints[index];
+  const auto field = [&](const char* name) {
+    return "waypoints[" + std::to_string(index) + "]." + name;
+  };
+  if (waypoint.position.size() != problem.dim || !finitePoint(waypoint.position))
+    return Error{fieldError(problem, field("position"), dimensionRule(problem))};
+  if (waypoint.heading) {
+    if (!std::isfinite(waypoint.heading->yaw_deg))
+      return Error{fieldError(problem, field("yaw_deg"), "must be finite")};
+    if (!std::isfinite(waypoint.heading->pitch_deg))
+      return Error{fieldError(problem, field("pitch_deg"), "must be finite")};
+  }
+  if (waypoint.speed) {
+    if (!(std::isfinite(*waypoint.speed) && *waypoint.speed > 0.0)) {
+      return Error{fieldError(problem, field("speed"),
+                              "= " + formatNumber(*waypoint.speed) + ": must be finite and > 0")};
+    }
+    if (!waypoint.heading)
+      return Error{fieldError(problem, field("speed"), kSpeedNeedsHeadingRule)};
+  }
+  return okStatus();
+}
+
 }  // namespace
 
 Status validateProblem(const Problem& problem) {
@@ -44,10 +73,9 @@ Status validateProblem(const Problem& problem) {
     return Error{
         fieldError(problem, "dim", "= " + std::to_string(problem.dim) + ": must be 2 or 3")};
   }
-  const std::string dim_rule = "must have " + std::to_string(problem.dim) + " finite coordinates";
   const auto check_point = [&](const Point& p, const std::string& field) -> Status {
     if (p.size() != problem.dim || !finitePoint(p))
-      return Error{fieldError(problem, field, dim_rule)};
+      return Error{fieldError(problem, field, dimensionRule(problem))};
     return okStatus();
   };
   for (const auto& [pose, label] :
@@ -64,24 +92,7 @@ Status validateProblem(const Problem& problem) {
     }
   }
   for (size_t i = 0; i < problem.waypoints.size(); ++i) {
-    const Waypoint& waypoint = problem.waypoints[i];
-    const std::string base = "waypoints[" + std::to_string(i) + "]";
-    if (auto s = check_point(waypoint.position, base + ".position"); !s) return s;
-    if (waypoint.heading) {
-      if (!std::isfinite(waypoint.heading->yaw_deg))
-        return Error{fieldError(problem, base + ".yaw_deg", "must be finite")};
-      if (!std::isfinite(waypoint.heading->pitch_deg))
-        return Error{fieldError(problem, base + ".pitch_deg", "must be finite")};
-    }
-    if (waypoint.speed) {
-      if (!(std::isfinite(*waypoint.speed) && *waypoint.speed > 0.0)) {
-        return Error{fieldError(problem, base + ".speed",
-                                "= " + formatNumber(*waypoint.speed) + ": must be finite and > 0")};
-      }
-      if (!waypoint.heading) {
-        return Error{fieldError(problem, base + ".speed", kSpeedNeedsHeadingRule)};
-      }
-    }
+    if (auto s = validateWaypoint(problem, i); !s) return s;
   }
   // Consecutive points of the path must differ: a segment between equal points has no chord
   // (default speeds 0) and no direction.

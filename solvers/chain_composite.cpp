@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <utility>
@@ -167,13 +168,33 @@ Expected<std::vector<ControlPoints>> solveChainSequential(const Problem& problem
   const bool prepare_middle = segments - 2 + (problem.end_curvature_zero ? 2 : 0) >= 2;
   std::optional<PreparedComposite> middle;
 
+  // Leg lengths and directions, each computed once: the tangents and speeds below are
+  // waypointTangent and waypointSpeed (problem.hpp), which would compute every leg twice.
+  const int dim = problem.dim;
+  struct Leg {
+    double length = 0.0;
+    std::array<double, kMaxDim> unit{};
+  };
+  std::vector<Leg> legs(static_cast<size_t>(segments));
+  for (int j = 0; j < segments; ++j) {
+    const Point& a = junctionPosition(problem, j);
+    const Point& b = junctionPosition(problem, j + 1);
+    Leg& leg = legs[static_cast<size_t>(j)];
+    for (int c = 0; c < dim; ++c) leg.unit[static_cast<size_t>(c)] = b[c] - a[c];
+    double squared = 0.0;
+    for (double v : leg.unit) squared += v * v;
+    leg.length = std::sqrt(squared);
+    for (double& v : leg.unit) v /= leg.length;
+  }
+
   const EndControlPoints start = startControlPoints(problem);
   const EndControlPoints goal = goalControlPoints(problem);
   Segments result(static_cast<size_t>(segments));
   int movable_total = 0;
   double min_pivot_ratio = 1.0;
   for (int s = 0; s < segments; ++s) {
-    ControlPoints points = ControlPoints::Zero(n + 1, problem.dim);
+    ControlPoints& points = result[static_cast<size_t>(s)];
+    points.setZero(n + 1, dim);
     MovableMask fixed = bit(0) | bit(1) | bit(n - 1) | bit(n);
     if (s == 0) {
       points.row(0) = start.p0.transpose();
@@ -197,13 +218,35 @@ Expected<std::vector<ControlPoints>> solveChainSequential(const Problem& problem
         fixed |= bit(n - 2);
       }
     } else {
-      auto tangent = waypointTangent(problem, s);
-      if (!tangent) return chainFailure<Segments>(info, Failure::kInvalidInput, tangent.error());
-      const Point& w = problem.waypoints[static_cast<size_t>(s)].position;
-      const Point before = w - (waypointSpeed(problem, s) / n) * *tangent;
-      points.row(n) = w.transpose();
-      points.row(n - 1) = before.transpose();
-      points.row(n - 2) = (2.0 * before - w).transpose();
+      const Waypoint& waypoint = problem.waypoints[static_cast<size_t>(s)];
+      const Leg& in = legs[static_cast<size_t>(s)];
+      const Leg& out = legs[static_cast<size_t>(s) + 1];
+      std::array<double, kMaxDim> u{};
+      if (waypoint.heading) {
+        const Point given =
+            headingVector(waypoint.heading->yaw_deg, waypoint.heading->pitch_deg, dim);
+        for (int c = 0; c < dim; ++c) u[static_cast<size_t>(c)] = given[c];
+      } else {
+        double squared = 0.0;
+        for (size_t c = 0; c < kMaxDim; ++c) {
+          u[c] = in.unit[c] + out.unit[c];
+          squared += u[c] * u[c];
+        }
+        const double norm = std::sqrt(squared);
+        if (!(norm >= kMinBisectorNorm)) {
+          return chainFailure<Segments>(info, Failure::kInvalidInput,
+                                        waypointTangent(problem, s).error());
+        }
+        for (double& v : u) v /= norm;
+      }
+      const double step = waypoint.speed.value_or(0.5 * (in.length + out.length)) / n;
+      for (int c = 0; c < dim; ++c) {
+        const double w = waypoint.position[c];
+        const double before = w - step * u[static_cast<size_t>(c)];
+        points(n, c) = w;
+        points(n - 1, c) = before;
+        points(n - 2, c) = 2.0 * before - w;
+      }
       fixed |= bit(n - 2);
     }
     const MovableMask movable = lowBits(n + 1) & ~fixed;
@@ -228,7 +271,6 @@ Expected<std::vector<ControlPoints>> solveChainSequential(const Problem& problem
       min_pivot_ratio = std::min(min_pivot_ratio, one.min_pivot_ratio);
     }
     movable_total += std::popcount(movable);
-    result[static_cast<size_t>(s)] = std::move(points);
   }
   if (info) {
     info->free_points = movable_total;

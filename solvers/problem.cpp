@@ -197,8 +197,8 @@ Expected<Point> waypointTangent(const Problem& problem, int index) {
       (waypoint.position - before).normalized() + (after - waypoint.position).normalized();
   const double norm = sum.norm();
   // |e_in + e_out| = 2 cos(θ/2) for a turn by θ: below 1e-9 the path turns back on itself within
-  // ~2e-9 rad and the bisector's direction is round-off.
-  if (!(norm >= 1e-9)) {
+  // ~1e-9 rad and the bisector's direction is mostly round-off.
+  if (!(norm >= kMinBisectorNorm)) {
     return Error{where(problem) + ": field 'waypoints[" + std::to_string(index) +
                  "]': free heading undefined: the path reverses there (the legs in and out are "
                  "antiparallel, so their bisector vanishes); give yaw_deg" +

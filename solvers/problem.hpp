@@ -97,10 +97,12 @@ double goalSpeed(const Problem& problem);
 /// Speed at waypoints[index]: its speed or the mean of the chord lengths of the two segments it
 /// joins.
 double waypointSpeed(const Problem& problem, int index);
+/// Below this |e_in + e_out| (unit leg directions) a free heading's bisector is undefined.
+inline constexpr double kMinBisectorNorm = 1e-9;
 /// Unit tangent at waypoints[index]: its heading, or for a free heading the unit bisector
 /// (e_in + e_out)/|e_in + e_out| of the directions of the legs into and out of it (the paper's
 /// choice for a waypoint given as a point). Fails, naming the waypoint, when the bisector is
-/// undefined: the path reverses there (|e_in + e_out| < 1e-9).
+/// undefined: the path reverses there (|e_in + e_out| < kMinBisectorNorm).
 Expected<Point> waypointTangent(const Problem& problem, int index);
 
 /// The control points a pose fixes on a Bézier curve of degree n. At the start: p0 = position,

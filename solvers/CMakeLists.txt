@@ -2,8 +2,11 @@
 # Links and includes nothing from baselines/ or bench/.
 smoothbench_library(smoothbench_solvers solvers
   SOURCES
+    banded_cholesky.cpp
     bernstein_polynomial.cpp
+    bezier_chain.cpp
     bezier.cpp
+    chain_composite.cpp
     composite_energy.cpp
     composite_solver.cpp
     curve_geometry.cpp

@@ -1,6 +1,7 @@
 # Google Benchmark microbenchmarks (smoothbench_microbench --benchmark_filter=...).
 find_package(benchmark REQUIRED)
 add_executable(smoothbench_microbench
+  microbench_chain.cpp
   microbench_composite.cpp
   microbench_dubins.cpp
   microbench_metrics.cpp

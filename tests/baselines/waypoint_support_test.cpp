@@ -2,6 +2,7 @@
 // unsupported): none may return a path that skips them.
 #include <gtest/gtest.h>
 
+#include "baselines/builtin_solvers.hpp"
 #include "solvers/solver_registry.hpp"
 #include "support/points.hpp"
 

@@ -1,6 +1,7 @@
 #include "solvers/energy_matrices.hpp"
 
 #include <array>
+#include <cmath>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -106,26 +107,84 @@ EnergyMatrixCache& cache() {
   return instance;
 }
 
-}  // namespace
+// Cholesky factors L_m (G_m = L_m L_mᵀ, lower triangular) of the Bernstein Gram matrices,
+// m = 0..kMaxDegree, in long double: E_k = (n!/(n−k)!)² Σ_c |L_mᵀ (Δ^k p)_c|² is then a sum of
+// squares (never negative) of the k-th differences (translation invariant). G_m is positive
+// definite with cond(G_20) ≈ 1e13, far inside long double's 1e19.
+class GramCholeskyTable {
+ public:
+  GramCholeskyTable() {
+    const BinomialTable binomial;
+    for (int m = 0; m <= kMaxDegree; ++m) {
+      GramMatrix gram;
+      buildGram(binomial, m, gram);
+      GramMatrix& l = factors_[m];
+      for (int j = 0; j <= m; ++j) {
+        Wide diagonal = gram[j][j];
+        for (int r = 0; r < j; ++r) diagonal -= l[j][r] * l[j][r];
+        l[j][j] = std::sqrt(diagonal);
+        for (int i = j + 1; i <= m; ++i) {
+          Wide sum = gram[i][j];
+          for (int r = 0; r < j; ++r) sum -= l[i][r] * l[j][r];
+          l[i][j] = sum / l[j][j];
+        }
+      }
+    }
+  }
+  const GramMatrix& factor(int m) const { return factors_[m]; }
 
-const EnergyMatrix& energyMatrix(int degree, int order) {
+ private:
+  GramMatrix factors_[kMaxDegree + 1] = {};
+};
+
+const GramCholeskyTable& gramCholesky() {
+  static const GramCholeskyTable table;  // thread-safe initialization
+  return table;
+}
+
+void checkArguments(const char* function, int degree, int order) {
   if (degree < 0 || degree > kMaxDegree || order < 1 || order > kMaxEnergyOrder) {
-    throw std::out_of_range("energyMatrix(degree = " + std::to_string(degree) +
+    throw std::out_of_range(std::string(function) + "(degree = " + std::to_string(degree) +
                             ", order = " + std::to_string(order) + "): degree must be in [0, " +
                             std::to_string(kMaxDegree) + "] and order in [1, " +
                             std::to_string(kMaxEnergyOrder) + "]");
   }
+}
+
+}  // namespace
+
+const EnergyMatrix& energyMatrix(int degree, int order) {
+  checkArguments("energyMatrix", degree, order);
   return cache().get(degree, order);
 }
 
 double internalEnergy(const ControlPoints& points, int order) {
   const int n = static_cast<int>(points.rows()) - 1;
-  const EnergyMatrix& q = energyMatrix(n, order);
-  double energy = 0.0;
-  for (int i = 0; i <= n; ++i) {
-    for (int j = 0; j <= n; ++j) energy += q(i, j) * points.row(i).dot(points.row(j));
+  const int dim = static_cast<int>(points.cols());
+  checkArguments("internalEnergy", n, order);
+  if (order > n) return 0.0;  // P^(k) ≡ 0
+  // Δ^k p in long double: the first differences of double coordinates are exact whenever they
+  // are within 2^11 of each other in magnitude, and none of it depends on where the curve sits.
+  Wide difference[kMaxDegree + 1][kMaxDim];
+  for (int i = 0; i <= n; ++i)
+    for (int c = 0; c < dim; ++c) difference[i][c] = static_cast<Wide>(points(i, c));
+  for (int level = 1; level <= order; ++level) {
+    for (int i = 0; i + level <= n; ++i)
+      for (int c = 0; c < dim; ++c) difference[i][c] = difference[i + 1][c] - difference[i][c];
   }
-  return energy;
+  const int m = n - order;
+  const GramMatrix& l = gramCholesky().factor(m);
+  Wide sum = 0.0L;
+  for (int c = 0; c < dim; ++c) {
+    for (int j = 0; j <= m; ++j) {
+      Wide projection = 0.0L;  // (L_mᵀ d_c)_j
+      for (int i = j; i <= m; ++i) projection += l[i][j] * difference[i][c];
+      sum += projection * projection;
+    }
+  }
+  Wide scale = 1.0L;  // (n!/(n−k)!)²
+  for (int i = 0; i < order; ++i) scale *= static_cast<Wide>(n - i);
+  return static_cast<double>(scale * scale * sum);
 }
 
 }  // namespace smoothbench

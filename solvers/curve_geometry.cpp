@@ -1,18 +1,23 @@
 #include "solvers/curve_geometry.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <vector>
 
 #include "solvers/bernstein_polynomial.hpp"
+#include "solvers/precise_derivatives.hpp"
 
 namespace smoothbench {
 namespace {
 
-// Speeds at or below this fraction of max |hodograph control point| count as zero (a cusp or a
-// stop): the rounding noise of P' itself is ~1e−16 of that scale.
-constexpr double kZeroSpeedRelative = 1e-12;
+constexpr Wide kWideEpsilon = std::numeric_limits<Wide>::epsilon();
+// Collinearity tolerance of isStraight (relative cross product of hodograph control points).
+constexpr double kStraightRelative = 1e-13;
+// At a stop, P''×P''' below this fraction of |P''||P'''| leaves κ's boundedness undecided.
+constexpr Wide kParallelRelative = 1e-6L;
 
 // One coordinate of a hodograph as a scalar Bernstein polynomial.
 BernsteinPolynomial coordinate(const BezierCurve& curve, int c) {
@@ -20,12 +25,6 @@ BernsteinPolynomial coordinate(const BezierCurve& curve, int c) {
   std::vector<double> coefficients(static_cast<size_t>(p.rows()));
   for (int i = 0; i < p.rows(); ++i) coefficients[i] = p(i, c);
   return BernsteinPolynomial(std::move(coefficients));
-}
-
-double maxControlPointNorm(const BezierCurve& curve) {
-  double result = 0.0;
-  for (int i = 0; i <= curve.degree(); ++i) result = std::max(result, curve.controlPoint(i).norm());
-  return result;
 }
 
 double curvatureFromDerivatives(const Point& d1, const Point& d2) {
@@ -47,16 +46,209 @@ BernsteinPolynomial speedSquared(const std::vector<BernsteinPolynomial>& d1) {
   return s;
 }
 
-// Minimum of S over [0, 1] among its stationary points and the ends.
-CurveExtremum minimumOfSpeedSquared(const BernsteinPolynomial& s) {
-  CurveExtremum best{s.evaluate(0.0), 0.0};
-  auto consider = [&](double t) {
-    const double value = s.evaluate(t);
-    if (value < best.value) best = {value, t};
+Wide norm(const WideVector& v) {
+  return std::sqrt(dotProduct(v, v));
+}
+
+// g(t) = P'(t)·P''(t) = S'(t)/2, evaluated directly.
+Wide speedSlope(const PreciseDerivatives& d, Wide t) {
+  return dotProduct(d.derivative(t, 1), d.derivative(t, 2));
+}
+
+// A root of f in [a, b] with f(a) < 0 < f(b) (either orientation of the signs works): Illinois
+// false position with a bisection whenever the bracket has not halved in three steps, to a few
+// long double ulps of t.
+template <typename F>
+Wide refineBracketedRoot(F f, Wide a, Wide b, Wide fa, Wide fb) {
+  int side = 0;
+  Wide width_before = b - a;
+  for (int iteration = 0; iteration < 300; ++iteration) {
+    const Wide middle = 0.5L * (a + b);
+    if (b - a <= 4.0L * kWideEpsilon * std::max(std::fabs(a), std::fabs(b)) ||
+        !(middle > a && middle < b)) {
+      break;
+    }
+    Wide x;
+    if (iteration % 3 == 2 && (b - a) > 0.5L * width_before) {
+      x = middle;
+    } else {
+      x = (a * fb - b * fa) / (fb - fa);
+      if (!(x > a && x < b)) x = middle;
+    }
+    if (iteration % 3 == 2) width_before = b - a;
+    const Wide fx = f(x);
+    if (fx == 0.0L) return x;
+    if ((fx < 0.0L) == (fa < 0.0L)) {
+      a = x;
+      fa = fx;
+      if (side == -1) fb *= 0.5L;
+      side = -1;
+    } else {
+      b = x;
+      fb = fx;
+      if (side == 1) fa *= 0.5L;
+      side = 1;
+    }
+  }
+  return std::fabs(fa) < std::fabs(fb) ? a : b;
+}
+
+// Maximum of f on [a, b] (unimodal there) by golden section, to 1e−13 of the bracket: f's value
+// is then within ~1e−26 relative of the maximum.
+template <typename F>
+Wide goldenMaximum(F f, Wide a, Wide b) {
+  const Wide ratio = 0.5L * (3.0L - std::sqrt(5.0L));
+  const Wide stop_width = 1e-13L * (b - a);
+  Wide x1 = a + ratio * (b - a);
+  Wide x2 = b - ratio * (b - a);
+  Wide f1 = f(x1);
+  Wide f2 = f(x2);
+  for (int iteration = 0; iteration < 200 && b - a > stop_width; ++iteration) {
+    if (f1 < f2) {
+      a = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = b - ratio * (b - a);
+      f2 = f(x2);
+    } else {
+      b = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = a + ratio * (b - a);
+      f1 = f(x1);
+    }
+    if (!(x1 < x2)) break;
+  }
+  return f1 >= f2 ? x1 : x2;
+}
+
+// Locates the speed minimum whose root of S' the double polynomial placed at `t_root`: widens a
+// bracket until g = P'·P'' goes from negative to positive across it, then refines the root.
+// Returns false for a maximum of the speed or a root that is not a sign change.
+bool refineSpeedMinimum(const PreciseDerivatives& d, double t_root, Wide& t) {
+  const auto g = [&](Wide x) { return speedSlope(d, x); };
+  for (Wide delta = 1e-15L; delta <= 1e-3L; delta *= 4.0L) {
+    const Wide a = std::max(0.0L, static_cast<Wide>(t_root) - delta);
+    const Wide b = std::min(1.0L, static_cast<Wide>(t_root) + delta);
+    const Wide ga = g(a);
+    const Wide gb = g(b);
+    if (ga < 0.0L && gb > 0.0L) {
+      t = refineBracketedRoot(g, a, b, ga, gb);
+      return true;
+    }
+    if (ga > 0.0L && gb < 0.0L) return false;  // a maximum of the speed
+  }
+  return false;
+}
+
+SpeedMinimum describeMinimum(const PreciseDerivatives& d, Wide t) {
+  SpeedMinimum minimum;
+  minimum.t = t;
+  const WideVector d1 = d.derivative(t, 1);
+  const WideVector d2 = d.derivative(t, 2);
+  const Wide speed = norm(d1);
+  const Wide acceleration = norm(d2);
+  const Wide scale = d.speedScale();
+  minimum.speed = static_cast<double>(speed);
+  minimum.relative = scale > 0.0L ? static_cast<double>(speed / scale) : 0.0;
+  minimum.acceleration = static_cast<double>(acceleration);
+  minimum.width = acceleration > 0.0L ? static_cast<double>(speed / acceleration)
+                                      : std::numeric_limits<double>::infinity();
+  minimum.stop = minimum.relative <= kCuspSpeedRelative;
+  if (minimum.stop) {
+    // P' ≈ P''τ + P'''τ²/2, P'×P'' ≈ (P''×P''')τ²/2: κ ~ |P''×P'''| / (2|P''|³|τ|) → ∞ unless
+    // P'' ∥ P''' (then the curve may just reverse along a smooth trace, κ bounded).
+    const WideVector d3 = d.derivative(t, 3);
+    const Wide cross = crossNorm(d2, d3, d.dim());
+    minimum.curvature_unbounded = acceleration > kParallelRelative * scale &&
+                                  cross > kParallelRelative * acceleration * norm(d3);
+  }
+  return minimum;
+}
+
+std::vector<SpeedMinimum> findSpeedMinima(const BezierCurve& curve, const PreciseDerivatives& d) {
+  std::vector<SpeedMinimum> minima;
+  const int n = curve.degree();
+  if (n < 1) return minima;
+  if (n == 1 || d.speedScale() == 0.0L) {
+    minima.push_back(describeMinimum(d, 0.0L));  // constant P' (or a point): one minimum
+    return minima;
+  }
+  std::vector<Wide> at;
+  if (speedSlope(d, 0.0L) >= 0.0L) at.push_back(0.0L);
+  const BezierCurve first = curve.hodograph(1);
+  std::vector<BernsteinPolynomial> d1;
+  for (int c = 0; c < curve.dim(); ++c) d1.push_back(coordinate(first, c));
+  for (double root : speedSquared(d1).derivative().rootsInUnitInterval()) {
+    Wide t;
+    if (refineSpeedMinimum(d, root, t)) at.push_back(t);
+  }
+  if (speedSlope(d, 1.0L) <= 0.0L) at.push_back(1.0L);
+  std::sort(at.begin(), at.end());
+  for (size_t i = 0; i < at.size(); ++i) {
+    if (i > 0 && at[i] - at[i - 1] <= 8.0L * kWideEpsilon) continue;  // one minimum found twice
+    minima.push_back(describeMinimum(d, at[i]));
+  }
+  return minima;
+}
+
+std::vector<SpeedMinimum> findSlowSpeedMinima(const BezierCurve& curve,
+                                              const PreciseDerivatives& d) {
+  const int n = curve.degree();
+  if (n < 1) return {};
+  // |P'(t)| ≥ u·P'(t) ≥ min_i u·h_i for any unit u, as P' is a convex combination of the h_i.
+  const ControlPoints& p = curve.controlPoints();
+  const Point chord = p.row(n).transpose() - p.row(0).transpose();
+  const double chord_norm = chord.norm();
+  if (chord_norm > 0.0) {
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i) {
+      lowest = std::min(lowest, n * (p.row(i + 1) - p.row(i)).dot(chord.transpose()) / chord_norm);
+    }
+    // The margin covers the rounding of h_i in double against H in long double.
+    if (lowest >= 1.01 * kSlowSpeedRelative * static_cast<double>(d.speedScale())) return {};
+  }
+  std::vector<SpeedMinimum> slow = findSpeedMinima(curve, d);
+  std::erase_if(slow, [](const SpeedMinimum& m) { return !(m.relative < kSlowSpeedRelative); });
+  return slow;
+}
+
+// Parameters of the local maxima of κ around a slow speed minimum: κ sampled at t_m ± w·2^k
+// (w the spike width) out to where the speed is no longer slow, each sampled local maximum then
+// refined by golden section between its neighbours.
+void addSpikeCandidates(const PreciseDerivatives& d, const SpeedMinimum& minimum,
+                        std::vector<Wide>& candidates) {
+  const auto kappa = [&](Wide t) {
+    return curvatureFrom(d.derivative(t, 1), d.derivative(t, 2), d.dim());
   };
-  consider(1.0);
-  for (double t : s.derivative().rootsInUnitInterval()) consider(t);
-  return best;
+  const Wide fast = 2.0L * kSlowSpeedRelative * d.speedScale();
+  const Wide width = std::isfinite(minimum.width) ? std::max<Wide>(minimum.width, 1e-30L) : 1e-3L;
+  std::vector<Wide> samples{minimum.t};
+  for (const Wide side : {-1.0L, 1.0L}) {
+    for (Wide step = 0.25L * width; step < 2.0L; step *= 2.0L) {
+      const Wide t = minimum.t + side * step;
+      if (t <= 0.0L || t >= 1.0L) {
+        samples.push_back(t <= 0.0L ? 0.0L : 1.0L);
+        break;
+      }
+      samples.push_back(t);
+      if (norm(d.derivative(t, 1)) > fast) break;
+    }
+  }
+  std::sort(samples.begin(), samples.end());
+  std::vector<Wide> values(samples.size());
+  for (size_t i = 0; i < samples.size(); ++i) values[i] = kappa(samples[i]);
+  for (size_t i = 1; i + 1 < samples.size(); ++i) {
+    if (values[i] >= values[i - 1] && values[i] >= values[i + 1]) {
+      candidates.push_back(goldenMaximum(kappa, samples[i - 1], samples[i + 1]));
+    }
+  }
+}
+
+std::string formatted(const char* format, double a, double b) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer, format, a, b);
+  return buffer;
 }
 
 }  // namespace
@@ -70,10 +262,71 @@ double speedAt(const BezierCurve& curve, double t) {
   return curve.derivative(t, 1).norm();
 }
 
+std::vector<SpeedMinimum> speedMinima(const BezierCurve& curve) {
+  return findSpeedMinima(curve, PreciseDerivatives(curve.controlPoints()));
+}
+
+std::vector<SpeedMinimum> slowSpeedMinima(const BezierCurve& curve) {
+  return findSlowSpeedMinima(curve, PreciseDerivatives(curve.controlPoints()));
+}
+
+bool isStraight(const BezierCurve& curve) {
+  const int n = curve.degree();
+  const ControlPoints& p = curve.controlPoints();
+  int longest = -1;
+  double longest_norm = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double leg = (p.row(i + 1) - p.row(i)).norm();
+    if (leg > longest_norm) {
+      longest_norm = leg;
+      longest = i;
+    }
+  }
+  if (longest < 0) return true;  // a point
+  const Point direction = (p.row(longest + 1) - p.row(longest)).transpose() / longest_norm;
+  for (int i = 0; i < n; ++i) {
+    const Point leg = (p.row(i + 1) - p.row(i)).transpose();
+    const double cross = curve.dim() == 2
+                             ? std::abs(leg(0) * direction(1) - leg(1) * direction(0))
+                             : Eigen::Vector3d(leg).cross(Eigen::Vector3d(direction)).norm();
+    if (cross > kStraightRelative * longest_norm) return false;
+  }
+  return true;
+}
+
+std::string nearCuspInaccuracy(const std::vector<SpeedMinimum>& slow) {
+  for (const SpeedMinimum& m : slow) {
+    if (m.stop && !m.curvature_unbounded) {
+      return formatted(
+          "P' = 0 at t = %.17g (speed %.3g of the hodograph scale) with P'' parallel to P''': "
+          "the curvature there (bounded or not) is not resolvable in floating point",
+          static_cast<double>(m.t), m.relative);
+    }
+  }
+  for (const SpeedMinimum& m : slow) {
+    if (!m.stop && m.relative < kResolvedSpeedRelative) {
+      return formatted(
+          "near-cusp at t = %.17g: minimum speed %.3g of the hodograph scale is below 1e-10, "
+          "too narrow a curvature spike to resolve to 1e-6 in long double",
+          static_cast<double>(m.t), m.relative);
+    }
+  }
+  return "";
+}
+
 CurveExtremum maxCurvature(const BezierCurve& curve) {
   const int n = curve.degree();
   const int dim = curve.dim();
-  if (n < 2) return {0.0, 0.0};
+  if (n < 2 || isStraight(curve)) return {0.0, 0.0, ""};
+  const PreciseDerivatives precise(curve.controlPoints());
+  const std::vector<SpeedMinimum> slow = findSlowSpeedMinima(curve, precise);
+  for (const SpeedMinimum& m : slow) {
+    if (m.stop) {
+      return {std::numeric_limits<double>::infinity(), static_cast<double>(m.t),
+              nearCuspInaccuracy(slow)};
+    }
+  }
+
   const BezierCurve first = curve.hodograph(1);
   const BezierCurve second = curve.hodograph(2);
   std::vector<BernsteinPolynomial> d1;
@@ -82,8 +335,7 @@ CurveExtremum maxCurvature(const BezierCurve& curve) {
     d1.push_back(coordinate(first, c));
     d2.push_back(coordinate(second, c));
   }
-  // P'×P'' (one component in 2D, three in 3D). Collinear control points give pure cancellation:
-  // κ ≡ 0, reported as exactly 0.
+  // P'×P'' (one component in 2D, three in 3D).
   std::vector<BernsteinPolynomial> cross;
   if (dim == 2) {
     cross.push_back(d1[0] * d2[1] - d1[1] * d2[0]);
@@ -92,21 +344,7 @@ CurveExtremum maxCurvature(const BezierCurve& curve) {
     cross.push_back(d1[2] * d2[0] - d1[0] * d2[2]);
     cross.push_back(d1[0] * d2[1] - d1[1] * d2[0]);
   }
-  const double cross_scale = maxControlPointNorm(first) * maxControlPointNorm(second);
-  double cross_size = 0.0;
-  for (const auto& component : cross)
-    for (double v : component.coefficients()) cross_size = std::max(cross_size, std::abs(v));
-  if (cross_size <= BernsteinPolynomial::kZeroTolerance * cross_scale) return {0.0, 0.0};
-
   const BernsteinPolynomial s = speedSquared(d1);
-  // Where the speed vanishes on a curved curve κ is unbounded. |P'| is evaluated directly: S
-  // itself carries rounding noise of ~ε·scale² near its zero.
-  const double speed_scale = maxControlPointNorm(first);
-  const CurveExtremum slowest = minimumOfSpeedSquared(s);
-  if (first.evaluate(slowest.t).norm() <= kZeroSpeedRelative * speed_scale) {
-    return {std::numeric_limits<double>::infinity(), slowest.t};
-  }
-
   // Stationary points of κ (2D, N = x'y'' − y'x'') or κ² (3D, C = |P'×P''|²).
   BernsteinPolynomial numerator;
   if (dim == 2) {
@@ -115,25 +353,38 @@ CurveExtremum maxCurvature(const BezierCurve& curve) {
     const BernsteinPolynomial c = cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2];
     numerator = c.derivative() * s - 3.0 * (c * s.derivative());
   }
-  CurveExtremum best{-1.0, 0.0};
-  auto consider = [&](double t) {
-    const double kappa = curvatureFromDerivatives(first.evaluate(t), second.evaluate(t));
-    if (kappa > best.value) best = {kappa, t};
-  };
-  consider(0.0);
-  consider(1.0);
-  for (double t : numerator.rootsInUnitInterval()) consider(t);
-  return best;
+  std::vector<Wide> candidates{0.0L, 1.0L};
+  for (double t : numerator.rootsInUnitInterval()) candidates.push_back(t);
+  for (const SpeedMinimum& m : slow) addSpikeCandidates(precise, m, candidates);
+
+  // Without slow points double evaluation is accurate to a few ulps (and keeps the values of
+  // earlier versions bit for bit); with them every candidate is valued in long double.
+  Wide best_value = -1.0L;
+  Wide best_t = 0.0L;
+  for (Wide t : candidates) {
+    const Wide kappa =
+        slow.empty() ? curvatureFromDerivatives(first.evaluate(static_cast<double>(t)),
+                                                second.evaluate(static_cast<double>(t)))
+                     : curvatureFrom(precise.derivative(t, 1), precise.derivative(t, 2), dim);
+    if (kappa > best_value) {
+      best_value = kappa;
+      best_t = t;
+    }
+  }
+  return {static_cast<double>(best_value), static_cast<double>(best_t), nearCuspInaccuracy(slow)};
 }
 
 CurveExtremum minSpeed(const BezierCurve& curve) {
-  if (curve.degree() < 1) return {0.0, 0.0};
-  const BezierCurve first = curve.hodograph(1);
-  std::vector<BernsteinPolynomial> d1;
-  for (int c = 0; c < curve.dim(); ++c) d1.push_back(coordinate(first, c));
-  const CurveExtremum slowest = minimumOfSpeedSquared(speedSquared(d1));
-  // |P'| at that t directly (the square root of a tiny S loses nothing, but S may round below 0).
-  return {first.evaluate(slowest.t).norm(), slowest.t};
+  if (curve.degree() < 1) return {0.0, 0.0, ""};
+  CurveExtremum slowest{std::numeric_limits<double>::infinity(), 0.0, ""};
+  for (const SpeedMinimum& m : speedMinima(curve)) {
+    if (m.speed < slowest.value) slowest = {m.speed, static_cast<double>(m.t), ""};
+  }
+  for (double t : {0.0, 1.0}) {  // in case the root isolation left the minimum out
+    const double speed = speedAt(curve, t);
+    if (speed < slowest.value) slowest = {speed, t, ""};
+  }
+  return slowest;
 }
 
 }  // namespace smoothbench

@@ -4,9 +4,14 @@
 #include <array>
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include "solvers/bernstein_polynomial.hpp"
+#include "solvers/curve_geometry.hpp"
+#include "solvers/precise_derivatives.hpp"
 
 namespace smoothbench {
 namespace {
@@ -174,55 +179,223 @@ std::vector<double> crossStationaryPoints(const BezierCurve& curve) {
   return points;
 }
 
+template <typename T>
+T squaredNorm(const T* a, int dim) {
+  T sum = 0;
+  for (int c = 0; c < dim; ++c) sum += a[c] * a[c];
+  return sum;
+}
+
+template <typename T>
+T crossSquaredOf(const T* a, const T* b, int dim) {
+  const T z = a[0] * b[1] - a[1] * b[0];
+  if (dim == 2) return z * z;
+  const T x = a[1] * b[2] - a[2] * b[1];
+  const T y = a[2] * b[0] - a[0] * b[2];
+  return x * x + y * y + z * z;
+}
+
+// The integrands over (P', P''), in double for the ordinary pieces and in long double around
+// slow points.
+struct SpeedIntegrand {
+  template <typename T>
+  T operator()(const T* a, const T*, int dim) const {
+    return std::sqrt(squaredNorm(a, dim));
+  }
+};
+struct BendingIntegrand {  // κ²|P'| = |P'×P''|² / |P'|⁵
+  template <typename T>
+  T operator()(const T* a, const T* b, int dim) const {
+    const T cross = crossSquaredOf(a, b, dim);
+    if (cross == 0) return 0;
+    const T speed_squared = squaredNorm(a, dim);
+    return cross / (speed_squared * speed_squared * std::sqrt(speed_squared));
+  }
+};
+struct TurningIntegrand {  // κ|P'| = |P'×P''| / |P'|²
+  template <typename T>
+  T operator()(const T* a, const T* b, int dim) const {
+    const T cross = crossSquaredOf(a, b, dim);
+    if (cross == 0) return 0;
+    return std::sqrt(cross) / squaredNorm(a, dim);
+  }
+};
+
+// Quadrature error estimate, relative to the value, above which the value is marked inaccurate:
+// |G7 − K15| bounds the error of the 7-point rule, the 15-point value is far better.
+constexpr double kQuadratureFlagRelative = 0.1 * kMetricRelativeAccuracy;
+// At a stop (P' = 0 to working precision) P'×P'' vanishes to second order, ~|P''×P'''|τ²/2 at
+// τ = |t − t0|, and is rounding noise (~1e−18 of |P'||P''|) for τ below ~1e−8. The panels start
+// at this τ, and the bounded integrand (length, total curvature) is taken as linear on [0, τ]
+// (through its values at τ and 2τ): an error of O(τ³).
+constexpr double kStopNearField = 1e-6;
+
+// Near a speed minimum of r·H the integrands carry a relative rounding noise of ~1e−18/r (the
+// long double error of P', ~1e−18·H, against |P'| ≥ r·H), which no subdivision removes: the
+// panels there ask for no more than that (within [1e−13, 1e−8]) and stop after a few bisections.
+constexpr double kSpikeNoise = 1e-17;
+constexpr double kSpikeToleranceMax = 1e-8;
+
+void accumulate(CurveIntegral& total, const QuadratureEstimate& part) {
+  total.value += part.value;
+  total.error_estimate += part.error_estimate;
+  total.evaluations += part.evaluations;
+}
+
+// ∫0^1 integrand(P', P'') dt, adaptive Gauss–Kronrod on the pieces between `breaks`. Around each
+// slow speed minimum t_m (spike width w) the pieces are geometric panels t_m ± [w·4^(k−1), w·4^k]
+// out to the neighbouring break points, integrated in the local coordinate τ = |t − t_m| with
+// the integrand evaluated in long double at t_m ± τ: the adaptive rule then sees a smooth function
+// on every panel however narrow the spike, and t keeps its digits below a double's ulp.
 template <bool kNeedsSecondDerivative, typename Integrand>
-QuadratureEstimate integrateOverCurve(const BezierCurve& curve, Integrand integrand,
-                                      const std::vector<double>& breaks = {}) {
+CurveIntegral integrateOverCurve(const BezierCurve& curve, Integrand integrand,
+                                 const std::vector<double>& breaks,
+                                 const std::vector<SpeedMinimum>& slow) {
+  CurveIntegral total;
   const Hodographs h(curve.controlPoints());
-  if (h.degree < 1) return QuadratureEstimate{};
+  if (h.degree < 1) return total;
   const auto f = [&](double t) {
     double a[3], b[3], basis1[kMaxPoints], basis2[kMaxPoints];
     h.evaluate(t, a, b, basis1, kNeedsSecondDerivative ? basis2 : nullptr);
     return integrand(a, b, h.dim);
   };
-  QuadratureEstimate total;
-  double lo = 0.0;
-  for (size_t piece = 0; piece <= breaks.size(); ++piece) {
-    const double hi = piece < breaks.size() ? breaks[piece] : 1.0;
-    const QuadratureEstimate part = integrateAdaptive(f, lo, hi, 1e-13, 0.0, 400);
-    total.value += part.value;
-    total.error_estimate += part.error_estimate;
-    total.evaluations += part.evaluations;
-    lo = hi;
+  if (slow.empty()) {
+    double lo = 0.0;
+    for (size_t piece = 0; piece <= breaks.size(); ++piece) {
+      const double hi = piece < breaks.size() ? breaks[piece] : 1.0;
+      accumulate(total, integrateAdaptive(f, lo, hi, 1e-13, 0.0, 400));
+      lo = hi;
+    }
+    return total;
+  }
+
+  const PreciseDerivatives precise(curve.controlPoints());
+  struct Node {
+    Wide t;
+    double first_edge;  // τ of the first panel edge at a slow point, 0 for an ordinary break
+    bool stop;
+    double tolerance;  // relative, per panel
+  };
+  std::vector<Node> nodes{{0.0L, 0.0, false, 0.0}, {1.0L, 0.0, false, 0.0}};
+  for (const SpeedMinimum& m : slow) {
+    const double first_edge = m.stop ? kStopNearField : 0.25 * m.width;
+    const double tolerance =
+        std::min(kSpikeToleranceMax, std::max(1e-13, kSpikeNoise / std::max(m.relative, 1e-300)));
+    nodes.push_back({m.t, std::max(first_edge, 1e-300), m.stop, tolerance});
+  }
+  // An ordinary break (a stationary point of |P'×P''|) inside the slow region of a slow point,
+  // where the speed is below ~kSlowSpeedRelative·H, is dropped: there |P'×P''| ≈ |P'||P''| has
+  // no kink to split at, and a double-evaluated piece next to the spike would drown in noise.
+  const auto inSlowRegion = [&](double t) {
+    for (const SpeedMinimum& m : slow) {
+      const double reach = kSlowSpeedRelative * static_cast<double>(precise.speedScale()) /
+                           std::max(m.acceleration, std::numeric_limits<double>::min());
+      if (std::abs(t - static_cast<double>(m.t)) < 2.0 * reach) return true;
+    }
+    return false;
+  };
+  for (double t : breaks) {
+    if (!inSlowRegion(t)) nodes.push_back({t, 0.0, false, 0.0});
+  }
+  std::sort(nodes.begin(), nodes.end(), [](const Node& a, const Node& b) { return a.t < b.t; });
+  // Keep a slow point over an ordinary break at the same place.
+  std::vector<Node> merged;
+  for (const Node& node : nodes) {
+    if (!merged.empty() && node.t <= merged.back().t) {
+      if (node.first_edge > merged.back().first_edge) merged.back() = node;
+      continue;
+    }
+    merged.push_back(node);
+  }
+
+  // ∫ over |t − t_m| ∈ [0, extent] on the side `side` of a slow point, in long double.
+  const auto spikeSide = [&](const Node& slow_point, Wide side, double extent) {
+    const auto g = [&](double tau) {
+      const Wide t = slow_point.t + side * static_cast<Wide>(tau);
+      const WideVector a = precise.derivative(t, 1);
+      const WideVector b = kNeedsSecondDerivative ? precise.derivative(t, 2) : WideVector{};
+      return static_cast<double>(integrand(a.data(), b.data(), h.dim));
+    };
+    double lo = 0.0;
+    double hi = std::min(slow_point.first_edge, extent);
+    if (slow_point.stop) {
+      total.value += hi * (1.5 * g(hi) - 0.5 * g(2.0 * hi));  // linear through τ, 2τ
+      total.evaluations += 2;
+      lo = hi;
+      hi *= 4.0;
+    }
+    for (; lo < extent; hi *= 4.0) {
+      hi = std::min(hi, extent);
+      accumulate(total, integrateAdaptive(g, lo, hi, slow_point.tolerance, 0.0, 60));
+      lo = hi;
+    }
+  };
+  for (size_t piece = 0; piece + 1 < merged.size(); ++piece) {
+    const Node& left = merged[piece];
+    const Node& right = merged[piece + 1];
+    const double length = static_cast<double>(right.t - left.t);
+    const bool left_slow = left.first_edge > 0.0;
+    const bool right_slow = right.first_edge > 0.0;
+    if (!left_slow && !right_slow) {
+      accumulate(total, integrateAdaptive(f, static_cast<double>(left.t),
+                                          static_cast<double>(right.t), 1e-13, 0.0, 400));
+    } else if (left_slow && right_slow) {
+      spikeSide(left, 1.0L, 0.5 * length);
+      spikeSide(right, -1.0L, length - 0.5 * length);
+    } else if (left_slow) {
+      spikeSide(left, 1.0L, length);
+    } else {
+      spikeSide(right, -1.0L, length);
+    }
   }
   return total;
 }
 
+// Marks an imprecise result: an unresolved near-cusp, or the quadrature's subdivision limit.
+void markAccuracy(CurveIntegral& result, std::string near_cusp) {
+  if (!near_cusp.empty()) {
+    result.inaccuracy = std::move(near_cusp);
+  } else if (result.error_estimate > kQuadratureFlagRelative * std::abs(result.value)) {
+    char buffer[160];
+    std::snprintf(buffer, sizeof buffer,
+                  "adaptive quadrature stopped with an estimated error of %.3g relative",
+                  result.error_estimate / std::abs(result.value));
+    result.inaccuracy = buffer;
+  }
+}
+
 }  // namespace
 
-QuadratureEstimate arcLength(const BezierCurve& curve) {
-  return integrateOverCurve<false>(
-      curve, [](const double* a, const double*, int dim) { return std::sqrt(dot(a, a, dim)); });
+CurveIntegral arcLength(const BezierCurve& curve) {
+  CurveIntegral result =
+      integrateOverCurve<false>(curve, SpeedIntegrand{}, {}, slowSpeedMinima(curve));
+  markAccuracy(result, "");
+  return result;
 }
 
-QuadratureEstimate bendingEnergy(const BezierCurve& curve) {
-  // Where P' = 0 with P'×P'' ≠ 0 (a cusp) the integral diverges; the integrand is +inf there.
-  return integrateOverCurve<true>(curve, [](const double* a, const double* b, int dim) {
-    const double cross = crossSquared(a, b, dim, nullptr, nullptr);
-    if (cross == 0.0) return 0.0;
-    const double speed_squared = dot(a, a, dim);
-    return cross / (speed_squared * speed_squared * std::sqrt(speed_squared));
-  });
+CurveIntegral bendingEnergy(const BezierCurve& curve) {
+  if (curve.degree() < 2 || isStraight(curve)) return CurveIntegral{};
+  const std::vector<SpeedMinimum> slow = slowSpeedMinima(curve);
+  for (const SpeedMinimum& m : slow) {
+    // κ ~ 1/|t − t0| at a cusp or stop, so κ²|P'| ~ 1/|t − t0|: the integral diverges.
+    if (m.stop) {
+      return {std::numeric_limits<double>::infinity(), 0.0, 0, nearCuspInaccuracy(slow)};
+    }
+  }
+  CurveIntegral result = integrateOverCurve<true>(curve, BendingIntegrand{}, {}, slow);
+  markAccuracy(result, nearCuspInaccuracy(slow));
+  return result;
 }
 
-QuadratureEstimate totalCurvature(const BezierCurve& curve) {
-  return integrateOverCurve<true>(
-      curve,
-      [](const double* a, const double* b, int dim) {
-        const double cross = crossSquared(a, b, dim, nullptr, nullptr);
-        if (cross == 0.0) return 0.0;
-        return std::sqrt(cross) / dot(a, a, dim);
-      },
-      crossStationaryPoints(curve));
+CurveIntegral totalCurvature(const BezierCurve& curve) {
+  if (curve.degree() < 2 || isStraight(curve)) return CurveIntegral{};
+  std::vector<SpeedMinimum> slow = slowSpeedMinima(curve);
+  CurveIntegral result =
+      integrateOverCurve<true>(curve, TurningIntegrand{}, crossStationaryPoints(curve), slow);
+  // The integrand stays bounded at a cusp (a stop where κ is unbounded, P''×P''' ≠ 0).
+  std::erase_if(slow, [](const SpeedMinimum& m) { return m.stop && m.curvature_unbounded; });
+  markAccuracy(result, nearCuspInaccuracy(slow));
+  return result;
 }
 
 // The fixed-rule functionals regularize the speed as √(|P'|² + ε²), ε = kSpeedFloorRelative ×

@@ -9,14 +9,33 @@
 // baselines, which must minimize exactly what the harness measures).
 #pragma once
 
+#include <string>
+
 #include "solvers/bezier.hpp"
 #include "solvers/quadrature.hpp"
 
 namespace smoothbench {
 
-QuadratureEstimate arcLength(const BezierCurve& curve);
-QuadratureEstimate bendingEnergy(const BezierCurve& curve);
-QuadratureEstimate totalCurvature(const BezierCurve& curve);
+/// An adaptive functional's value with its quadrature error estimate and an accuracy verdict.
+struct CurveIntegral {
+  double value = 0.0;
+  double error_estimate = 0.0;  // summed |G7 − K15| over the final subintervals
+  int evaluations = 0;
+  /// Empty when `value` meets kMetricRelativeAccuracy (solvers/curve_geometry.hpp); else why not.
+  std::string inaccuracy;
+};
+
+/// Near-cusps (see solvers/curve_geometry.hpp for the thresholds on the minimum speed): the
+/// pieces around every slow speed minimum are geometric panels integrated in long double, so a
+/// spike of any width above kResolvedSpeedRelative is resolved. At a stop (P' = 0 to working
+/// precision) ∫κ² ds is +inf (κ ~ 1/|t − t0| there), marked inaccurate when P'' ∥ P''' leaves its
+/// divergence undecided; length and ∫|κ| ds stay finite (the integrands are bounded; ∫|κ| ds
+/// leaves out the tangent's jump at a cusp). Straight curves give exactly 0 for both integrals
+/// of κ. A value is marked inaccurate for an unresolved near-cusp or when the quadrature's error
+/// estimate exceeds 1e−7 of it.
+CurveIntegral arcLength(const BezierCurve& curve);
+CurveIntegral bendingEnergy(const BezierCurve& curve);
+CurveIntegral totalCurvature(const BezierCurve& curve);
 
 /// Speed floor of the fixed-rule functionals, relative to the control-polygon length: they use
 /// √(|P'|² + floor²) for |P'|, smooth and finite (values and gradients) as |P'| → 0, and a

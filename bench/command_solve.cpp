@@ -63,6 +63,8 @@ void printJson(const Problem& problem, const Solver& solver, const ParamSettings
   }
   out["segments"] = pathToJson(result.path);
   out["metrics"] = metrics ? metricsToJson(*metrics) : OutputJson(nullptr);
+  if (metrics)
+    out["metrics"]["accuracy"] = metrics->inaccuracy.empty() ? "ok" : metrics->inaccuracy;
   out["diagnostics"] = diagnosticsToJson(result.diagnostics);
   out["time_us"] = numberToJson(time_us);
   std::printf("%s\n", dumpOneMemberPerLine(out).c_str());
@@ -89,6 +91,8 @@ void printText(const Problem& problem, const Solver& solver, const ParamSettings
     text += fmt::format("E1, E2, E3      {}, {}, {}\n", optionalText(metrics->e1),
                         optionalText(metrics->e2), optionalText(metrics->e3));
     text += fmt::format("min speed       {} m\n", optionalText(metrics->min_speed));
+    text += fmt::format("accuracy        {}\n",
+                        metrics->inaccuracy.empty() ? "ok" : metrics->inaccuracy);
   }
   for (std::size_t s = 0; s < result.path.segments.size(); ++s) {
     const Segment& segment = result.path.segments[s];
@@ -167,6 +171,10 @@ int runSolve(const SolveOptions& options) {
                               result.message);
     return kExitSolveFailed;
   }
+  if (metrics && !metrics->inaccuracy.empty()) {
+    reportError(kCommand, "inaccurate_metric: " + metrics->inaccuracy);
+    return kExitSolveFailed;
+  }
   return kExitOk;
 }
 
@@ -181,7 +189,8 @@ void addSolveCommand(CLI::App& app, int& exit_code) {
       "Without --set the solver runs with the scenario's first setting (composite: the first "
       "'weights' entry); each --set overrides one parameter of it.\n"
       "Exit codes: 0 ok; 1 bad command line, scenario, solver name or parameter; 2 the solver's "
-      "status is not ok (the result, with status and message, is still printed on stdout); "
+      "status is not ok, or a metric could not be computed to its stated accuracy (metrics."
+      "accuracy says which; the result is still printed on stdout); "
       "3 internal error. Errors are one line on stderr.\n"
       "time_us is the wall time of this single solve() call (steady clock), cold: it includes "
       "first-use caches such as the energy matrices; `smoothbench run` times with warm-up and "

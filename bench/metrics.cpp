@@ -3,8 +3,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
+#include <string>
 
 #include "solvers/curve_geometry.hpp"
 #include "solvers/energy_matrices.hpp"
@@ -91,6 +93,17 @@ void poseErrors(const Point& position, const Point& direction, const Pose& pose,
   heading_error_deg = direction.squaredNorm() > 0.0 ? angleBetweenDeg(direction, heading) : kNaN;
 }
 
+// Appends "<metric> = <value> on segment <i>: <reason>" to the metrics' accuracy flag.
+void noteInaccuracy(PathMetrics& metrics, const char* metric, double value, size_t segment,
+                    const std::string& reason) {
+  if (reason.empty()) return;
+  char number[32];
+  std::snprintf(number, sizeof number, "%.6g", value);
+  if (!metrics.inaccuracy.empty()) metrics.inaccuracy += "; ";
+  metrics.inaccuracy += std::string(metric) + " = " + number + " on segment " +
+                        std::to_string(segment) + ": " + reason;
+}
+
 }  // namespace
 
 PathMetrics computeMetrics(const Path& path, const Problem& problem) {
@@ -107,14 +120,20 @@ PathMetrics computeMetrics(const Path& path, const Problem& problem) {
     double segment_max_t = 0.0;
     if (const auto* b = std::get_if<BezierSegment>(&segment)) {
       const BezierCurve& curve = b->curve;
-      const QuadratureEstimate length = arcLength(curve);
+      const CurveIntegral length = arcLength(curve);
+      const CurveIntegral bending = bendingEnergy(curve);
+      const CurveIntegral turning = totalCurvature(curve);
+      const CurveExtremum peak = maxCurvature(curve);
       metrics.length += length.value;
       metrics.length_error_estimate += length.error_estimate;
-      metrics.bending_energy += bendingEnergy(curve).value;
-      metrics.total_curvature += totalCurvature(curve).value;
-      const CurveExtremum peak = maxCurvature(curve);
+      metrics.bending_energy += bending.value;
+      metrics.total_curvature += turning.value;
       segment_max = peak.value;
       segment_max_t = peak.t;
+      noteInaccuracy(metrics, "length", length.value, index, length.inaccuracy);
+      noteInaccuracy(metrics, "max_curvature", peak.value, index, peak.inaccuracy);
+      noteInaccuracy(metrics, "bending_energy", bending.value, index, bending.inaccuracy);
+      noteInaccuracy(metrics, "total_curvature", turning.value, index, turning.inaccuracy);
       const double speed = minSpeed(curve).value;
       metrics.min_speed = metrics.min_speed ? std::min(*metrics.min_speed, speed) : speed;
       if (curve.degree() >= 1) {

@@ -4,14 +4,18 @@
 //  length            Σ segment lengths: arcs and lines exact, Bézier by adaptive Gauss–Kronrod
 //                    (length_error_estimate is the summed quadrature error estimate).
 //  max_curvature     true maximum of κ over the whole path (Bézier: roots of the curvature
-//                    derivative's numerator; arc: radius/(radius²+b²); line: 0).
+//                    derivative's numerator, plus a long double search around every slow speed
+//                    minimum; arc: radius/(radius²+b²); line: 0). +inf at a cusp.
 //  max_curvature_t   where it occurs, as segment index + local parameter: a one-curve path gives
 //                    t ∈ [0, 1], a path of k segments t ∈ [0, k].
-//  bending_energy    ∫κ² ds (Bézier adaptive quadrature, arc κ²·length, line 0).
+//  bending_energy    ∫κ² ds (Bézier adaptive quadrature, split at the speed minima; arc
+//                    κ²·length, line 0). +inf at a cusp.
 //  total_curvature   ∫|κ| ds.
 //  e1, e2, e3        Σ over Bézier segments of E_k = ∫0^1 |P^(k)(t)|² dt on each segment's own
-//                    parameter, exact from Q_k; absent when the path has a non-Bézier segment
-//                    (E_k depends on the parametrization and is not defined for arcs and lines).
+//                    parameter, exact (a sum of squares of the k-th differences of the control
+//                    points, see solvers/energy_matrices.hpp); absent when the path has a
+//                    non-Bézier segment (E_k depends on the parametrization and is not defined for
+//                    arcs and lines).
 //  min_speed         min |P'(t)| over Bézier segments (absent when there are none).
 //  curvature_jumps   number of joins where |κ_left − κ_right| > kCurvatureJumpTolerance·(1 +
 //                    max(|κ_left|, |κ_right|)) (a G2 break); max_curvature_jump the largest
@@ -23,9 +27,29 @@
 //  max_join_gap      largest position gap between a segment's end and the next one's start.
 //  start/goal errors position error |P − pose| (metres) and heading error (degrees) at both ends;
 //                    NaN when the problem's pose has no position of the path's dimension.
+//  inaccuracy        empty when every metric meets its stated accuracy, else one clause per
+//                    metric that does not: "<metric> = <value> on segment <i>: <reason>", joined
+//                    by "; ". The runner then gives the row status `inaccurate_metric` (values
+//                    kept, message = this text) and `solve` exits with code 2.
+//
+// Accuracy (never a silently wrong number): length, max_curvature, bending_energy and
+// total_curvature to 1e−6 relative or better (ordinary curves: a few ulps), e1..e3 ≥ 0 and
+// translation invariant, to ~1e−16 of their scale (n!/(n−k)!)² max|Δ^k p|². The exceptions are
+// decided on the minimum speed relative to the hodograph scale H = max|n(p_{i+1} − p_i)|
+// (solvers/curve_geometry.hpp):
+//   ≤ 1e−16 (kCuspSpeedRelative)  P' = 0, a cusp or stop: max_curvature and bending_energy are
+//                                 +inf (JSON/CSV: null); flagged only when P'' ∥ P''' there
+//                                 leaves the divergence undecided.
+//   < 1e−10 (kResolvedSpeedRelative)  a near-cusp spike too narrow for long double evaluation:
+//                                 max_curvature, bending_energy and total_curvature are
+//                                 best estimates and flagged.
+// and, for the integrals, an adaptive quadrature whose error estimate exceeds 1e−7 of the value
+// (flagged). Curvature below ~1e−13 of the curve's own scale (control points collinear to
+// rounding) is reported as 0.
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "solvers/path.hpp"
 #include "solvers/problem.hpp"
@@ -51,6 +75,7 @@ struct PathMetrics {
   double goal_position_error = 0.0;
   double start_heading_error_deg = 0.0;
   double goal_heading_error_deg = 0.0;
+  std::string inaccuracy;  // see above; empty when all metrics are accurate
 };
 
 /// Measures a non-empty path against the problem's poses.

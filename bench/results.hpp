@@ -23,7 +23,8 @@ struct ResultRow {
   std::string setting;  // label of the setting (table row id or "scenario[i]"), "" if none
   std::string status;   // statusName(): "ok", "not_converged", ... ; "error" for a runner error
   std::string message;
-  // Metrics, present only when status == "ok".
+  // Metrics, present only when status == "ok" or "inaccurate_metric" (an ok path whose metrics
+  // are not all accurate: values kept, not vouched for, see PathMetrics::inaccuracy).
   std::optional<double> length, max_curvature, max_curvature_t, bending_energy, total_curvature;
   std::optional<double> e1, e2, e3, min_speed;
   std::optional<int> curvature_jumps;

@@ -183,6 +183,10 @@ ResultRow measureResolved(const Solver& solver, const Problem& problem, const Pa
       return row;
     }
     fillMetrics(row, metrics);
+    if (!metrics.inaccuracy.empty()) {  // values kept, but not vouched for
+      row.status = "inaccurate_metric";
+      row.message = "metric not accurate: " + metrics.inaccuracy;
+    }
   } catch (const std::exception& e) {
     clearMetrics(row);
     row.status = "error";
@@ -471,7 +475,7 @@ Expected<RunOutput> runBench(const SolverRegistry& registry, const std::vector<P
       const std::string params = unresolved ? unresolved->params : formatParams(item.setting);
       if (!seen_keys.insert(workKey(problem.name, solver.name(), params)).second) {
         item.level = -1;  // a duplicate of an earlier item: dropped
-        ++done;  // no worker is running yet: no lock needed
+        ++done;           // no worker is running yet: no lock needed
         continue;
       }
       if (unresolved) {

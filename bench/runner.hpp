@@ -15,7 +15,9 @@
 // is checked (segment dimensions, finite coordinates) and measured with computeMetrics(). Nothing
 // is lost: a solver that throws (caught by Solver::solve) gives its internal_error row; one that
 // returns a non-finite or malformed path, or a metric computation that throws, gives a row with
-// status "error" and a message saying what happened; the run goes on.
+// status "error" and a message saying what happened; the run goes on. An ok path with a metric
+// that could not be computed to its stated accuracy (PathMetrics::inaccuracy) gets the status
+// "inaccurate_metric", its metric values kept, and that explanation as message.
 // There is no process isolation: a solver that crashes the process or never returns stops the
 // run; each solver's own limits (max_time, max_iterations parameters) bound a solve.
 //

@@ -349,6 +349,42 @@ TEST(Cli, SolveTextFormat) {
   EXPECT_NE(r.out.find("p7"), std::string::npos);
 }
 
+TEST(Cli, SolveFlagsAMetricItCannotResolveAndExitsWith2) {
+  // All control points fixed, so solve measures exactly this cubic: its speed dips to
+  // 1.8e−13 (δ = 1e−12) or 1.8e−10 (δ = 1e−9) of the hodograph scale at t = ½. The second
+  // near-cusp is resolved: κmax = 1.06666649015e19 at t = ½ (the 34-digit reference of
+  // tests/solvers/metrics_precision_test.cpp), the first is not.
+  TempDir dir;
+  const auto scenarioWith = [&](const std::string& delta) {
+    return dir.write("near-cusp-" + delta + ".json",
+                     R"({"name": "near-cusp", "degree": 3, "start": {"position": [0, 0]},
+                         "goal": {"position": [1, 0]},
+                         "control_points": [[0, 0], [1, 1], [0, 1], [)" +
+                         delta + R"(, 0]]})");
+  };
+  const RunResult flagged =
+      run("solve --solver composite --scenario " + quoted(scenarioWith("1.000000000001").string()));
+  EXPECT_EQ(flagged.exit_code, 2);
+  expectOneLine(flagged.err);
+  EXPECT_NE(flagged.err.find("inaccurate_metric: max_curvature = "), std::string::npos)
+      << flagged.err;
+  const Json j = parseOut(flagged);
+  EXPECT_EQ(j["status"], "ok");  // the solver's status; the metrics carry the flag
+  const std::string accuracy = j["metrics"]["accuracy"];
+  EXPECT_NE(accuracy.find("max_curvature = "), std::string::npos) << accuracy;
+  EXPECT_NE(accuracy.find("bending_energy = "), std::string::npos) << accuracy;
+  EXPECT_NE(accuracy.find("below 1e-10"), std::string::npos) << accuracy;
+  EXPECT_GT(j["metrics"]["max_curvature"].get<double>(), 1e24);  // kept
+
+  const RunResult resolved =
+      run("solve --solver composite --scenario " + quoted(scenarioWith("1.000000001").string()));
+  EXPECT_EQ(resolved.exit_code, 0) << resolved.err;
+  const Json k = parseOut(resolved);
+  EXPECT_EQ(k["metrics"]["accuracy"], "ok");
+  EXPECT_NEAR(k["metrics"]["max_curvature"].get<double>(), 1.06666649015e19, 1e-6 * 1.07e19);
+  EXPECT_NEAR(k["metrics"]["max_curvature_t"].get<double>(), 0.5, 1e-12);
+}
+
 TEST(Cli, SolverFailureStillPrintsTheResult) {
   // Every control point movable: the composite minimizer is not unique.
   TempDir dir;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "solvers/quadrature.hpp"
 #include "support/points.hpp"
@@ -223,7 +224,36 @@ TEST(Metrics, StoppedStartUsesFirstNonVanishingDerivative) {
   EXPECT_NEAR(m.start_heading_error_deg, 0.0, 1e-12);
   EXPECT_NEAR(m.goal_heading_error_deg, 0.0, 1e-12);
   EXPECT_NEAR(*m.min_speed, 0.0, 1e-15);
+  // κ ~ 1/t near the stop (P''(0) × P'''(0) ≠ 0), so ∫κ² ds = ∫ dt/t diverges: both +inf, exactly.
   EXPECT_TRUE(std::isinf(m.max_curvature));
+  EXPECT_TRUE(std::isinf(m.bending_energy));
+  EXPECT_TRUE(std::isfinite(m.total_curvature));
+  EXPECT_EQ(m.inaccuracy, "");
+}
+
+TEST(Metrics, InaccuracyNamesTheMetricTheSegmentAndTheReason) {
+  // Segment 0 ordinary, segment 1 a near-cusp whose speed dips to 1.8e−13 of its hodograph scale
+  // (below the 1e−10 the metrics resolve).
+  ControlPoints ordinary(4, 2), near_cusp(4, 2);
+  ordinary << -3, 0, -2, 0.5, -1, 0.5, 0, 0;
+  near_cusp << 0, 0, 1, 1, 0, 1, 1 + 1e-12, 0;
+  Path path;
+  path.dim = 2;
+  path.segments.push_back(BezierSegment{BezierCurve(ordinary)});
+  const Problem problem = problem2(point(-3, 0), 0, point(1, 0), 0);
+  EXPECT_EQ(computeMetrics(path, problem).inaccuracy, "");
+  EXPECT_EQ(computeMetrics(arcLineArc(), problem).inaccuracy, "");
+  path.segments.push_back(BezierSegment{BezierCurve(near_cusp)});
+  const PathMetrics m = computeMetrics(path, problem);
+  for (const char* metric : {"max_curvature = ", "bending_energy = ", "total_curvature = "}) {
+    EXPECT_NE(m.inaccuracy.find(metric), std::string::npos) << metric << " in " << m.inaccuracy;
+  }
+  EXPECT_EQ(m.inaccuracy.find("length"), std::string::npos) << m.inaccuracy;
+  EXPECT_NE(m.inaccuracy.find("on segment 1: near-cusp at t = 0.5"), std::string::npos)
+      << m.inaccuracy;
+  EXPECT_EQ(m.inaccuracy.find("segment 0"), std::string::npos) << m.inaccuracy;
+  EXPECT_GT(m.max_curvature, 1e24);
+  EXPECT_NEAR(m.max_curvature_t, 1.5, 1e-9);
 }
 
 }  // namespace

@@ -187,6 +187,43 @@ TEST_F(RunnerTest, BrokenSolversGiveFailureRowsAndTheRunIsComplete) {
   EXPECT_EQ(arcs, 4);
 }
 
+TEST_F(RunnerTest, AMetricThatCannotBeResolvedGivesInaccurateMetricWithTheValuesKept) {
+  // A cubic whose speed dips to 1.8e−13 of its hodograph scale at t = ½ (a near-cusp too narrow
+  // for the metrics, see bench/metrics.hpp) and the exact cusp δ = 0 (κ = ∫κ² ds = +inf, exact).
+  const auto cubic = [](double delta) {
+    ControlPoints p(4, 2);
+    p << 0, 0, 1, 1, 0, 1, 1 + delta, 0;
+    return p;
+  };
+  for (const auto& [name, delta] : {std::pair{"test-near-cusp", 1e-12}, {"test-cusp", 0.0}}) {
+    ASSERT_TRUE(registry_
+                    .add(std::make_unique<TestSolver>(
+                        name,
+                        [cubic, delta](const Problem&, const ParamValues&) {
+                          return okResult(Path{2, {BezierSegment{BezierCurve(cubic(delta))}}});
+                        }))
+                    .ok());
+  }
+  RunOptions options;
+  options.repetitions = 0;
+  options.solvers = {"test-near-cusp", "test-cusp"};
+  const auto output = runBench(registry_, generatedScenarios(1, 0), options);
+  ASSERT_TRUE(output.ok()) << output.error();
+  ASSERT_EQ(output->rows.size(), 2u);
+  const ResultRow& near_cusp = output->rows[0];
+  EXPECT_EQ(near_cusp.status, "inaccurate_metric");
+  EXPECT_NE(near_cusp.message.find("max_curvature = "), std::string::npos) << near_cusp.message;
+  EXPECT_NE(near_cusp.message.find("near-cusp at t = 0.5"), std::string::npos) << near_cusp.message;
+  ASSERT_TRUE(near_cusp.max_curvature.has_value());
+  EXPECT_GT(*near_cusp.max_curvature, 1e24);  // ~|P''|/|P'|² = 6/(7.5e−13)²
+  // The length is accurate and kept: 2√2 − 1 for the δ → 0 limit, to within ~1e−12.
+  EXPECT_NEAR(*near_cusp.length, 2 * std::sqrt(2.0) - 1, 1e-9);
+  const ResultRow& cusp = output->rows[1];
+  EXPECT_EQ(cusp.status, "ok") << cusp.message;
+  EXPECT_TRUE(std::isinf(*cusp.max_curvature));
+  EXPECT_TRUE(std::isinf(*cusp.bending_energy));
+}
+
 TEST_F(RunnerTest, OrderIsScenarioNameThenSolverRegistrationThenSetting) {
   auto scenarios = generatedScenarios(3, 0);
   std::swap(scenarios[0], scenarios[2]);  // input order must not matter

@@ -183,6 +183,10 @@ ResultRow measureResolved(const Solver& solver, const Problem& problem, const Pa
       return row;
     }
     fillMetrics(row, metrics);
+    if (!metrics.inaccuracy.empty()) {  // values kept, but not vouched for
+      row.status = "inaccurate_metric";
+      row.message = "metric not accurate: " + metrics.inaccuracy;
+    }
   } catch (const std::exception& e) {
     clearMetrics(row);
     row.status = "error";

@@ -14,6 +14,7 @@ smoothbench_library(smoothbench_solvers solvers
     exact_functionals.cpp
     parameters.cpp
     path.cpp
+    precise_derivatives.cpp
     problem.cpp
     quadrature.cpp
     solver.cpp

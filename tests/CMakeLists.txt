@@ -18,7 +18,18 @@ foreach(test_source ${TEST_SOURCES})
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
 
-# The default corpus must still reproduce the committed reference report (timings aside).
+# Rewriting the reporter's golden files is a deliberate, separate step (the test only compares):
+#   cmake --build --preset release --target update-golden
+add_executable(update_reporter_golden bench/update_reporter_golden.cpp)
+target_include_directories(update_reporter_golden PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(update_reporter_golden PRIVATE smoothbench_report smoothbench_warnings)
+target_compile_definitions(update_reporter_golden PRIVATE
+  SMOOTHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_custom_target(update-golden COMMAND update_reporter_golden
+  COMMENT "Rewriting tests/bench/golden/report/ (review the diff before committing)")
+
+# The default corpus must still reproduce the committed reference: every column of the results
+# (timing aside), report.md and the report's CSV files.
 add_test(NAME ReferenceReport.DefaultCorpusMatchesCommittedReference
   COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:smoothbench> -DSOURCE=${PROJECT_SOURCE_DIR}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reference-check

@@ -11,7 +11,8 @@
 #include "baselines/builtin_solvers.hpp"
 #include "bench/cli/commands.hpp"
 #include "bench/cli/run_output.hpp"
-#include "bench/results/json_writer.hpp"
+#include "bench/io/json_output.hpp"
+#include "bench/scenario/corpus.hpp"
 #include "bench/scenario/scenario_loader.hpp"
 #include "solvers/solver_registry.hpp"
 
@@ -50,14 +51,8 @@ std::string domainText(const ParamSpec& spec) {
   return "{" + out + "}";
 }
 
-std::string joined(const std::vector<std::string>& items) {
-  std::string out;
-  for (const auto& item : items) out += (out.empty() ? "" : " ") + item;
-  return out;
-}
-
 struct ScenarioEntry {
-  std::filesystem::path file;
+  std::string file;                // relative to the corpus directory
   std::optional<Problem> problem;  // empty when the file is invalid
 };
 
@@ -95,7 +90,7 @@ void printJson(const std::filesystem::path& corpus, const std::vector<ScenarioEn
   out["scenarios"] = OutputJson::array();
   for (const auto& entry : scenarios) {
     OutputJson s;
-    s["file"] = entry.file.filename().string();
+    s["file"] = entry.file;
     if (entry.problem) {
       s["name"] = entry.problem->name;
       s["dim"] = entry.problem->dim;
@@ -126,9 +121,10 @@ void printText(const std::filesystem::path& corpus, const std::vector<ScenarioEn
   for (const auto& entry : scenarios) {
     if (entry.problem) {
       text += fmt::format("  {:<32} {}D  degree {:<3} tags: {}\n", entry.problem->name,
-                          entry.problem->dim, entry.problem->degree, joined(entry.problem->tags));
+                          entry.problem->dim, entry.problem->degree,
+                          fmt::join(entry.problem->tags, " "));
     } else {
-      text += fmt::format("  {:<32} INVALID (see stderr)\n", entry.file.filename().string());
+      text += fmt::format("  {:<32} INVALID (see stderr)\n", entry.file);
     }
   }
   std::fputs(text.c_str(), stdout);
@@ -144,12 +140,13 @@ int runList(const ListOptions& options) {
   }
   std::vector<ScenarioEntry> scenarios;
   std::vector<std::string> errors;
-  for (const auto& file : listScenarioFiles(corpus)) {
-    auto problem = loadScenarioFile(file);
+  // The files `run --corpus` takes from this directory (recursively), in the same order.
+  for (const auto& file : collectCorpusFiles({corpus}, errors)) {
+    auto problem = loadScenarioFile(file.file);
     if (problem) {
-      scenarios.push_back({file, std::move(problem).value()});
+      scenarios.push_back({file.relative_name, std::move(problem).value()});
     } else {
-      scenarios.push_back({file, std::nullopt});
+      scenarios.push_back({file.relative_name, std::nullopt});
       errors.push_back(problem.error());
     }
   }
@@ -168,7 +165,9 @@ int runList(const ListOptions& options) {
 void addListCommand(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<ListOptions>();
   CLI::App* command = app.add_subcommand(
-      "list", "List the solvers with their parameters, and the scenarios of a corpus directory.");
+      "list",
+      "List the solvers with their parameters, and the scenarios of a corpus directory (its "
+      "*.json files, recursively, as `run --corpus` takes them).");
   command->footer(
       "Exit codes: 0 ok; 1 the corpus directory is missing or a scenario file in it is invalid "
       "(the listing is still printed; one line per invalid file on stderr).");

@@ -12,8 +12,11 @@
 
 #include "baselines/builtin_solvers.hpp"
 #include "bench/cli/commands.hpp"
-#include "bench/measure/metrics.hpp"
-#include "bench/results/json_writer.hpp"
+#include "bench/io/json_output.hpp"
+#include "bench/io/path_json.hpp"
+#include "bench/io/solver_json.hpp"
+#include "bench/results/result_schema.hpp"
+#include "bench/run/measure_result.hpp"
 #include "bench/scenario/scenario_loader.hpp"
 #include "solvers/solver_registry.hpp"
 
@@ -30,9 +33,7 @@ struct SolveOptions {
 };
 
 std::string knownSolverNames() {
-  std::string out;
-  for (auto name : builtinSolvers().names()) out += (out.empty() ? "" : ", ") + std::string(name);
-  return out;
+  return fmt::format("{}", fmt::join(builtinSolvers().names(), ", "));
 }
 
 std::string diagnosticText(const DiagnosticValue& value) {
@@ -42,45 +43,55 @@ std::string diagnosticText(const DiagnosticValue& value) {
 }
 
 std::string pointText(const Point& p) {
-  std::string out = "(";
-  for (Eigen::Index i = 0; i < p.size(); ++i) out += (i ? ", " : "") + formatNumber(p[i]);
-  return out + ")";
+  std::vector<std::string> coordinates;
+  for (Eigen::Index i = 0; i < p.size(); ++i) coordinates.push_back(formatNumber(p[i]));
+  return fmt::format("({})", fmt::join(coordinates, ", "));
 }
 
 std::string optionalText(const std::optional<double>& value) {
   return value ? formatNumber(*value) : std::string("n/a");
 }
 
-void printJson(const Problem& problem, const Solver& solver, const ParamSettings& setting,
-               const Result& result, const std::optional<PathMetrics>& metrics, double time_us) {
+OutputJson summaryToJson(const SolveSummary& summary) {
+  OutputJson out = OutputJson::object();
+  for (const char* name : {"iterations", "evaluations", "objective"}) {
+    ResultRow row;
+    row.summary = summary;
+    out[name] = cellJson(findResultColumn(name)->get(row));
+  }
+  out["path_kind"] = pathKindName(summary.path_kind);
+  return out;
+}
+
+void printJson(const ResultRow& row, const ParamSettings& setting, double time_us) {
   OutputJson out;
-  out["scenario"] = problem.name;
-  out["solver"] = std::string(solver.name());
+  out["scenario"] = row.scenario;
+  out["solver"] = row.solver;
   out["params"] = paramsToJson(setting);
-  out["status"] = std::string(statusName(result.status));
-  out["message"] = result.ok() ? std::string() : result.message;
-  if (OutputJson points = singleCurveControlPointsToJson(result.path); !points.is_null()) {
+  out["status"] = row.status;
+  out["message"] = row.status == "ok" ? std::string() : row.message;
+  if (OutputJson points = singleCurveControlPointsToJson(row.path); !points.is_null()) {
     out["control_points"] = std::move(points);
   }
-  out["segments"] = pathToJson(result.path);
-  out["metrics"] = metrics ? metricsToJson(*metrics) : OutputJson(nullptr);
-  out["diagnostics"] = diagnosticsToJson(result.diagnostics);
+  out["segments"] = pathToJson(row.path);
+  out["metrics"] = row.metrics ? metricsToJson(*row.metrics) : OutputJson(nullptr);
+  out["diagnostics"] = diagnosticsToJson(row.diagnostics);
   out["time_us"] = numberToJson(time_us);
+  out["summary"] = summaryToJson(row.summary);
   std::printf("%s\n", dumpOneMemberPerLine(out).c_str());
 }
 
-void printText(const Problem& problem, const Solver& solver, const ParamSettings& setting,
-               const ParamValues& resolved, const Result& result,
-               const std::optional<PathMetrics>& metrics, double time_us) {
+void printText(const ResultRow& row, const ParamSettings& setting, const ParamValues& resolved,
+               double time_us) {
+  const std::optional<PathMetrics>& metrics = row.metrics;
   std::string text;
-  text += fmt::format("scenario        {} ({}D, degree {})\n", problem.name, problem.dim,
-                      problem.degree);
-  text += fmt::format("solver          {}\n", solver.name());
+  text += fmt::format("scenario        {} ({}D, degree {})\n", row.scenario, row.dim, row.degree);
+  text += fmt::format("solver          {}\n", row.solver);
   text += fmt::format("params          {}   (resolved: {})\n",
                       setting.empty() ? std::string("(defaults)") : formatParams(setting),
                       formatParams(resolved.all()));
-  text += fmt::format("status          {}{}\n", statusName(result.status),
-                      result.ok() ? std::string() : ": " + result.message);
+  text += fmt::format("status          {}{}\n", row.status,
+                      row.status == "ok" ? std::string() : ": " + row.message);
   text += fmt::format("time            {} us\n", formatNumber(time_us));
   if (metrics) {
     text += fmt::format("length          {} m\n", formatNumber(metrics->length));
@@ -91,8 +102,8 @@ void printText(const Problem& problem, const Solver& solver, const ParamSettings
                         optionalText(metrics->e2), optionalText(metrics->e3));
     text += fmt::format("min speed       {} m\n", optionalText(metrics->min_speed));
   }
-  for (std::size_t s = 0; s < result.path.segments.size(); ++s) {
-    const Segment& segment = result.path.segments[s];
+  for (std::size_t s = 0; s < row.path.segments.size(); ++s) {
+    const Segment& segment = row.path.segments[s];
     text += fmt::format("segment {}       {}\n", s, segmentTypeName(segment));
     if (const auto* bezier = std::get_if<BezierSegment>(&segment)) {
       for (int i = 0; i <= bezier->curve.degree(); ++i) {
@@ -107,7 +118,7 @@ void printText(const Problem& problem, const Solver& solver, const ParamSettings
       text += fmt::format("  from {} to {}\n", pointText(line->start), pointText(line->end));
     }
   }
-  for (const auto& [key, value] : result.diagnostics.entries()) {
+  for (const auto& [key, value] : row.diagnostics.entries()) {
     text += fmt::format("diagnostic      {} = {}\n", key, diagnosticText(value));
   }
   std::fputs(text.c_str(), stdout);
@@ -142,30 +153,29 @@ int runSolve(const SolveOptions& options) {
   }
 
   const auto start = std::chrono::steady_clock::now();
-  const Result result = solver->solve(*problem, *resolved);
+  Result result = solver->solve(*problem, *resolved);
   const auto stop = std::chrono::steady_clock::now();
   const double time_us = std::chrono::duration<double, std::micro>(stop - start).count();
 
-  std::optional<PathMetrics> metrics;
-  if (result.ok()) {
-    try {
-      metrics = computeMetrics(result.path, *problem);
-    } catch (const std::exception& e) {
-      reportError(kCommand, std::string("internal error: computing metrics failed: ") + e.what());
-      return kExitInternalError;
-    }
-  }
+  // Measured exactly as `run` measures a row (path checks, NaN checks, metrics).
+  const ResultRow row = measureResult(*problem, std::move(result),
+                                      identityRow(*solver, *problem, formatParams(setting), ""));
 
   if (options.format == "json") {
-    printJson(*problem, *solver, setting, result, metrics, time_us);
+    printJson(row, setting, time_us);
   } else {
-    printText(*problem, *solver, setting, *resolved, result, metrics, time_us);
+    printText(row, setting, *resolved, time_us);
   }
   std::fflush(stdout);
-  if (!result.ok()) {
+  if (row.status == "error") {
+    reportError(kCommand, "internal error: the harness could not measure the result of solver '" +
+                              options.solver_name + "' on scenario '" + problem->name +
+                              "': " + row.message);
+    return kExitInternalError;
+  }
+  if (row.status != "ok") {
     reportError(kCommand, "solver '" + options.solver_name + "' on scenario '" + problem->name +
-                              "' returned status " + std::string(statusName(result.status)) + ": " +
-                              result.message);
+                              "' returned status " + row.status + ": " + row.message);
     return kExitSolveFailed;
   }
   return kExitOk;
@@ -183,7 +193,10 @@ void addSolveCommand(CLI::App& app, int& exit_code) {
       "'weights' entry); each --set overrides one parameter of it.\n"
       "Exit codes: 0 ok; 1 bad command line, scenario, solver name or parameter; 2 the solver's "
       "status is not ok (the result, with status and message, is still printed on stdout); "
-      "3 internal error. Errors are one line on stderr.\n"
+      "3 internal error, e.g. the solver said ok but its path cannot be measured (status "
+      "\"error\", also printed). Errors are one line on stderr.\n"
+      "The result is measured exactly as `run` measures a row (path checks, NaN checks, "
+      "metrics).\n"
       "time_us is the wall time of this single solve() call (steady clock), cold: it includes "
       "first-use caches such as the energy matrices; `smoothbench run` times with warm-up and "
       "repetitions.");

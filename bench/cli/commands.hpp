@@ -1,5 +1,5 @@
-// The `smoothbench` subcommands. Each lives in its own file bench/command_<name>.cpp and is added
-// to the application by one line in bench/main.cpp:
+// The `smoothbench` subcommands. Each lives in its own file bench/cli/command_<name>.cpp and is
+// added to the application by one line in bench/cli/main.cpp:
 //
 //   void add<Name>Command(CLI::App& app, int& exit_code);
 //
@@ -25,6 +25,8 @@ inline constexpr int kExitInputError = 1;
 inline constexpr int kExitSolveFailed = 2;
 /// A bug: an exception escaped, or the harness could not measure a result.
 inline constexpr int kExitInternalError = 3;
+/// `compare`: the new results (or report) regress against the old ones.
+inline constexpr int kExitRegression = 4;
 
 /// Prints "smoothbench <command>: <message>" as one line on stderr (newlines become spaces).
 void reportError(std::string_view command, std::string_view message);

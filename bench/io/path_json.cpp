@@ -1,70 +1,53 @@
 #include "bench/io/path_json.hpp"
 
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <string>
+#include <variant>
+
+#include "solvers/overloaded.hpp"
 
 namespace smoothbench {
 namespace {
 
-using nlohmann::json;
+constexpr bool kAllowNonFinite = true;
 
-Expected<Point> readPoint(const json& value, const std::string& field) {
-  if (!value.is_array() || value.size() < 2 || value.size() > 3) {
-    return Error{"path field '" + field + "': must be a point [x, y] or [x, y, z]"};
+Expected<double> readValue(const JsonCursor& value, bool required) {
+  if (value.absent()) {
+    if (required) return value.missingError("a number");
+    return 0.0;
   }
-  Point point(static_cast<Eigen::Index>(value.size()));
-  for (std::size_t i = 0; i < value.size(); ++i) {
-    if (!value[i].is_number()) return Error{"path field '" + field + "': must hold numbers"};
-    point[static_cast<Eigen::Index>(i)] = value[i].get<double>();
-  }
-  return point;
+  return value.numberOrNonFinite();
 }
 
-Expected<double> readNumber(const json& object, const char* key, const std::string& field,
-                            double fallback, bool required) {
-  const auto it = object.find(key);
-  if (it == object.end() || it->is_null()) {
-    if (required) return Error{"path field '" + field + "." + key + "': missing number"};
-    return fallback;
-  }
-  if (!it->is_number()) return Error{"path field '" + field + "." + key + "': must be a number"};
-  return it->get<double>();
-}
-
-Expected<Segment> readSegment(const json& value, const std::string& field) {
-  if (!value.is_object() || !value.contains("type") || !value["type"].is_string()) {
-    return Error{"path field '" + field + "': must be an object with a string 'type'"};
-  }
-  const std::string type = value["type"].get<std::string>();
-  if (type == "bezier") {
-    const auto points = value.find("control_points");
-    if (points == value.end() || !points->is_array() || points->empty() ||
-        points->size() > static_cast<std::size_t>(kMaxDegree + 1)) {
-      return Error{"path field '" + field + ".control_points': must hold 1 to " +
-                   std::to_string(kMaxDegree + 1) + " points"};
+Expected<Segment> readSegment(const JsonCursor& value) {
+  if (!value.isObject()) return value.error("must be an object with a string 'type'");
+  auto type = value.member("type").string();
+  if (!type) return Error{type.error()};
+  if (*type == "bezier") {
+    const JsonCursor points = value.member("control_points");
+    const std::size_t count = points.size();
+    if (count == 0 || count > static_cast<std::size_t>(kMaxDegree + 1)) {
+      return points.error("must hold 1 to " + std::to_string(kMaxDegree + 1) + " points");
     }
     ControlPoints control;
-    for (std::size_t i = 0; i < points->size(); ++i) {
-      auto point = readPoint((*points)[i], field + ".control_points[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < count; ++i) {
+      const int dim = i == 0 ? 0 : static_cast<int>(control.cols());
+      auto point = points.element(i).point(dim, kAllowNonFinite);
       if (!point) return Error{point.error()};
-      if (i == 0) control.resize(static_cast<Eigen::Index>(points->size()), point->size());
-      if (point->size() != control.cols()) {
-        return Error{"path field '" + field + "': control points of mixed dimension"};
-      }
+      if (i == 0) control.resize(static_cast<Eigen::Index>(count), point->size());
       control.row(static_cast<Eigen::Index>(i)) = point->transpose();
     }
     return Segment{BezierSegment{BezierCurve(std::move(control))}};
   }
-  if (type == "arc") {
+  if (*type == "arc") {
     ArcSegment arc;
-    auto center = readPoint(value.value("center", json()), field + ".center");
+    auto center = value.member("center").point(0, kAllowNonFinite);
     if (!center) return Error{center.error()};
     arc.center = *center;
-    auto radius = readNumber(value, "radius", field, 0.0, true);
-    auto start = readNumber(value, "start_angle", field, 0.0, true);
-    auto sweep = readNumber(value, "sweep", field, 0.0, true);
-    auto climb = readNumber(value, "climb", field, 0.0, false);
+    auto radius = readValue(value.member("radius"), true);
+    auto start = readValue(value.member("start_angle"), true);
+    auto sweep = readValue(value.member("sweep"), true);
+    auto climb = readValue(value.member("climb"), false);
     for (const auto* number : {&radius, &start, &sweep, &climb}) {
       if (!*number) return Error{number->error()};
     }
@@ -74,39 +57,104 @@ Expected<Segment> readSegment(const json& value, const std::string& field) {
     arc.climb = *climb;
     return Segment{arc};
   }
-  if (type == "line") {
-    auto start = readPoint(value.value("start", json()), field + ".start");
+  if (*type == "line") {
+    auto start = value.member("start").point(0, kAllowNonFinite);
     if (!start) return Error{start.error()};
-    auto end = readPoint(value.value("end", json()), field + ".end");
+    auto end = value.member("end").point(static_cast<int>(start->size()), kAllowNonFinite);
     if (!end) return Error{end.error()};
     return Segment{LineSegment{*start, *end}};
   }
-  return Error{"path field '" + field + ".type' = \"" + type +
-               "\": must be \"bezier\", \"arc\" or \"line\""};
+  return value.member("type").error("must be \"bezier\", \"arc\" or \"line\"");
 }
 
 }  // namespace
 
-Expected<Path> parsePathJson(std::string_view json_text) {
-  json root;
-  try {
-    root = json::parse(json_text);
-  } catch (const json::exception& e) {
-    return Error{std::string("path: not valid JSON: ") + e.what()};
+OutputJson pointToJson(const Point& point) {
+  OutputJson out = OutputJson::array();
+  for (Eigen::Index i = 0; i < point.size(); ++i) out.push_back(numberToJson(point[i]));
+  return out;
+}
+
+OutputJson controlPointsToJson(const ControlPoints& points) {
+  OutputJson out = OutputJson::array();
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    out.push_back(pointToJson(points.row(i).transpose()));
   }
-  const json* segments = &root;
-  if (root.is_object() && root.contains("segments")) segments = &root["segments"];
-  if (!segments->is_array()) return Error{"path: must be an array of segments"};
+  return out;
+}
+
+OutputJson segmentToJson(const Segment& segment) {
+  return std::visit(Overloaded{
+                        [](const BezierSegment& s) {
+                          OutputJson out;
+                          out["type"] = "bezier";
+                          out["control_points"] = controlPointsToJson(s.curve.controlPoints());
+                          return out;
+                        },
+                        [](const ArcSegment& s) {
+                          OutputJson out;
+                          out["type"] = "arc";
+                          out["center"] = pointToJson(s.center);
+                          out["radius"] = numberToJson(s.radius);
+                          out["start_angle"] = numberToJson(s.start_angle);
+                          out["sweep"] = numberToJson(s.sweep);
+                          out["climb"] = numberToJson(s.climb);
+                          return out;
+                        },
+                        [](const LineSegment& s) {
+                          OutputJson out;
+                          out["type"] = "line";
+                          out["start"] = pointToJson(s.start);
+                          out["end"] = pointToJson(s.end);
+                          return out;
+                        },
+                    },
+                    segment);
+}
+
+OutputJson pathToJson(const Path& path) {
+  OutputJson out = OutputJson::array();
+  for (const auto& segment : path.segments) out.push_back(segmentToJson(segment));
+  return out;
+}
+
+OutputJson singleCurveControlPointsToJson(const Path& path) {
+  if (path.segments.size() != 1) return nullptr;
+  const auto* bezier = std::get_if<BezierSegment>(&path.segments.front());
+  if (!bezier) return nullptr;
+  return controlPointsToJson(bezier->curve.controlPoints());
+}
+
+Expected<Path> readPath(const JsonCursor& segments) {
   Path path;
-  for (std::size_t i = 0; i < segments->size(); ++i) {
-    auto segment = readSegment((*segments)[i], "segments[" + std::to_string(i) + "]");
+  if (segments.absent()) return path;
+  if (!segments.isArray()) return segments.error("must be an array of segments");
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const JsonCursor item = segments.element(i);
+    auto segment = readSegment(item);
     if (!segment) return Error{segment.error()};
     const int dim = segmentDim(*segment);
     if (i == 0) path.dim = dim;
-    if (dim != path.dim) return Error{"path: segments of mixed dimension"};
+    if (dim != path.dim) {
+      return item.error("has dim " + std::to_string(dim) + ", the first segment " +
+                        std::to_string(path.dim) + " (segments of mixed dimension)");
+    }
     path.segments.push_back(std::move(*segment));
   }
   return path;
+}
+
+Expected<Path> parsePathJson(std::string_view json_text) {
+  auto root = parseJsonDocument(json_text, "path");
+  if (!root) return Error{root.error()};
+  // A bare array is read as the "segments" member, so messages name "segments[i]" either way.
+  InputJson document = InputJson::object();
+  if (root->is_object()) {
+    document = std::move(*root);
+  } else {
+    document["segments"] = std::move(*root);
+  }
+  return readPath(JsonCursor(document, "path").member("segments"));
 }
 
 }  // namespace smoothbench

@@ -8,9 +8,10 @@
 #include <tuple>
 
 #include "bench/io/atomic_write.hpp"
-#include "bench/io/path_json.hpp"
+#include "bench/io/csv.hpp"
+#include "bench/io/median.hpp"
 #include "bench/report/svg_figure.hpp"
-#include "bench/results/result_columns.hpp"
+#include "bench/results/result_schema.hpp"
 
 namespace smoothbench {
 namespace {
@@ -32,27 +33,8 @@ std::string cell(std::string text) {
   return out;
 }
 
-std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
 std::string csvNumber(const std::optional<double>& value) {
   return value ? formatNumber(*value) : std::string();
-}
-
-std::string csvLine(const std::vector<std::string>& fields) {
-  std::string line;
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    if (i) line += ',';
-    line += csvField(fields[i]);
-  }
-  return line + "\n";
 }
 
 std::string columnTitle(const std::string& column) {
@@ -99,13 +81,6 @@ std::string formatRatio(const std::optional<double>& value) {
   return value ? formatReportNumber(value) + "×" : "—";
 }
 
-std::optional<double> median(std::vector<double> values) {
-  if (values.empty()) return std::nullopt;
-  std::sort(values.begin(), values.end());
-  const std::size_t mid = values.size() / 2;
-  return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
-}
-
 bool isOk(const ResultRow* row) {
   return row && row->status == "ok";
 }
@@ -128,10 +103,8 @@ std::vector<LabelledPath> okPaths(const TableDefinition& table,
                                   const std::vector<const ResultRow*>& results) {
   std::vector<LabelledPath> paths;
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
-    if (!isOk(results[i]) || results[i]->path_json.empty()) continue;
-    auto path = parsePathJson(results[i]->path_json);
-    if (!path || path->empty()) continue;
-    paths.push_back({table.rows[i].label, std::move(*path)});
+    if (!isOk(results[i]) || results[i]->path.empty()) continue;
+    paths.push_back({table.rows[i].label, results[i]->path});
   }
   return paths;
 }
@@ -256,7 +229,7 @@ void writeTable(const TableDefinition& table, const ResultSet& results, Output& 
                                          result ? result->message : ""};
       for (const auto& column : table.columns) {
         std::optional<double> ours;
-        if (isOk(result)) ours = numericResultValue(*result, column);
+        if (isOk(result)) ours = resultNumber(*result, column);
         const auto paper = paperValue(row, column);
         md += fmt::format(" {} | {} |", formatReportNumber(ours), formatReportNumber(paper));
         fields.push_back(csvNumber(ours));
@@ -339,15 +312,17 @@ void writeSweep(const TableDefinition& table, const ResultSet& results, Output& 
                                          csvNumber(w2)};
       for (const auto& column : table.columns) {
         std::optional<double> ours;
-        if (isOk(result)) ours = numericResultValue(*result, column);
+        if (isOk(result)) ours = resultNumber(*result, column);
         md += fmt::format(" {} |", formatReportNumber(ours));
         fields.push_back(csvNumber(ours));
       }
       md += fmt::format(" {} |\n", cell(statusText(result)));
       csv += csvLine(fields);
-      if (isOk(result) && result->length && result->max_curvature) {
-        (composite ? sweep : others)
-            .push_back({row.label, *result->max_curvature, *result->length});
+      const auto length = isOk(result) ? resultNumber(*result, "length") : std::nullopt;
+      const auto max_curvature =
+          isOk(result) ? resultNumber(*result, "max_curvature") : std::nullopt;
+      if (length && max_curvature) {
+        (composite ? sweep : others).push_back({row.label, *max_curvature, *length});
       }
     }
     md += "\n";
@@ -366,10 +341,9 @@ void writeSweep(const TableDefinition& table, const ResultSet& results, Output& 
 
 enum class Outcome { kWin, kLoss, kTie, kBothFailed };
 
-Outcome compare(const ResultRow& composite, const ResultRow& baseline,
-                std::optional<double> ResultRow::*metric) {
-  const auto a = composite.status == "ok" ? composite.*metric : std::nullopt;
-  const auto b = baseline.status == "ok" ? baseline.*metric : std::nullopt;
+Outcome compare(const ResultRow& composite, const ResultRow& baseline, std::string_view metric) {
+  const auto a = composite.status == "ok" ? resultNumber(composite, metric) : std::nullopt;
+  const auto b = baseline.status == "ok" ? resultNumber(baseline, metric) : std::nullopt;
   if (!a && !b) return Outcome::kBothFailed;
   if (!a) return Outcome::kLoss;
   if (!b) return Outcome::kWin;
@@ -461,17 +435,18 @@ void writePaired(const ResultSet& results, Output& output, std::string& md) {
         if (composite->scenario != scenario || composite->solver != "composite") continue;
         for (const auto* other : unique) {
           if (other->scenario != scenario || other->solver != baseline) continue;
-          const Outcome l = compare(*composite, *other, &ResultRow::length);
-          const Outcome k = compare(*composite, *other, &ResultRow::max_curvature);
+          const Outcome l = compare(*composite, *other, "length");
+          const Outcome k = compare(*composite, *other, "max_curvature");
           tally.add(*composite, *other, l, k);
           overall[baseline].add(*composite, *other, l, k);
           const bool both_ok = composite->status == "ok" && other->status == "ok";
           csv += csvLine(
               {scenario, baseline, other->params, composite->params, composite->status,
-               other->status, csvNumber(composite->length), csvNumber(other->length),
-               outcomeName(l), csvNumber(composite->max_curvature), csvNumber(other->max_curvature),
-               outcomeName(k), csvNumber(composite->time_median_us),
-               csvNumber(other->time_median_us),
+               other->status, csvNumber(resultNumber(*composite, "length")),
+               csvNumber(resultNumber(*other, "length")), outcomeName(l),
+               csvNumber(resultNumber(*composite, "max_curvature")),
+               csvNumber(resultNumber(*other, "max_curvature")), outcomeName(k),
+               csvNumber(composite->time_median_us), csvNumber(other->time_median_us),
                both_ok ? csvNumber(ratio(other->time_median_us, composite->time_median_us)) : ""});
         }
       }

@@ -1,11 +1,14 @@
 #include "bench/results/result_compare.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <tuple>
 
-#include "bench/results/results_io.hpp"
+#include "bench/results/result_schema.hpp"
 #include "solvers/parameters.hpp"
 
 namespace smoothbench {
@@ -17,22 +20,12 @@ RowKey keyOf(const ResultRow& row) {
   return {row.scenario, row.solver, row.params};
 }
 
-std::string text(const std::optional<double>& value) {
-  return value ? formatNumber(*value) : std::string();
+bool isKeyColumn(std::string_view name) {
+  return name == "scenario" || name == "solver" || name == "params";
 }
 
-// Relative size of the change from a to b, or empty when they count as equal.
-std::optional<double> relativeChange(const std::optional<double>& a, const std::optional<double>& b,
-                                     double tolerance) {
-  if (!a && !b) return std::nullopt;
-  if (!a || !b) return HUGE_VAL;
-  if (std::isnan(*a) && std::isnan(*b)) return std::nullopt;
-  if (*a == *b) return std::nullopt;  // also equal infinities
-  if (std::isnan(*a) || std::isnan(*b) || std::isinf(*a) || std::isinf(*b)) return HUGE_VAL;
-  const double difference = std::abs(*b - *a);
-  const double scale = std::max(std::abs(*a), std::abs(*b));
-  if (difference <= tolerance * scale || difference <= kAbsoluteFloor) return std::nullopt;
-  return difference / scale;
+std::string text(const std::optional<double>& value) {
+  return value ? formatNumber(*value) : std::string();
 }
 
 std::string describeRelative(double relative) {
@@ -48,7 +41,134 @@ ResultChange changeOf(const ResultRow& row, std::string what, std::string old_va
           std::move(old_value), std::move(new_value), std::move(detail), regression};
 }
 
+bool contains(const std::vector<std::string>& names, std::string_view name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// The columns compared for a matched pair of rows with the same status.
+std::vector<const ResultColumn*> comparedColumns(const ResultSet& a, const ResultSet& b,
+                                                 const CompareOptions& options) {
+  std::vector<const ResultColumn*> out;
+  for (const auto& column : resultColumns()) {
+    if (contains(a.missing_columns, column.name) || contains(b.missing_columns, column.name)) {
+      continue;
+    }
+    if (options.all_columns) {
+      if (isKeyColumn(column.name) || column.name == "status") continue;
+      if (column.source == ColumnSource::kTiming) continue;
+    } else if (!contains(kComparedMetrics, column.name)) {
+      continue;
+    }
+    out.push_back(&column);
+  }
+  return out;
+}
+
+void compareColumn(const ResultColumn& column, const ResultRow& old_row, const ResultRow& new_row,
+                   double tolerance, std::vector<ResultChange>& changes) {
+  const std::string name(column.name);
+  if (column.type == ColumnType::kText) {
+    const std::string a = cellText(column.get(old_row)), b = cellText(column.get(new_row));
+    if (!sameTextWithinTolerance(a, b, tolerance)) {
+      changes.push_back(changeOf(old_row, name, a, b, "text changed", true));
+    }
+    return;
+  }
+  const auto a = resultNumber(old_row, column.name), b = resultNumber(new_row, column.name);
+  if (const auto relative = relativeChange(a, b, tolerance)) {
+    changes.push_back(changeOf(old_row, name, text(a), text(b), describeRelative(*relative), true));
+  }
+}
+
+struct Token {
+  bool is_number = false;
+  std::string_view text;
+  double value = 0.0;
+};
+
+bool isWordChar(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
+
+bool isDigit(std::string_view s, std::size_t i) {
+  return i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]));
+}
+
+// Splits text into numbers (-?digits[.digits][e[+-]digits]; the minus only where it cannot be a
+// hyphen inside a word) and single other characters.
+std::vector<Token> tokenize(std::string_view s) {
+  std::vector<Token> tokens;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const bool minus = s[i] == '-' && isDigit(s, i + 1) && (i == 0 || !isWordChar(s[i - 1]));
+    if (!isDigit(s, i) && !minus) {
+      tokens.push_back({false, s.substr(i, 1), 0.0});
+      ++i;
+      continue;
+    }
+    std::size_t end = i + (minus ? 1 : 0);
+    while (isDigit(s, end)) ++end;
+    if (end < s.size() && s[end] == '.' && isDigit(s, end + 1)) {
+      ++end;
+      while (isDigit(s, end)) ++end;
+    }
+    if (end < s.size() && (s[end] == 'e' || s[end] == 'E')) {
+      std::size_t exponent = end + 1;
+      if (exponent < s.size() && (s[exponent] == '+' || s[exponent] == '-')) ++exponent;
+      if (isDigit(s, exponent)) {
+        end = exponent;
+        while (isDigit(s, end)) ++end;
+      }
+    }
+    Token token{true, s.substr(i, end - i), 0.0};
+    std::from_chars(token.text.data(), token.text.data() + token.text.size(), token.value);
+    tokens.push_back(token);
+    i = end;
+  }
+  return tokens;
+}
+
+// Half a unit of the 4th significant digit of `value`.
+double halfUnitOfFourthDigit(double value) {
+  if (value == 0.0 || !std::isfinite(value)) return 0.0;
+  return 0.5 * std::pow(10.0, std::floor(std::log10(std::abs(value))) - 3.0);
+}
+
 }  // namespace
+
+std::optional<double> relativeChange(const std::optional<double>& a, const std::optional<double>& b,
+                                     double tolerance) {
+  if (!a && !b) return std::nullopt;
+  if (!a || !b) return HUGE_VAL;
+  if (std::isnan(*a) && std::isnan(*b)) return std::nullopt;
+  if (*a == *b) return std::nullopt;  // also equal infinities
+  if (std::isnan(*a) || std::isnan(*b) || std::isinf(*a) || std::isinf(*b)) return HUGE_VAL;
+  const double difference = std::abs(*b - *a);
+  const double scale = std::max(std::abs(*a), std::abs(*b));
+  if (difference <= tolerance * scale || difference <= kAbsoluteFloor) return std::nullopt;
+  return difference / scale;
+}
+
+bool sameTextWithinTolerance(std::string_view a, std::string_view b, double tolerance,
+                             NumberText numbers) {
+  if (a == b) return true;
+  const auto left = tokenize(a), right = tokenize(b);
+  if (left.size() != right.size()) return false;
+  for (std::size_t i = 0; i < left.size(); ++i) {
+    if (left[i].is_number != right[i].is_number) return false;
+    if (!left[i].is_number) {
+      if (left[i].text != right[i].text) return false;
+      continue;
+    }
+    const double x = left[i].value, y = right[i].value;
+    double allowed = std::max(tolerance * std::max(std::abs(x), std::abs(y)), kAbsoluteFloor);
+    if (numbers == NumberText::kFourSignificantDigits) {
+      allowed += halfUnitOfFourthDigit(x) + halfUnitOfFourthDigit(y);
+    }
+    if (!(std::abs(x - y) <= allowed)) return false;
+  }
+  return true;
+}
 
 bool Comparison::hasRegression() const {
   return std::any_of(changes.begin(), changes.end(),
@@ -67,6 +187,7 @@ Comparison compareResults(const ResultSet& old_results, const ResultSet& new_res
   note("build_type", old_results.header.build_type, new_results.header.build_type);
   note("compiler", old_results.header.compiler, new_results.header.compiler);
   note("cpu", old_results.header.cpu, new_results.header.cpu);
+  const auto columns = comparedColumns(old_results, new_results, options);
 
   std::map<RowKey, const ResultRow*> new_rows;
   for (const auto& row : new_results.rows) new_rows.emplace(keyOf(row), &row);
@@ -88,13 +209,9 @@ Comparison compareResults(const ResultSet& old_results, const ResultSet& new_res
                    regression ? "no longer ok: " + new_row.message : "status changed", regression));
       continue;
     }
-    if (old_row.status == "ok") {
-      for (const auto& metric : kComparedMetrics) {
-        const auto a = resultNumber(old_row, metric), b = resultNumber(new_row, metric);
-        if (const auto relative = relativeChange(a, b, options.tolerance)) {
-          comparison.changes.push_back(
-              changeOf(old_row, metric, text(a), text(b), describeRelative(*relative), true));
-        }
+    if (options.all_columns || old_row.status == "ok") {
+      for (const ResultColumn* column : columns) {
+        compareColumn(*column, old_row, new_row, options.tolerance, comparison.changes);
       }
     }
     if (options.time_tolerance && old_row.time_median_us && new_row.time_median_us) {

@@ -1,6 +1,8 @@
-# The runner: work list, quality pass (metrics), timing pass, run header.
+# The runner: work list, quality pass (a solve measured into a row), timing pass, run header.
 find_package(Threads REQUIRED)
+find_package(benchmark REQUIRED)  # benchmark::DoNotOptimize in the timing loop
 smoothbench_library(smoothbench_run bench/run
-  SOURCES run_header.cpp runner.cpp
+  SOURCES measure_result.cpp quality_pass.cpp run_header.cpp runner.cpp timing_pass.cpp
+          work_list.cpp
   PUBLIC_DEPS smoothbench_tables smoothbench_measure
-  PRIVATE_DEPS smoothbench_build_info Threads::Threads)
+  PRIVATE_DEPS smoothbench_build_info benchmark::benchmark Threads::Threads)

@@ -1,13 +1,8 @@
 #include "bench/scenario/scenario_loader.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <cstddef>
 #include <exception>
 #include <fstream>
-#include <initializer_list>
-#include <iterator>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -15,104 +10,14 @@
 #include <utility>
 #include <vector>
 
+#include "bench/io/json_reader.hpp"
 #include "solvers/parameters.hpp"
 
 namespace smoothbench {
 namespace {
 
-using Json = nlohmann::json;
-
 constexpr int kMinPointDim = 2;
 constexpr int kMaxPointDim = 3;
-
-std::string describe(const Json& value) {
-  // Keep messages one short line even for a huge array.
-  constexpr std::size_t kMaxShown = 80;
-  std::string text = value.dump();
-  if (text.size() > kMaxShown) text = text.substr(0, kMaxShown) + "...";
-  return text;
-}
-
-std::string index(const std::string& path, std::size_t i) {
-  return path + "[" + std::to_string(i) + "]";
-}
-
-std::string member(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
-}
-
-// nlohmann reports an overflowing literal such as 1e999 as a parse error without saying where it
-// is in the document. This SAX pass replays the document and records the field path at the error.
-class PathAtParseError {
- public:
-  bool null() { return value(); }
-  bool boolean(bool) { return value(); }
-  bool number_integer(Json::number_integer_t) { return value(); }
-  bool number_unsigned(Json::number_unsigned_t) { return value(); }
-  bool number_float(Json::number_float_t, const std::string&) { return value(); }
-  bool string(std::string&) { return value(); }
-  bool binary(Json::binary_t&) { return value(); }
-  bool start_object(std::size_t) {
-    frames_.push_back(Frame{false, 0, ""});
-    return true;
-  }
-  bool key(std::string& name) {
-    frames_.back().key = name;
-    return true;
-  }
-  bool end_object() { return close(); }
-  bool start_array(std::size_t) {
-    frames_.push_back(Frame{true, 0, ""});
-    return true;
-  }
-  bool end_array() { return close(); }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) {
-    path_ = currentPath();
-    return false;
-  }
-
-  const std::string& path() const { return path_; }
-
- private:
-  struct Frame {
-    bool is_array;
-    std::size_t count;
-    std::string key;
-  };
-
-  bool value() {
-    if (!frames_.empty() && frames_.back().is_array) ++frames_.back().count;
-    return true;
-  }
-  bool close() {
-    frames_.pop_back();
-    return value();
-  }
-  std::string currentPath() const {
-    std::string out;
-    for (const auto& frame : frames_) {
-      out = frame.is_array ? index(out, frame.count) : member(out, frame.key);
-    }
-    return out;
-  }
-
-  std::vector<Frame> frames_;
-  std::string path_;
-};
-
-std::string withoutExceptionPrefix(const std::string& what) {
-  // "[json.exception.parse_error.101] parse error at ..." -> "parse error at ..."
-  if (!what.empty() && what.front() == '[') {
-    const auto end = what.find("] ");
-    if (end != std::string::npos) return what.substr(end + 2);
-  }
-  return what;
-}
-
-bool isBlank(std::string_view text) {
-  return std::all_of(text.begin(), text.end(),
-                     [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; });
-}
 
 bool isValidName(const std::string& name) {
   return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
@@ -121,19 +26,14 @@ bool isValidName(const std::string& name) {
 }
 
 // Reads one scenario object field by field. The first broken rule stops reading; its message is
-// "<source>: field '<path>' = <value>: <rule>".
+// "<source>: field '<path>' = <value>: <rule>" (JsonCursor).
 class ScenarioReader {
  public:
-  explicit ScenarioReader(std::string source) : source_(std::move(source)) {}
-
-  Expected<Problem> read(const Json& root) {
-    if (!root.is_object()) {
-      return Error{source_ + ": top level = " + describe(root) +
-                   ": must be a JSON object (one scenario per file)"};
-    }
+  Expected<Problem> read(const JsonCursor& root) {
+    if (!root.isObject()) return root.error("must be a JSON object (one scenario per file)");
     Problem problem;
-    problem.source = source_;
-    if (!readAll(root, problem)) return Error{*error_};
+    problem.source = root.source();
+    if (auto status = readAll(root, problem); !status) return Error{status.error()};
     // The Bézier template check is the solvers' own; running it here makes a template error
     // (e.g. a control polygon the solvers cannot use) surface when the file is loaded.
     if (auto tmpl = bezierTemplate(problem); !tmpl) return Error{tmpl.error()};
@@ -143,295 +43,234 @@ class ScenarioReader {
   }
 
  private:
-  bool fail(const std::string& path, const std::string& value, const std::string& rule) {
-    error_ = source_ + ": field '" + path + "' = " + value + ": " + rule;
-    return false;
-  }
-  bool fail(const std::string& path, const Json& value, const std::string& rule) {
-    return fail(path, describe(value), rule);
-  }
-  bool missing(const std::string& path, const std::string& rule) {
-    return fail(path, std::string("(missing)"), "required, " + rule);
+  static Status readNumber(const JsonCursor& value, double& out) {
+    auto number = value.finiteNumber();
+    if (!number) return Error{number.error()};
+    out = *number;
+    return okStatus();
   }
 
-  bool checkKeys(const Json& object, const std::string& path,
-                 std::initializer_list<const char*> known) {
-    for (const auto& [key, value] : object.items()) {
-      if (key.rfind("x-", 0) == 0) continue;  // extension keys are free for users and tools
-      if (std::find_if(known.begin(), known.end(), [&](const char* k) { return key == k; }) !=
-          known.end()) {
-        continue;
-      }
-      std::string names;
-      for (const char* k : known) names += (names.empty() ? "" : ", ") + std::string(k);
-      return fail(member(path, key), value,
-                  "unknown key (known keys: " + names + "; prefix custom keys with 'x-')");
-    }
-    return true;
-  }
-
-  bool readNumber(const Json& value, const std::string& path, double& out) {
-    if (!value.is_number()) return fail(path, value, "must be a number");
-    out = value.get<double>();
-    if (!std::isfinite(out)) return fail(path, formatNumber(out), "must be a finite number");
-    return true;
-  }
-
-  bool readPoint(const Json& value, const std::string& path, int expected_dim,
-                 const std::string& dim_origin, Point& out) {
-    if (!value.is_array()) {
-      return fail(path, value, "must be an array of 2 or 3 numbers (x, y[, z]) in metres");
+  static Status readPoint(const JsonCursor& value, int expected_dim, Point& out) {
+    if (!value.isArray()) {
+      return value.error("must be an array of 2 or 3 numbers (x, y[, z]) in metres");
     }
     const int size = static_cast<int>(value.size());
     if (expected_dim == 0 && (size < kMinPointDim || size > kMaxPointDim)) {
-      return fail(path, value, "must have 2 (2D) or 3 (3D) coordinates");
+      return value.error("must have 2 (2D) or 3 (3D) coordinates");
     }
     if (expected_dim != 0 && size != expected_dim) {
-      return fail(path, value,
-                  "must have " + std::to_string(expected_dim) + " coordinates like " + dim_origin +
-                      " (mixed 2D/3D)");
+      return value.error("must have " + std::to_string(expected_dim) +
+                         " coordinates like start.position (mixed 2D/3D)");
     }
     out = Point(size);
     for (int i = 0; i < size; ++i) {
-      if (!readNumber(value[static_cast<std::size_t>(i)], index(path, static_cast<std::size_t>(i)),
-                      out[i])) {
-        return false;
+      if (auto status = readNumber(value.element(static_cast<std::size_t>(i)), out[i]); !status) {
+        return status;
       }
     }
-    return true;
+    return okStatus();
   }
 
-  bool readPose(const Json& root, const std::string& path, int& dim, Pose& pose) {
-    if (!root.contains(path)) return missing(path, "an object with 'position'");
-    const Json& object = root[path];
-    if (!object.is_object()) {
-      return fail(path, object,
-                  "must be an object {\"position\": [...], \"yaw_deg\", \"pitch_deg\", \"speed\"}");
+  static Status readPose(const JsonCursor& object, int& dim, Pose& pose) {
+    if (object.missing()) return object.missingError("an object with 'position'");
+    if (!object.isObject()) {
+      return object.error(
+          "must be an object {\"position\": [...], \"yaw_deg\", \"pitch_deg\", \"speed\"}");
     }
-    if (!checkKeys(object, path, {"position", "yaw_deg", "pitch_deg", "speed"})) return false;
-    const std::string position_path = member(path, "position");
-    if (!object.contains("position")) {
-      return missing(position_path, "an array of 2 or 3 numbers (x, y[, z]) in metres");
+    if (auto status = object.checkKeys({"position", "yaw_deg", "pitch_deg", "speed"}); !status) {
+      return status;
     }
-    if (!readPoint(object["position"], position_path, dim, "start.position", pose.position)) {
-      return false;
+    const JsonCursor position = object.member("position");
+    if (position.missing()) {
+      return position.missingError("an array of 2 or 3 numbers (x, y[, z]) in metres");
     }
+    if (auto status = readPoint(position, dim, pose.position); !status) return status;
     dim = static_cast<int>(pose.position.size());
-    if (object.contains("yaw_deg") &&
-        !readNumber(object["yaw_deg"], member(path, "yaw_deg"), pose.yaw_deg)) {
-      return false;
+    if (const JsonCursor yaw = object.member("yaw_deg"); !yaw.missing()) {
+      if (auto status = readNumber(yaw, pose.yaw_deg); !status) return status;
     }
-    if (object.contains("pitch_deg") &&
-        !readNumber(object["pitch_deg"], member(path, "pitch_deg"), pose.pitch_deg)) {
-      return false;
+    if (const JsonCursor pitch = object.member("pitch_deg"); !pitch.missing()) {
+      if (auto status = readNumber(pitch, pose.pitch_deg); !status) return status;
     }
-    if (object.contains("speed")) {
+    if (const JsonCursor speed_value = object.member("speed"); !speed_value.missing()) {
       double speed = 0.0;
-      const std::string speed_path = member(path, "speed");
-      if (!readNumber(object["speed"], speed_path, speed)) return false;
-      if (speed <= 0.0) return fail(speed_path, object["speed"], "must be > 0 (|P'| at this end)");
+      if (auto status = readNumber(speed_value, speed); !status) return status;
+      if (speed <= 0.0) return speed_value.error("must be > 0 (|P'| at this end)");
       pose.speed = speed;
     }
-    return true;
+    return okStatus();
   }
 
-  bool readDegree(const Json& root, Problem& problem) {
+  static Status readDegree(const JsonCursor& value, Problem& problem) {
     const std::string rule = "must be an integer in [" + std::to_string(kMinProblemDegree) + ", " +
                              std::to_string(kMaxDegree) + "]";
-    if (!root.contains("degree")) return missing("degree", rule);
-    const Json& value = root["degree"];
-    if (!value.is_number_integer()) return fail("degree", value, rule);
-    const auto degree = value.get<long long>();
-    if (degree < kMinProblemDegree || degree > kMaxDegree) return fail("degree", value, rule);
-    problem.degree = static_cast<int>(degree);
-    return true;
+    if (value.missing()) return value.missingError(rule);
+    auto degree = value.integer(rule);
+    if (!degree) return Error{degree.error()};
+    if (*degree < kMinProblemDegree || *degree > kMaxDegree) return value.error(rule);
+    problem.degree = static_cast<int>(*degree);
+    return okStatus();
   }
 
-  bool readControlPoints(const Json& value, Problem& problem) {
-    const std::string path = "control_points";
+  static Status readControlPoints(const JsonCursor& value, Problem& problem) {
     const auto expected = static_cast<std::size_t>(problem.degree + 1);
-    if (!value.is_array()) {
-      return fail(path, value, "must be an array of degree + 1 entries, each a point or null");
+    if (!value.isArray()) {
+      return value.error("must be an array of degree + 1 entries, each a point or null");
     }
     if (value.size() != expected) {
-      return fail(path, value,
-                  "has " + std::to_string(value.size()) +
-                      " entries: must have degree + 1 = " + std::to_string(expected));
+      return value.error("has " + std::to_string(value.size()) +
+                         " entries: must have degree + 1 = " + std::to_string(expected));
     }
     problem.control_points.assign(expected, std::nullopt);
     for (std::size_t i = 0; i < expected; ++i) {
-      if (value[i].is_null()) continue;  // movable
+      const JsonCursor entry = value.element(i);
+      if (entry.value().is_null()) continue;  // movable
       Point p;
-      if (!readPoint(value[i], index(path, i), problem.dim, "start.position", p)) return false;
+      if (auto status = readPoint(entry, problem.dim, p); !status) return status;
       problem.control_points[i] = p;
     }
-    return true;
+    return okStatus();
   }
 
-  bool readWeights(const Json& value, Problem& problem) {
-    const std::string path = "weights";
-    const std::string shape = "must be a list of settings, each [w1, w2[, w3[, w4]]]";
-    if (!value.is_array()) return fail(path, value, shape);
-    if (value.empty()) return fail(path, value, "must hold at least one setting");
+  static Status readWeights(const JsonCursor& value, Problem& problem) {
+    if (!value.isArray())
+      return value.error("must be a list of settings, each [w1, w2[, w3[, w4]]]");
+    if (value.size() == 0) return value.error("must hold at least one setting");
     problem.weights.clear();
     for (std::size_t i = 0; i < value.size(); ++i) {
-      const Json& setting = value[i];
-      const std::string setting_path = index(path, i);
-      if (!setting.is_array() || setting.size() < 2 || setting.size() > 4) {
-        return fail(setting_path, setting,
-                    "must be an array of 2 to 4 weights [w1, w2[, w3[, w4]]]");
+      const JsonCursor setting = value.element(i);
+      if (!setting.isArray() || setting.size() < 2 || setting.size() > 4) {
+        return setting.error("must be an array of 2 to 4 weights [w1, w2[, w3[, w4]]]");
       }
       std::vector<double> weights;
       bool any_positive = false;
       for (std::size_t k = 0; k < setting.size(); ++k) {
+        const JsonCursor weight = setting.element(k);
         double w = 0.0;
-        const std::string weight_path = index(setting_path, k);
-        if (!readNumber(setting[k], weight_path, w)) return false;
-        if (w < 0.0)
-          return fail(weight_path, setting[k], "must be >= 0 (weights are non-negative)");
+        if (auto status = readNumber(weight, w); !status) return status;
+        if (w < 0.0) return weight.error("must be >= 0 (weights are non-negative)");
         any_positive = any_positive || w > 0.0;
         weights.push_back(w);
       }
-      if (!any_positive) return fail(setting_path, setting, "at least one weight must be > 0");
+      if (!any_positive) return setting.error("at least one weight must be > 0");
       problem.weights.push_back(std::move(weights));
     }
-    return true;
+    return okStatus();
   }
 
-  bool readObstacles(const Json& value, Problem& problem) {
-    const std::string path = "obstacles";
-    if (!value.is_array()) {
-      return fail(path, value, "must be an array of {\"center\": [...], \"radius\": r}");
+  static Status readObstacles(const JsonCursor& value, Problem& problem) {
+    if (!value.isArray()) {
+      return value.error("must be an array of {\"center\": [...], \"radius\": r}");
     }
     for (std::size_t i = 0; i < value.size(); ++i) {
-      const Json& item = value[i];
-      const std::string item_path = index(path, i);
-      if (!item.is_object()) {
-        return fail(item_path, item, "must be an object {\"center\": [...], \"radius\": r}");
+      const JsonCursor item = value.element(i);
+      if (!item.isObject()) {
+        return item.error("must be an object {\"center\": [...], \"radius\": r}");
       }
-      if (!checkKeys(item, item_path, {"center", "radius"})) return false;
+      if (auto status = item.checkKeys({"center", "radius"}); !status) return status;
       Obstacle obstacle;
-      const std::string center_path = member(item_path, "center");
-      const std::string radius_path = member(item_path, "radius");
-      if (!item.contains("center")) return missing(center_path, "the centre point in metres");
-      if (!readPoint(item["center"], center_path, problem.dim, "start.position", obstacle.center)) {
-        return false;
-      }
-      if (!item.contains("radius")) return missing(radius_path, "a radius > 0 in metres");
-      if (!readNumber(item["radius"], radius_path, obstacle.radius)) return false;
-      if (obstacle.radius <= 0.0) return fail(radius_path, item["radius"], "must be > 0 (metres)");
+      const JsonCursor center = item.member("center");
+      const JsonCursor radius = item.member("radius");
+      if (center.missing()) return center.missingError("the centre point in metres");
+      if (auto status = readPoint(center, problem.dim, obstacle.center); !status) return status;
+      if (radius.missing()) return radius.missingError("a radius > 0 in metres");
+      if (auto status = readNumber(radius, obstacle.radius); !status) return status;
+      if (obstacle.radius <= 0.0) return radius.error("must be > 0 (metres)");
       problem.obstacles.push_back(std::move(obstacle));
     }
-    return true;
+    return okStatus();
   }
 
-  bool readTags(const Json& value, Problem& problem) {
-    if (!value.is_array()) return fail("tags", value, "must be an array of strings");
+  static Status readTags(const JsonCursor& value, Problem& problem) {
+    if (!value.isArray()) return value.error("must be an array of strings");
     for (std::size_t i = 0; i < value.size(); ++i) {
-      if (!value[i].is_string()) return fail(index("tags", i), value[i], "must be a string");
-      problem.tags.push_back(value[i].get<std::string>());
+      auto tag = value.element(i).string();
+      if (!tag) return Error{tag.error()};
+      problem.tags.push_back(std::move(*tag));
     }
-    return true;
+    return okStatus();
   }
 
-  bool readAll(const Json& root, Problem& problem) {
-    if (!checkKeys(root, "",
-                   {"name", "description", "degree", "start", "goal", "end_curvature_zero",
-                    "control_points", "weights", "turning_radius", "max_climb_deg", "obstacles",
-                    "tags"})) {
-      return false;
+  static Status readAll(const JsonCursor& root, Problem& problem) {
+    if (auto status = root.checkKeys({"name", "description", "degree", "start", "goal",
+                                      "end_curvature_zero", "control_points", "weights",
+                                      "turning_radius", "max_climb_deg", "obstacles", "tags"});
+        !status) {
+      return status;
     }
 
-    if (!root.contains("name")) return missing("name", "a string of [a-z0-9-]");
-    if (!root["name"].is_string() || !isValidName(root["name"].get<std::string>())) {
-      return fail("name", root["name"], "must be a non-empty string of [a-z0-9-]");
+    const JsonCursor name = root.member("name");
+    if (name.missing()) return name.missingError("a string of [a-z0-9-]");
+    auto name_text = name.string();
+    if (!name_text || !isValidName(*name_text)) {
+      return name.error("must be a non-empty string of [a-z0-9-]");
     }
-    problem.name = root["name"].get<std::string>();
+    problem.name = *name_text;
 
-    if (root.contains("description")) {
-      if (!root["description"].is_string()) {
-        return fail("description", root["description"], "must be a string");
-      }
-      problem.description = root["description"].get<std::string>();
+    if (const JsonCursor description = root.member("description"); !description.missing()) {
+      auto text = description.string();
+      if (!text) return Error{text.error()};
+      problem.description = *text;
     }
 
-    if (!readDegree(root, problem)) return false;
+    if (auto status = readDegree(root.member("degree"), problem); !status) return status;
 
     int dim = 0;  // set by start.position; every other point must agree
-    if (!readPose(root, "start", dim, problem.start)) return false;
-    if (!readPose(root, "goal", dim, problem.goal)) return false;
+    if (auto status = readPose(root.member("start"), dim, problem.start); !status) return status;
+    if (auto status = readPose(root.member("goal"), dim, problem.goal); !status) return status;
     problem.dim = dim;
     if (problem.goal.position == problem.start.position &&
         (!problem.start.speed || !problem.goal.speed)) {
-      const std::string which = problem.start.speed ? "goal.speed" : "start.speed";
-      return fail(which, std::string("(missing)"),
-                  "required when start and goal positions coincide (the default, the chord "
-                  "length, would be 0)");
+      const char* which = problem.start.speed ? "goal" : "start";
+      return root.member(which).member("speed").error(
+          "required when start and goal positions coincide (the default, the chord length, would "
+          "be 0)");
     }
 
-    if (root.contains("end_curvature_zero")) {
-      const Json& value = root["end_curvature_zero"];
-      if (!value.is_boolean()) return fail("end_curvature_zero", value, "must be true or false");
-      problem.end_curvature_zero = value.get<bool>();
+    if (const JsonCursor ends = root.member("end_curvature_zero"); !ends.missing()) {
+      auto value = ends.boolean();
+      if (!value) return Error{value.error()};
+      problem.end_curvature_zero = *value;
       if (problem.end_curvature_zero && problem.degree < 5) {
-        return fail("end_curvature_zero", value,
-                    "needs degree >= 5 so that p2 and p_{n-2} are distinct (degree is " +
-                        std::to_string(problem.degree) + ")");
+        return ends.error("needs degree >= 5 so that p2 and p_{n-2} are distinct (degree is " +
+                          std::to_string(problem.degree) + ")");
       }
     }
 
-    if (root.contains("control_points") && !readControlPoints(root["control_points"], problem)) {
-      return false;
+    if (const JsonCursor points = root.member("control_points"); !points.missing()) {
+      if (auto status = readControlPoints(points, problem); !status) return status;
     }
-    if (root.contains("weights") && !readWeights(root["weights"], problem)) return false;
+    if (const JsonCursor weights = root.member("weights"); !weights.missing()) {
+      if (auto status = readWeights(weights, problem); !status) return status;
+    }
 
-    if (root.contains("turning_radius")) {
-      if (!readNumber(root["turning_radius"], "turning_radius", problem.turning_radius)) {
-        return false;
-      }
-      if (problem.turning_radius <= 0.0) {
-        return fail("turning_radius", root["turning_radius"], "must be > 0 (metres)");
-      }
+    if (const JsonCursor radius = root.member("turning_radius"); !radius.missing()) {
+      if (auto status = readNumber(radius, problem.turning_radius); !status) return status;
+      if (problem.turning_radius <= 0.0) return radius.error("must be > 0 (metres)");
     }
-    if (root.contains("max_climb_deg")) {
-      if (!readNumber(root["max_climb_deg"], "max_climb_deg", problem.max_climb_deg)) return false;
+    if (const JsonCursor climb = root.member("max_climb_deg"); !climb.missing()) {
+      if (auto status = readNumber(climb, problem.max_climb_deg); !status) return status;
       if (problem.max_climb_deg <= 0.0 || problem.max_climb_deg >= 90.0) {
-        return fail("max_climb_deg", root["max_climb_deg"], "must be in (0, 90) degrees");
+        return climb.error("must be in (0, 90) degrees");
       }
     }
-    if (root.contains("obstacles") && !readObstacles(root["obstacles"], problem)) return false;
-    if (root.contains("tags") && !readTags(root["tags"], problem)) return false;
-    return true;
+    if (const JsonCursor obstacles = root.member("obstacles"); !obstacles.missing()) {
+      if (auto status = readObstacles(obstacles, problem); !status) return status;
+    }
+    if (const JsonCursor tags = root.member("tags"); !tags.missing()) {
+      if (auto status = readTags(tags, problem); !status) return status;
+    }
+    return okStatus();
   }
-
-  std::string source_;
-  std::optional<std::string> error_;
 };
 
 }  // namespace
 
 Expected<Problem> parseScenario(std::string_view json_text, const std::string& source) {
   try {
-    if (isBlank(json_text)) return Error{source + ": empty file: expected one JSON object"};
-    Json root;
-    try {
-      root = Json::parse(json_text);
-    } catch (const Json::out_of_range& e) {
-      // A number literal beyond double range (e.g. 1e999): name the field it sits in.
-      PathAtParseError locator;
-      Json::sax_parse(json_text, &locator);
-      std::string message = withoutExceptionPrefix(e.what());
-      const auto quote = message.find('\'');
-      const std::string literal = quote == std::string::npos
-                                      ? message
-                                      : message.substr(quote + 1, message.rfind('\'') - quote - 1);
-      return Error{source + ": field '" +
-                   (locator.path().empty() ? "(top level)" : locator.path()) + "' = " + literal +
-                   ": must be a finite number (overflows a double)"};
-    } catch (const Json::exception& e) {
-      return Error{source + ": malformed JSON: " + withoutExceptionPrefix(e.what())};
-    }
-    return ScenarioReader(source).read(root);
+    auto document = parseJsonDocument(json_text, source);
+    if (!document) return Error{document.error()};
+    return ScenarioReader().read(JsonCursor(*document, source));
   } catch (const std::exception& e) {
     return Error{source + ": cannot load scenario: " + e.what()};
   }
@@ -453,21 +292,6 @@ Expected<Problem> loadScenarioFile(const std::filesystem::path& file) {
   } catch (const std::exception& e) {
     return Error{source + ": cannot read: " + e.what()};
   }
-}
-
-std::vector<std::filesystem::path> listScenarioFiles(const std::filesystem::path& directory) {
-  std::vector<std::filesystem::path> files;
-  std::error_code ec;
-  for (auto it = std::filesystem::directory_iterator(directory, ec);
-       !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
-    std::error_code type_ec;
-    if (it->path().extension() == ".json" && it->is_regular_file(type_ec)) {
-      files.push_back(it->path());
-    }
-  }
-  std::sort(files.begin(), files.end(),
-            [](const auto& a, const auto& b) { return a.filename() < b.filename(); });
-  return files;
 }
 
 }  // namespace smoothbench

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include "solvers/expected.hpp"
 #include "solvers/problem.hpp"
@@ -17,8 +16,5 @@ namespace smoothbench {
 Expected<Problem> parseScenario(std::string_view json_text, const std::string& source);
 /// Reads and parses one file.
 Expected<Problem> loadScenarioFile(const std::filesystem::path& file);
-
-/// All *.json files directly in `directory`, sorted by file name.
-std::vector<std::filesystem::path> listScenarioFiles(const std::filesystem::path& directory);
 
 }  // namespace smoothbench

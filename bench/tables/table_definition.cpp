@@ -1,172 +1,107 @@
 #include "bench/tables/table_definition.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
-#include <sstream>
 
-#include "bench/results/result_columns.hpp"
+#include "bench/io/atomic_write.hpp"
+#include "bench/io/json_reader.hpp"
+#include "bench/results/result_schema.hpp"
 
 namespace smoothbench {
 namespace {
 
-using nlohmann::json;
-
-// Text of a JSON value for messages, shortened so a huge value does not swamp the message.
-std::string shown(const json& value) {
-  std::string text = value.dump();
-  if (text.size() > 60) text = text.substr(0, 57) + "...";
-  return text;
-}
-
-Error fieldError(const std::string& source, const std::string& field, const json& value,
-                 const std::string& rule) {
-  return Error{source + ": field '" + field + "' = " + shown(value) + ": " + rule};
-}
-
-Error missingField(const std::string& source, const std::string& field, const std::string& rule) {
-  return Error{source + ": field '" + field + "' is missing: " + rule};
-}
-
-bool isExtensionKey(const std::string& key) {
-  return key.rfind("x-", 0) == 0;
-}
-
-Status checkKeys(const json& object, const std::vector<std::string>& known,
-                 const std::string& source, const std::string& where) {
-  for (const auto& [key, value] : object.items()) {
-    if (isExtensionKey(key)) continue;
-    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
-    std::string list;
-    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-    const std::string field = where.empty() ? key : where + "." + key;
-    return fieldError(source, field, value,
-                      "unknown key (known: " + list + "; extensions must start with \"x-\")");
-  }
-  return okStatus();
-}
-
-Expected<std::string> readString(const json& object, const std::string& key, bool required,
-                                 const std::string& source, const std::string& field) {
-  const auto it = object.find(key);
-  if (it == object.end()) {
-    if (required) return missingField(source, field, "must be a string");
+Expected<std::string> readString(const JsonCursor& value, bool required) {
+  if (value.missing()) {
+    if (required) return value.missingError("a string");
     return std::string();
   }
-  if (!it->is_string()) return fieldError(source, field, *it, "must be a string");
-  return it->get<std::string>();
+  return value.string();
 }
 
-Expected<std::vector<std::string>> readStringList(const json& object, const std::string& key,
-                                                  const std::string& source) {
-  const auto it = object.find(key);
-  if (it == object.end()) return missingField(source, key, "must be a non-empty list of strings");
-  if (!it->is_array() || it->empty()) {
-    return fieldError(source, key, *it, "must be a non-empty list of strings");
-  }
+Expected<std::vector<std::string>> readStringList(const JsonCursor& list) {
+  if (list.missing()) return list.missingError("a non-empty list of strings");
+  if (!list.isArray() || list.size() == 0) return list.error("must be a non-empty list of strings");
   std::vector<std::string> out;
   std::set<std::string> seen;
-  for (std::size_t i = 0; i < it->size(); ++i) {
-    const json& item = (*it)[i];
-    const std::string field = key + "[" + std::to_string(i) + "]";
-    if (!item.is_string() || item.get<std::string>().empty()) {
-      return fieldError(source, field, item, "must be a non-empty string");
-    }
-    if (!seen.insert(item.get<std::string>()).second) {
-      return fieldError(source, field, item, "appears twice in '" + key + "'");
-    }
-    out.push_back(item.get<std::string>());
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const JsonCursor item = list.element(i);
+    auto text = item.string("must be a non-empty string");
+    if (!text || text->empty()) return item.error("must be a non-empty string");
+    if (!seen.insert(*text).second) return item.error("appears twice in '" + list.path() + "'");
+    out.push_back(std::move(*text));
   }
   return out;
 }
 
-Expected<double> readFiniteNumber(const json& value, const std::string& source,
-                                  const std::string& field) {
-  if (!value.is_number()) return fieldError(source, field, value, "must be a number");
-  const double number = value.get<double>();
-  if (!std::isfinite(number)) return fieldError(source, field, value, "must be finite");
-  return number;
-}
-
-Expected<DerivedParam> parseDerived(const json& object, const std::string& source,
-                                    const std::string& field) {
-  if (auto status = checkKeys(object, {"from_row", "metric", "transform"}, source, field);
-      !status) {
+Expected<DerivedParam> parseDerived(const JsonCursor& object) {
+  if (auto status = object.checkKeys({"from_row", "metric", "transform"}); !status) {
     return Error{status.error()};
   }
   DerivedParam derived;
-  auto from_row = readString(object, "from_row", true, source, field + ".from_row");
+  auto from_row = readString(object.member("from_row"), true);
   if (!from_row) return Error{from_row.error()};
-  auto metric = readString(object, "metric", true, source, field + ".metric");
+  auto metric = readString(object.member("metric"), true);
   if (!metric) return Error{metric.error()};
-  auto transform = readString(object, "transform", false, source, field + ".transform");
+  auto transform = readString(object.member("transform"), false);
   if (!transform) return Error{transform.error()};
   derived.from_row = *from_row;
   derived.metric = *metric;
   derived.transform = transform->empty() ? "identity" : *transform;
   if (derived.from_row.empty()) {
-    return fieldError(source, field + ".from_row", object["from_row"],
-                      "must name another row of this table");
+    return object.member("from_row").error("must name another row of this table");
   }
   if (!isNumericResultColumn(derived.metric)) {
-    return fieldError(source, field + ".metric", object["metric"],
-                      "must be a numeric result column (e.g. max_curvature, length)");
+    return object.member("metric").error(
+        "must be a numeric result column (e.g. max_curvature, length)");
   }
   if (derived.transform != "identity" && derived.transform != "reciprocal") {
-    return fieldError(source, field + ".transform", object["transform"],
-                      "must be \"identity\" or \"reciprocal\"");
+    return object.member("transform").error("must be \"identity\" or \"reciprocal\"");
   }
   return derived;
 }
 
-Expected<TableRowDefinition> parseRow(const json& object, const std::string& source,
-                                      const std::string& field) {
-  if (!object.is_object()) return fieldError(source, field, object, "must be an object");
-  if (auto status = checkKeys(object, {"label", "solver", "params", "paper"}, source, field);
-      !status) {
+Expected<TableRowDefinition> parseRow(const JsonCursor& object) {
+  if (!object.isObject()) return object.error("must be an object");
+  if (auto status = object.checkKeys({"label", "solver", "params", "paper"}); !status) {
     return Error{status.error()};
   }
   TableRowDefinition row;
-  auto label = readString(object, "label", true, source, field + ".label");
+  auto label = readString(object.member("label"), true);
   if (!label) return Error{label.error()};
-  if (label->empty()) return fieldError(source, field + ".label", "", "must not be empty");
+  if (label->empty()) return object.member("label").error("must not be empty");
   row.label = *label;
-  auto solver = readString(object, "solver", true, source, field + ".solver");
+  auto solver = readString(object.member("solver"), true);
   if (!solver) return Error{solver.error()};
   row.solver = *solver;
 
-  if (const auto params = object.find("params"); params != object.end()) {
-    if (!params->is_object()) {
-      return fieldError(source, field + ".params", *params, "must be an object");
-    }
-    for (const auto& [name, value] : params->items()) {
-      const std::string param_field = field + ".params." + name;
+  if (const JsonCursor params = object.member("params"); !params.missing()) {
+    if (!params.isObject()) return params.error("must be an object");
+    for (const auto& [name, value] : params.value().items()) {
+      const JsonCursor param = params.member(name);
       if (value.is_object()) {
-        auto derived = parseDerived(value, source, param_field);
+        auto derived = parseDerived(param);
         if (!derived) return Error{derived.error()};
         row.derived[name] = *derived;
       } else if (value.is_string()) {
         row.params[name] = value.get<std::string>();
       } else if (value.is_number()) {
-        auto number = readFiniteNumber(value, source, param_field);
+        auto number = param.finiteNumber();
         if (!number) return Error{number.error()};
         row.params[name] = *number;
       } else {
-        return fieldError(source, param_field, value,
-                          "must be a number, a string, or a derived-parameter object");
+        return param.error("must be a number, a string, or a derived-parameter object");
       }
     }
   }
 
-  if (const auto paper = object.find("paper"); paper != object.end()) {
-    if (!paper->is_object()) {
-      return fieldError(source, field + ".paper", *paper, "must be an object of numbers");
-    }
-    for (const auto& [name, value] : paper->items()) {
-      auto number = readFiniteNumber(value, source, field + ".paper." + name);
+  if (const JsonCursor paper = object.member("paper"); !paper.missing()) {
+    if (!paper.isObject()) return paper.error("must be an object of numbers");
+    for (const auto& [name, value] : paper.value().items()) {
+      auto number = paper.member(name).finiteNumber();
       if (!number) return Error{number.error()};
       row.paper[name] = *number;
     }
@@ -219,7 +154,7 @@ Expected<ParamSettings> resolveAtDepth(const TableDefinition& table, const Table
       return Error{what + ": row '" + derived.from_row + "' failed (" + source_result->status +
                    (source_result->message.empty() ? "" : ": " + source_result->message) + ")"};
     }
-    const auto value = numericResultValue(*source_result, derived.metric);
+    const auto value = resultNumber(*source_result, derived.metric);
     if (!value) {
       return Error{what + ": row '" + derived.from_row + "' has no value for '" + derived.metric +
                    "'"};
@@ -286,78 +221,70 @@ bool reachesCycle(const TableDefinition& table, const std::string& label,
 
 Expected<TableDefinition> parseTableDefinition(std::string_view json_text,
                                                const std::string& source) {
-  json root;
-  try {
-    root = json::parse(json_text);
-  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
-    return Error{source + ": not valid JSON: " + e.what()};
-  }
-  if (!root.is_object()) return Error{source + ": the top level must be a JSON object"};
-  if (auto status = checkKeys(
-          root, {"id", "kind", "title", "paper_reference", "notes", "scenarios", "columns", "rows"},
-          source, "");
+  auto document = parseJsonDocument(json_text, source);
+  if (!document) return Error{document.error()};
+  const JsonCursor root(*document, source);
+  if (!root.isObject()) return root.error("must be a JSON object (one table per file)");
+  if (auto status = root.checkKeys(
+          {"id", "kind", "title", "paper_reference", "notes", "scenarios", "columns", "rows"});
       !status) {
     return Error{status.error()};
   }
 
   TableDefinition table;
   table.source = source;
-  auto id = readString(root, "id", true, source, "id");
+  auto id = readString(root.member("id"), true);
   if (!id) return Error{id.error()};
   static const std::regex id_pattern("[a-z0-9-]+");
   if (!std::regex_match(*id, id_pattern)) {
-    return fieldError(source, "id", *id, "must be non-empty and use only [a-z0-9-]");
+    return root.member("id").error("must be non-empty and use only [a-z0-9-]");
   }
   table.id = *id;
-  auto kind = readString(root, "kind", false, source, "kind");
+  auto kind = readString(root.member("kind"), false);
   if (!kind) return Error{kind.error()};
   table.kind = kind->empty() ? "table" : *kind;
   if (table.kind != "table" && table.kind != "sweep") {
-    return fieldError(source, "kind", *kind, "must be \"table\" or \"sweep\"");
+    return root.member("kind").error("must be \"table\" or \"sweep\"");
   }
   for (auto [key, target] :
        {std::pair{"title", &table.title}, std::pair{"paper_reference", &table.paper_reference},
         std::pair{"notes", &table.notes}}) {
-    auto text = readString(root, key, false, source, key);
+    auto text = readString(root.member(key), false);
     if (!text) return Error{text.error()};
     *target = *text;
   }
   if (table.title.empty()) table.title = table.id;
 
-  auto scenarios = readStringList(root, "scenarios", source);
+  auto scenarios = readStringList(root.member("scenarios"));
   if (!scenarios) return Error{scenarios.error()};
   table.scenarios = *scenarios;
-  auto columns = readStringList(root, "columns", source);
+  auto columns = readStringList(root.member("columns"));
   if (!columns) return Error{columns.error()};
   table.columns = *columns;
   for (std::size_t i = 0; i < table.columns.size(); ++i) {
     if (!isNumericResultColumn(table.columns[i])) {
-      std::string known;
-      for (const auto& name : numericResultColumns()) known += (known.empty() ? "" : ", ") + name;
-      return fieldError(source, "columns[" + std::to_string(i) + "]", table.columns[i],
-                        "must be a numeric result column (" + known + ")");
+      return root.member("columns").element(i).error(fmt::format(
+          "must be a numeric result column ({})", fmt::join(numericResultColumnNames(), ", ")));
     }
   }
 
-  const auto rows = root.find("rows");
-  if (rows == root.end()) return missingField(source, "rows", "must be a non-empty list of rows");
-  if (!rows->is_array() || rows->empty()) {
-    return fieldError(source, "rows", *rows, "must be a non-empty list of rows");
-  }
+  const JsonCursor rows = root.member("rows");
+  if (rows.missing()) return rows.missingError("a non-empty list of rows");
+  if (!rows.isArray() || rows.size() == 0) return rows.error("must be a non-empty list of rows");
   std::set<std::string> labels;
-  for (std::size_t i = 0; i < rows->size(); ++i) {
-    const std::string field = "rows[" + std::to_string(i) + "]";
-    auto row = parseRow((*rows)[i], source, field);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const JsonCursor item = rows.element(i);
+    auto row = parseRow(item);
     if (!row) return Error{row.error()};
     if (!labels.insert(row->label).second) {
-      return fieldError(source, field + ".label", row->label, "two rows have this label");
+      return item.member("label").error("two rows have this label");
     }
     for (const auto& [key, value] : row->paper) {
       const std::string column = paperColumn(key);
       if (std::find(table.columns.begin(), table.columns.end(), column) == table.columns.end()) {
-        return fieldError(source, field + ".paper." + key, value,
-                          "quotes a column the table does not have ('" + column +
-                              "'); \"time_s\" goes beside time_median_us");
+        return item.member("paper").member(key).error("quotes a column the table does not have ('" +
+                                                      column +
+                                                      "'); \"time_s\" goes beside time_median_us");
       }
     }
     table.rows.push_back(std::move(*row));
@@ -383,11 +310,9 @@ Expected<std::vector<TableDefinition>> loadTableDefinitions(
   std::vector<TableDefinition> tables;
   std::set<std::string> ids;
   for (const auto& file : files) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) return Error{file.string() + ": cannot open"};
-    std::ostringstream text;
-    text << in.rdbuf();
-    auto table = parseTableDefinition(text.str(), file.string());
+    auto text = readWholeFile(file);
+    if (!text) return Error{text.error()};
+    auto table = parseTableDefinition(*text, file.string());
     if (!table) return Error{table.error()};
     if (!ids.insert(table->id).second) {
       return Error{file.string() + ": field 'id' = \"" + table->id +
@@ -413,10 +338,8 @@ Status validateTableDefinition(const TableDefinition& table, const SolverRegistr
     const std::string field = "rows[" + std::to_string(i) + "]";
     const Solver* solver = registry.find(row.solver);
     if (!solver) {
-      std::string known;
-      for (auto name : registry.names()) known += (known.empty() ? "" : ", ") + std::string(name);
-      return Error{where + ": field '" + field + ".solver' = \"" + row.solver +
-                   "\": unknown solver (known: " + known + ")"};
+      return Error{fmt::format("{}: field '{}.solver' = \"{}\": unknown solver (known: {})", where,
+                               field, row.solver, fmt::join(registry.names(), ", "))};
     }
     const auto& specs = solver->parameters();
     if (auto resolved = resolveParams(specs, row.params); !resolved) {

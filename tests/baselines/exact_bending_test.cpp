@@ -14,6 +14,7 @@ namespace {
 
 using testing::adaptiveBending;
 using testing::builtinSolver;
+using testing::chord;
 using testing::compositeCurve;
 using testing::diagnosticNumber;
 using testing::diagnosticText;
@@ -22,10 +23,6 @@ using testing::solveWith;
 
 const Solver& solver() {
   return builtinSolver("exact-bending");
-}
-
-double chord(const Problem& problem) {
-  return (problem.goal.position - problem.start.position).norm();
 }
 
 // |∇(∫κ²ds)| over the movable coordinates by central differences of the ADAPTIVE functional,
@@ -133,8 +130,8 @@ TEST(ExactBending, StrictlyBetterThanCompositeWhenTheCurveIsNotArcLengthParametr
 }
 
 TEST(ExactBending, StraightLineHasZeroEnergy) {
-  const Problem problem = testing::poseProblem("collinear", 6, testing::point2(0, 0), 0, 0,
-                                               testing::point2(10, 0), 0, 0);
+  const Problem problem =
+      testing::poseProblem("collinear", 6, testing::point(0, 0), 0, 0, testing::point(10, 0), 0, 0);
   const Result result = solveWith(solver(), problem);
   ASSERT_TRUE(result.ok()) << result.message;
   const ControlPoints points = resultPoints(result);

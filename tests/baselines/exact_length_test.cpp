@@ -19,6 +19,7 @@ namespace {
 
 using testing::adaptiveLength;
 using testing::builtinSolver;
+using testing::chord;
 using testing::compositeCurve;
 using testing::diagnosticNumber;
 using testing::diagnosticText;
@@ -27,10 +28,6 @@ using testing::solveWith;
 
 const Solver& solver() {
   return builtinSolver("exact-length");
-}
-
-double chord(const Problem& problem) {
-  return (problem.goal.position - problem.start.position).norm();
 }
 
 // |∇L| over the movable coordinates by central differences of the ADAPTIVE arc length
@@ -230,10 +227,10 @@ TEST(ExactLength, NoLongerThanCompositeAndStationaryOnCorpus) {
 
 TEST(ExactLength, CollinearPosesGiveTheChord) {
   for (int dim : {2, 3}) {
-    Problem problem = dim == 2 ? testing::poseProblem("collinear2", 7, testing::point2(1, 1), 45, 0,
-                                                      testing::point2(4, 4), 45, 0)
-                               : testing::poseProblem("collinear3", 6, testing::point3(0, 0, 0), 0,
-                                                      0, testing::point3(5, 0, 0), 0, 0);
+    Problem problem = dim == 2 ? testing::poseProblem("collinear2", 7, testing::point(1, 1), 45, 0,
+                                                      testing::point(4, 4), 45, 0)
+                               : testing::poseProblem("collinear3", 6, testing::point(0, 0, 0), 0,
+                                                      0, testing::point(5, 0, 0), 0, 0);
     const Result result = solveWith(solver(), problem);
     ASSERT_TRUE(result.ok()) << result.message;
     testing::expectFixedPointsExact(problem, resultPoints(result));

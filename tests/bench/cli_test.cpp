@@ -119,6 +119,15 @@ TEST(Cli, SolveHelpDocumentsExitCodes) {
   EXPECT_NE(r.out.find("still printed"), std::string::npos);
 }
 
+TEST(Cli, CompareHelpDocumentsItsExitCodes) {
+  const RunResult r = run("compare --help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("Exit codes: 0 no regression; 1 bad input"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("4 a regression"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--all-columns"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--report"), std::string::npos) << r.out;
+}
+
 TEST(Cli, ListNamesEverySolverAndParameterAndTheExamples) {
   const RunResult r = run("list");
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -244,9 +253,13 @@ TEST(Cli, SolveJsonFollowsTheContract) {
   EXPECT_EQ(r.err, "");
   const Json j = parseOut(r);
   for (const char* key : {"scenario", "solver", "params", "status", "message", "control_points",
-                          "segments", "metrics", "diagnostics", "time_us"}) {
+                          "segments", "metrics", "diagnostics", "time_us", "summary"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
+  for (const char* key : {"iterations", "evaluations", "objective", "path_kind"}) {
+    EXPECT_TRUE(j["summary"].contains(key)) << key;
+  }
+  EXPECT_TRUE(j["summary"]["iterations"].is_null());  // a direct method
   EXPECT_EQ(j["scenario"], "ex-basic-2d-deg6");
   EXPECT_EQ(j["solver"], "composite");
   EXPECT_EQ(j["status"], "ok");
@@ -288,6 +301,7 @@ TEST(Cli, SolveJsonFollowsTheContract) {
   const PathMetrics metrics = computeMetrics(result.path, *problem);
   EXPECT_EQ(j["metrics"]["length"].get<double>(), metrics.length);
   EXPECT_EQ(j["metrics"]["max_curvature"].get<double>(), metrics.max_curvature);
+  EXPECT_EQ(j["metrics"]["length_error_estimate"].get<double>(), metrics.length_error_estimate);
 }
 
 TEST(Cli, SetOverridesTheScenarioSettingKeyByKey) {

@@ -1,5 +1,6 @@
-// Regression mode: changes beyond tolerance are regressions, changes within it are not; status,
-// missing and new rows; timing only with a time tolerance; the CLI's exit code.
+// Regression mode: changes beyond tolerance are regressions, changes within it are not; NaN that
+// appears or disappears; status, missing and new rows; timing only with a time tolerance; every
+// column with --all-columns; numbers inside text; the report comparison; the CLI's exit codes.
 #include "bench/results/result_compare.hpp"
 
 #include <gtest/gtest.h>
@@ -8,24 +9,23 @@
 #include <filesystem>
 #include <limits>
 
+#include "bench/io/atomic_write.hpp"
+#include "bench/report/report_compare.hpp"
 #include "bench/results/results_io.hpp"
+#include "support/result_rows.hpp"
 #include "support/temp_dir.hpp"
 
 namespace smoothbench {
 namespace {
 
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
 ResultRow okRow(std::string scenario, double length) {
-  ResultRow row;
-  row.scenario = std::move(scenario);
-  row.solver = "composite";
-  row.params = "w1=0;w2=1";
-  row.status = "ok";
-  row.length = length;
-  row.max_curvature = 0.25;
-  row.bending_energy = 1.5;
-  row.e1 = 10.0;
-  row.e2 = 20.0;
-  row.e3 = 0.0;
+  ResultRow row = testing::okRow(std::move(scenario), "composite", "w1=0;w2=1", length, 0.25);
+  row.metrics->bending_energy = 1.5;
+  row.metrics->e1 = 10.0;
+  row.metrics->e2 = 20.0;
+  row.metrics->e3 = 0.0;
   row.time_median_us = 5.0;
   return row;
 }
@@ -65,20 +65,40 @@ TEST(Compare, ChangeWithinToleranceIsNotARegressionBeyondItIs) {
 TEST(Compare, RoundOffAroundZeroAndEqualNanAreNotChanges) {
   auto old_row = okRow("a", 6.0);
   auto new_row = old_row;
-  new_row.e3 = 1e-15;  // was 0: below the absolute floor
-  old_row.bending_energy = new_row.bending_energy = std::numeric_limits<double>::quiet_NaN();
+  new_row.metrics->e3 = 1e-15;  // was 0: below the absolute floor
+  old_row.metrics->bending_energy = new_row.metrics->bending_energy = kNaN;
   EXPECT_TRUE(compareResults(setOf({old_row}), setOf({new_row}), {}).changes.empty());
-  new_row.e1.reset();  // a metric that disappears is a change
+  new_row.metrics->e1.reset();  // a metric that disappears is a change
   const auto comparison = compareResults(setOf({old_row}), setOf({new_row}), {});
   ASSERT_EQ(comparison.changes.size(), 1u);
   EXPECT_EQ(comparison.changes[0].what, "e1");
   EXPECT_TRUE(comparison.hasRegression());
 }
 
+TEST(Compare, AMetricThatBecomesNanOrStopsBeingNanIsARegression) {
+  const auto number = okRow("a", 6.0);
+  auto nan = number;
+  nan.metrics->max_curvature = kNaN;
+  for (const auto& [from, to] : {std::pair{number, nan}, std::pair{nan, number}}) {
+    const auto comparison = compareResults(setOf({from}), setOf({to}), {});
+    ASSERT_EQ(comparison.changes.size(), 1u);
+    EXPECT_EQ(comparison.changes[0].what, "max_curvature");
+    EXPECT_TRUE(comparison.changes[0].regression);
+    EXPECT_NE(comparison.changes[0].detail.find("non-finite"), std::string::npos);
+  }
+  // Directly on the rule, both ways and against ±inf.
+  EXPECT_TRUE(relativeChange(1.0, kNaN, 1e-6).has_value());
+  EXPECT_TRUE(relativeChange(kNaN, 1.0, 1e-6).has_value());
+  EXPECT_TRUE(relativeChange(HUGE_VAL, 1.0, 1e-6).has_value());
+  EXPECT_FALSE(relativeChange(kNaN, kNaN, 1e-6).has_value());
+  EXPECT_FALSE(relativeChange(HUGE_VAL, HUGE_VAL, 1e-6).has_value());
+}
+
 TEST(Compare, StatusMissingAndNewRows) {
   auto failed = okRow("a", 6.0);
   failed.status = "not_converged";
   failed.message = "stopped";
+  failed.metrics.reset();
   const auto worse = compareResults(setOf({okRow("a", 6.0)}), setOf({failed}), {});
   ASSERT_EQ(worse.changes.size(), 1u);
   EXPECT_EQ(worse.changes[0].what, "status");
@@ -94,6 +114,61 @@ TEST(Compare, StatusMissingAndNewRows) {
   EXPECT_TRUE(missing.changes[0].regression);
   EXPECT_EQ(missing.changes[1].scenario, "c");
   EXPECT_FALSE(missing.changes[1].regression);
+}
+
+TEST(Compare, AllColumnsComparesEveryColumnButTimingAndSkipsColumnsAFileLacks) {
+  auto old_row = okRow("a", 6.0);
+  old_row.metrics->min_speed = 2.0;
+  old_row.summary.iterations = 7;
+  old_row.message = "converged after 7 iterations, residual 1.5e-09";
+  auto new_row = old_row;
+  new_row.metrics->min_speed = 2.5;  // not one of the 6 default metrics
+  new_row.summary.iterations = 8;    // a solver count
+  new_row.tags = "extra";            // text
+  new_row.time_median_us = 50.0;     // timing: never without a time tolerance
+  new_row.repetitions = 3;
+  EXPECT_TRUE(compareResults(setOf({old_row}), setOf({new_row}), {}).changes.empty());
+  CompareOptions all;
+  all.all_columns = true;
+  const auto comparison = compareResults(setOf({old_row}), setOf({new_row}), all);
+  std::vector<std::string> what;
+  for (const auto& change : comparison.changes) what.push_back(change.what);
+  EXPECT_EQ(what, (std::vector<std::string>{"iterations", "min_speed", "tags"}));
+  EXPECT_TRUE(comparison.hasRegression());
+
+  // A column that OLD's file did not have is not compared.
+  ResultSet old_set = setOf({old_row});
+  old_set.missing_columns = {"min_speed", "iterations", "tags"};
+  EXPECT_TRUE(compareResults(old_set, setOf({new_row}), all).changes.empty());
+
+  // Failed rows are compared too (their message), and numbers in text within the tolerance.
+  auto old_failed = testing::failedRow("b", "exact-bending", "", "not_converged",
+                                       "no minimizer: control points beyond 1000.25 scales");
+  auto new_failed = old_failed;
+  new_failed.message = "no minimizer: control points beyond 1000.2500001 scales";
+  EXPECT_TRUE(compareResults(setOf({old_failed}), setOf({new_failed}), all).changes.empty());
+  new_failed.message = "no minimizer: control points beyond 1001 scales";
+  EXPECT_EQ(compareResults(setOf({old_failed}), setOf({new_failed}), all).changes.size(), 1u);
+}
+
+TEST(Compare, NumbersInsideTextAreComparedAsNumbers) {
+  EXPECT_TRUE(sameTextWithinTolerance("a 1.5 b", "a 1.5000001 b", 1e-6));
+  EXPECT_FALSE(sameTextWithinTolerance("a 1.5 b", "a 1.5001 b", 1e-6));
+  EXPECT_FALSE(sameTextWithinTolerance("a 1.5 b", "a 1.5 c", 1e-6));
+  EXPECT_FALSE(sameTextWithinTolerance("table1", "table2", 1e-6));
+  EXPECT_TRUE(sameTextWithinTolerance("x=-2e-3;", "x=-0.002;", 1e-6));
+  EXPECT_FALSE(sameTextWithinTolerance("6.303", "—", 1e-6));
+  // A hyphen inside a name is not a minus sign: "s5-0001" is "s", 5, "-", 1.
+  EXPECT_TRUE(sameTextWithinTolerance("random-2d-s5-0001", "random-2d-s5-0001", 0.0));
+  // Four printed digits: 6.3025 and 6.3035 (within 1e-6 of values that round either way) may
+  // print one unit apart in the last digit, never two.
+  EXPECT_TRUE(
+      sameTextWithinTolerance("| 6.303 |", "| 6.302 |", 1e-6, NumberText::kFourSignificantDigits));
+  EXPECT_FALSE(
+      sameTextWithinTolerance("| 6.303 |", "| 6.301 |", 1e-6, NumberText::kFourSignificantDigits));
+  EXPECT_FALSE(sameTextWithinTolerance("| 6.303 |", "| 6.302 |", 1e-6));
+  EXPECT_TRUE(
+      sameTextWithinTolerance("1.2e+05", "1.201e+05", 1e-6, NumberText::kFourSignificantDigits));
 }
 
 TEST(Compare, TimingOnlyWithATimeTolerance) {
@@ -114,7 +189,67 @@ TEST(Compare, TimingOnlyWithATimeTolerance) {
   EXPECT_TRUE(compareResults(setOf({okRow("a", 6.0)}), setOf({slow}), timed).changes.empty());
 }
 
-TEST(Compare, CliExitsOneOnARegressionAndZeroOtherwise) {
+// report.md and a table CSV of a timed run (OLD) and of the same run without timing (NEW).
+void writeReportPair(const std::filesystem::path& dir, const std::string& new_length) {
+  const std::string md_old =
+      "# smoothbench report\n\n## Run\n\n| field | value |\n|---|---|\n| date (UTC) | 2025 |\n\n"
+      "## Tables 1–4 of the paper, mirrored\n\n"
+      "| Method | solver | length (m) | time (µs, median) | status |\n"
+      "|---|---|---:|---:|---|\n"
+      "| Exact | exact-bending | 6.275 | 651 | ok |\n\n"
+      "- composite (w1=1;w2=0) is 1161× faster than exact-bending (defaults), median times "
+      "0.5 µs vs 651 µs, same run.\n\n"
+      "CSV: [table1.csv](table1.csv)\n";
+  const std::string md_new =
+      "# smoothbench report\n\n## Run\n\n| field | value |\n|---|---|\n| date (UTC) | 2026 |\n\n"
+      "## Tables 1–4 of the paper, mirrored\n\n"
+      "| Method | solver | length (m) | time (µs, median) | status |\n"
+      "|---|---|---:|---:|---|\n"
+      "| Exact | exact-bending | " +
+      new_length +
+      " | — | ok |\n\n"
+      "CSV: [table1.csv](table1.csv)\n";
+  ASSERT_TRUE(writeFileAtomically(dir / "old" / "report.md", md_old).ok());
+  ASSERT_TRUE(writeFileAtomically(dir / "new" / "report.md", md_new).ok());
+  ASSERT_TRUE(writeFileAtomically(dir / "old" / "table1.csv",
+                                  "row,length,time_median_us,paper_time_s\nExact,6.2751,651,0.95\n")
+                  .ok());
+  ASSERT_TRUE(writeFileAtomically(dir / "new" / "table1.csv",
+                                  "row,length,time_median_us,paper_time_s\nExact,6.2751,,0.95\n")
+                  .ok());
+}
+
+TEST(CompareReports, TimingAndTheRunHeaderAreLeftOutEverythingElseCounts) {
+  const testing::ScopedTempDir temp("compare-reports");
+  writeReportPair(temp.path(), "6.275");
+  auto same = compareReports(temp / "old", temp / "new", 1e-6);
+  ASSERT_TRUE(same.ok()) << same.error();
+  EXPECT_TRUE(same->empty()) << same->front().what << ": " << same->front().old_value << " / "
+                             << same->front().new_value;
+
+  writeReportPair(temp.path(), "6.281");
+  auto changed = compareReports(temp / "old", temp / "new", 1e-6);
+  ASSERT_TRUE(changed.ok()) << changed.error();
+  ASSERT_EQ(changed->size(), 1u);
+  EXPECT_EQ((*changed)[0].what, "report.md line 13");
+  EXPECT_TRUE((*changed)[0].regression);
+
+  // A table CSV cell that changed, and a CSV file that NEW lacks.
+  writeReportPair(temp.path(), "6.275");
+  ASSERT_TRUE(writeFileAtomically(temp / "new" / "table1.csv",
+                                  "row,length,time_median_us,paper_time_s\nExact,6.3,,0.95\n")
+                  .ok());
+  ASSERT_TRUE(writeFileAtomically(temp / "old" / "paired.csv", "a\n1\n").ok());
+  auto csv = compareReports(temp / "old", temp / "new", 1e-6);
+  ASSERT_TRUE(csv.ok()) << csv.error();
+  ASSERT_EQ(csv->size(), 2u);
+  EXPECT_EQ((*csv)[0].what, "paired.csv");
+  EXPECT_EQ((*csv)[0].detail, "missing in NEW");
+  EXPECT_EQ((*csv)[1].what, "table1.csv row 1 length");
+  EXPECT_FALSE(compareReports(temp / "absent", temp / "new", 1e-6).ok());
+}
+
+TEST(Compare, CliExitsFourOnARegressionOneOnBadInputAndZeroOtherwise) {
   const testing::ScopedTempDir temp("compare-cli");
   const auto& dir = temp.path();
   ASSERT_TRUE(writeResultFiles(dir / "old", setOf({okRow("a", 6.0)})).ok());
@@ -126,10 +261,17 @@ TEST(Compare, CliExitsOneOnARegressionAndZeroOtherwise) {
         (cli + " compare " + arguments + " > " + (dir / "out.txt").string() + " 2>&1").c_str());
     return WEXITSTATUS(status);
   };
-  EXPECT_EQ(run((dir / "old").string() + " " + (dir / "same").string()), 0);
-  EXPECT_EQ(run((dir / "old").string() + " " + (dir / "worse").string()), 1);
-  EXPECT_EQ(run((dir / "old").string() + " " + (dir / "worse").string() + " --tolerance 0.1"), 0);
-  std::filesystem::remove_all(dir);
+  const std::string old_dir = (dir / "old").string();
+  EXPECT_EQ(run(old_dir + " " + (dir / "same").string()), 0);
+  EXPECT_EQ(run(old_dir + " " + (dir / "worse").string()), 4);
+  EXPECT_EQ(run(old_dir + " " + (dir / "worse").string() + " --tolerance 0.1"), 0);
+  EXPECT_EQ(run(old_dir + " " + (dir / "absent").string()), 1);
+  EXPECT_EQ(run(old_dir + " " + (dir / "same").string() + " --report"), 1);  // no report.md
+  writeReportPair(dir, "6.275");
+  ASSERT_TRUE(writeResultFiles(dir / "new", setOf({okRow("a", 6.0)})).ok());
+  EXPECT_EQ(run(old_dir + " " + (dir / "new").string() + " --all-columns --report"), 0);
+  writeReportPair(dir, "6.29");
+  EXPECT_EQ(run(old_dir + " " + (dir / "new").string() + " --all-columns --report"), 4);
 }
 
 }  // namespace

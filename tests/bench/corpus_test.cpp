@@ -56,6 +56,20 @@ TEST_F(CorpusTest, LoadsDirectoriesRecursivelySortedByScenarioName) {
   EXPECT_EQ(corpus.version.size(), 7u + 16u);
 }
 
+TEST_F(CorpusTest, CollectsJsonFilesRecursivelySortedByRelativeName) {
+  fs::create_directories(dir_ / "dir.json");     // a directory, not a file
+  writeText(dir_ / ".hidden" / "d.json", "{}");  // hidden folders are skipped
+  writeText(dir_ / "sub" / "deeper" / "e.json", "{}");
+  std::vector<std::string> bad;
+  const auto files = collectCorpusFiles({dir_, dir_ / "absent"}, bad);
+  std::vector<std::string> names;
+  for (const auto& file : files) names.push_back(file.relative_name);
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"a.json", "b.json", "sub/c.json", "sub/deeper/e.json"}));
+  ASSERT_EQ(bad.size(), 1u);
+  EXPECT_NE(bad[0].find("absent: no such file or directory"), std::string::npos) << bad[0];
+}
+
 TEST_F(CorpusTest, VersionIsSha256OfTheDocumentedEncoding) {
   const std::string a = scenarioText("alpha"), b = scenarioText("beta"), c = scenarioText("gamma");
   std::string encoded;

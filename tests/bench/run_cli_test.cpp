@@ -1,14 +1,21 @@
-// The run/merge/generate commands end to end through the smoothbench binary: a generated corpus
-// run whole and in two shards; the merge equals the whole run (compare with zero tolerance finds
-// no change, and the CSV rows are identical); a bad corpus file is named and skipped with a
-// non-zero exit after the results are written.
+// The run/merge/generate/list/solve commands end to end through the smoothbench binary: a
+// generated corpus run whole and in two shards; the merge equals the whole run (compare with zero
+// tolerance finds no change, and the CSV rows are identical); a bad corpus file is named and
+// skipped with a non-zero exit after the results are written; `list` and `run` take the same files
+// of a nested corpus; `solve` and `run` measure the same answer alike; a run with --jobs 2 and
+// timing (the ThreadSanitizer preset runs it: it must give no report).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "bench/io/atomic_write.hpp"
+#include "bench/results/result_schema.hpp"
 #include "bench/results/results_io.hpp"
 #include "support/temp_dir.hpp"
 
@@ -110,6 +117,96 @@ TEST_F(RunCliTest, BadArgumentsAreOneLineErrors) {
       smoothbench("generate --family spiral --count 1 --seed 1 --out " + (dir_ / "g").string()), 1);
   EXPECT_NE(output().find("random-2d, random-3d"), std::string::npos) << output();
   EXPECT_FALSE(fs::exists(dir_ / "x" / "results.csv"));
+}
+
+TEST_F(RunCliTest, ListAndRunTakeTheSameFilesOfANestedCorpus) {
+  const std::string corpus = (dir_ / "corpus").string();
+  ASSERT_EQ(smoothbench("generate --family random-2d --count 2 --seed 7 --out " + corpus), 0);
+  ASSERT_EQ(smoothbench("generate --family random-3d --count 1 --seed 7 --out " + corpus +
+                        "/nested/deeper"),
+            0);
+  ASSERT_EQ(smoothbench("list --format json --corpus " + corpus), 0) << output();
+  const auto listing = nlohmann::json::parse(output());
+  std::vector<std::string> listed;
+  for (const auto& entry : listing["scenarios"]) listed.push_back(entry["name"]);
+  std::sort(listed.begin(), listed.end());
+  ASSERT_EQ(
+      smoothbench("run --corpus " + corpus + kRunOptions + " --out " + (dir_ / "out").string()), 0)
+      << output();
+  const auto results = readResultSet(dir_ / "out");
+  ASSERT_TRUE(results.ok()) << results.error();
+  std::vector<std::string> run;
+  for (const auto& row : results->rows) {
+    if (run.empty() || run.back() != row.scenario) run.push_back(row.scenario);
+  }
+  EXPECT_EQ(listed, run);
+  EXPECT_EQ(listed, (std::vector<std::string>{"random-2d-s7-0000", "random-2d-s7-0001",
+                                              "random-3d-s7-0000"}));
+  EXPECT_EQ(listing["scenarios"][0]["file"], "nested/deeper/random-3d-s7-0000.json");
+}
+
+TEST_F(RunCliTest, SolveAndRunMeasureTheSameAnswerAlike) {
+  const std::string scenario =
+      std::string(SMOOTHBENCH_SOURCE_DIR) + "/data/scenarios/ex-basic-2d-deg6.json";
+  ASSERT_EQ(
+      smoothbench("run --corpus " + scenario + kRunOptions + " --out " + (dir_ / "out").string()),
+      0)
+      << output();
+  const auto results = readResultSet(dir_ / "out");
+  ASSERT_TRUE(results.ok()) << results.error();
+  int compared = 0;
+  for (const auto& row : results->rows) {
+    ASSERT_EQ(smoothbench("solve --scenario " + scenario + " --solver " + row.solver +
+                          (row.params.empty() ? ""
+                                              : " --set " +
+                                                    [&] {
+                                                      std::string sets = row.params;
+                                                      for (std::size_t p = sets.find(';');
+                                                           p != std::string::npos;
+                                                           p = sets.find(';', p)) {
+                                                        sets.replace(p, 1, " --set ");
+                                                      }
+                                                      return sets;
+                                                    }())),
+              row.status == "ok" ? 0 : 2)
+        << output();
+    const auto solved = nlohmann::json::parse(output().substr(0, output().rfind('}') + 1));
+    EXPECT_EQ(solved["status"], row.status) << row.solver << " " << row.params;
+    if (row.status != "ok") continue;
+    for (const auto& column : resultColumns()) {
+      if (column.source != ColumnSource::kMetric) continue;
+      const auto value = resultNumber(row, column.name);
+      const auto& shown = solved["metrics"][std::string(column.name)];
+      if (shown.is_null()) {
+        EXPECT_FALSE(value.has_value()) << column.name;
+      } else if (shown.is_string()) {
+        EXPECT_TRUE(value && std::isnan(*value)) << column.name;
+      } else {
+        EXPECT_EQ(shown.get<double>(), *value) << row.solver << " " << column.name;
+      }
+    }
+    ++compared;
+  }
+  EXPECT_GE(compared, 5);  // the three composite settings, dubins, ph-quintic
+}
+
+TEST_F(RunCliTest, ParallelRunWithTimingFinishesCleanly) {
+  const std::string corpus = (dir_ / "corpus").string();
+  ASSERT_EQ(smoothbench("generate --family random-2d --count 3 --seed 11 --out " + corpus), 0);
+  ASSERT_EQ(smoothbench("generate --family random-3d --count 1 --seed 11 --out " + corpus), 0);
+  ASSERT_EQ(smoothbench("run --corpus " + corpus +
+                        " --solvers composite,exact-bending,dubins,ph-quintic --no-tables "
+                        "--no-report --repetitions 2 --min-time-ms 0 --jobs 2 --out " +
+                        (dir_ / "out").string()),
+            0)
+      << output();
+  EXPECT_EQ(output().find("ThreadSanitizer"), std::string::npos) << output();
+  const auto results = readResultSet(dir_ / "out");
+  ASSERT_TRUE(results.ok()) << results.error();
+  EXPECT_EQ(results->rows.size(), 4u * (4u + 1u + 1u + 1u));
+  for (const auto& row : results->rows) {
+    EXPECT_EQ(row.time_median_us.has_value(), row.status == "ok") << row.scenario << row.solver;
+  }
 }
 
 }  // namespace

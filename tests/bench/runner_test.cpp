@@ -1,5 +1,6 @@
 // The runner: failure rows from deliberately broken test-only solvers, a complete run, work-list
-// order and deduplication, derived table parameters, --jobs and --shard invariance, timing.
+// order and deduplication, derived table parameters, --jobs and --shard invariance, timing (rows
+// interleaved, even-count medians), progress counted in rows, and the one measuring function.
 // Expected row counts and derived values are computed here from the registry and geometry (an
 // arc of radius r has curvature 1/r), not read from the runner.
 #include "bench/run/runner.hpp"
@@ -15,6 +16,7 @@
 
 #include "bench/results/result_merge.hpp"
 #include "bench/results/results_io.hpp"
+#include "bench/run/measure_result.hpp"
 #include "bench/scenario/scenario_generator.hpp"
 #include "bench/scenario/scenario_loader.hpp"
 
@@ -125,7 +127,9 @@ std::string qualityCsv(std::vector<ResultRow> rows) {
     row.time_median_us = row.time_min_us = row.time_max_us = std::nullopt;
     row.repetitions = 0;
   }
-  return formatResultsCsv(rows) + formatResultsJson(ResultSet{{}, rows});
+  ResultSet set;
+  set.rows = rows;
+  return formatResultsCsv(rows) + formatResultsJson(set);
 }
 
 class RunnerTest : public ::testing::Test {
@@ -159,13 +163,13 @@ TEST_F(RunnerTest, BrokenSolversGiveFailureRowsAndTheRunIsComplete) {
       ++throws;
       EXPECT_EQ(row.status, "internal_error");
       EXPECT_NE(row.message.find("deliberate failure"), std::string::npos) << row.message;
-      EXPECT_FALSE(row.length.has_value());
+      EXPECT_FALSE(row.metrics.has_value());
     } else if (row.solver == "test-nan") {
       ++nans;
       EXPECT_EQ(row.status, "error");
       EXPECT_NE(row.message.find("non-finite"), std::string::npos) << row.message;
-      EXPECT_FALSE(row.length.has_value());
-      EXPECT_EQ(row.iterations, 3);  // diagnostics are kept on a failure row
+      EXPECT_FALSE(row.metrics.has_value());
+      EXPECT_EQ(row.summary.iterations, 3);  // the solver's facts are kept on a failure row
     } else if (row.solver == "test-wrong-dim") {
       ++wrong_dims;
       EXPECT_EQ(row.status, "error");
@@ -174,12 +178,15 @@ TEST_F(RunnerTest, BrokenSolversGiveFailureRowsAndTheRunIsComplete) {
       ++arcs;
       ASSERT_EQ(row.status, "ok") << row.message;
       // Quarter circle of radius 1: length π/2, curvature 1, bending energy κ²·L = π/2.
-      EXPECT_NEAR(*row.length, M_PI / 2, 1e-12);
-      EXPECT_NEAR(*row.max_curvature, 1.0, 1e-12);
-      EXPECT_NEAR(*row.bending_energy, M_PI / 2, 1e-9);
-      EXPECT_FALSE(row.e1.has_value());  // not defined for arcs
-      EXPECT_EQ(row.iterations, 3);
-      EXPECT_EQ(row.diagnostics_json, R"({"iterations":3})");
+      ASSERT_TRUE(row.metrics.has_value());
+      EXPECT_NEAR(row.metrics->length, M_PI / 2, 1e-12);
+      EXPECT_NEAR(row.metrics->max_curvature, 1.0, 1e-12);
+      EXPECT_NEAR(row.metrics->bending_energy, M_PI / 2, 1e-9);
+      EXPECT_FALSE(row.metrics->e1.has_value());  // not defined for arcs
+      EXPECT_EQ(row.summary.iterations, 3);
+      ASSERT_EQ(row.diagnostics.entries().size(), 1u);
+      EXPECT_EQ(std::get<std::int64_t>(*row.diagnostics.find("iterations")), 3);
+      EXPECT_EQ(row.path.segments.size(), 1u);
     }
   }
   EXPECT_EQ(throws, 4);
@@ -265,10 +272,10 @@ TEST_F(RunnerTest, DerivedTableRowsRunAfterTheirSourceAndDuplicatesRunOnce) {
   EXPECT_EQ(rows[1]->setting, "scenario[0]");
   EXPECT_EQ(rows[2]->setting, "t:A");
   EXPECT_EQ(rows[2]->params, "radius=2");
-  EXPECT_NEAR(*rows[2]->max_curvature, 0.5, 1e-15);
+  EXPECT_NEAR(rows[2]->metrics->max_curvature, 0.5, 1e-15);
   EXPECT_EQ(rows[3]->setting, "t:B");
-  EXPECT_EQ(rows[3]->params, "radius=" + formatNumber(*rows[2]->max_curvature));
-  EXPECT_NEAR(*rows[3]->max_curvature, 2.0, 1e-12);
+  EXPECT_EQ(rows[3]->params, "radius=" + formatNumber(rows[2]->metrics->max_curvature));
+  EXPECT_NEAR(rows[3]->metrics->max_curvature, 2.0, 1e-12);
   EXPECT_EQ(rows[4]->setting, "t:D");
   EXPECT_EQ(rows[4]->status, "error");
   EXPECT_EQ(rows[4]->params, "radius=unresolved");
@@ -429,6 +436,212 @@ TEST_F(RunnerTest, TimingMeasuresOkRowsOnly) {
     EXPECT_FALSE(row.time_median_us.has_value());
     EXPECT_EQ(row.repetitions, 0);
   }
+}
+
+// A solver that records, in a shared log, every solve it is asked for.
+class LoggingSolver : public TestSolver {
+ public:
+  LoggingSolver(std::string name, std::vector<std::string>& log)
+      : TestSolver(std::move(name),
+                   [this](const Problem& problem, const ParamValues&) {
+                     log_.push_back(std::string(this->name()));
+                     const auto until =
+                         std::chrono::steady_clock::now() + std::chrono::microseconds(100);
+                     while (std::chrono::steady_clock::now() < until) {
+                     }
+                     return okResult(arcPath(problem, 1.0));
+                   }),
+        log_(log) {}
+
+ private:
+  std::vector<std::string>& log_;
+};
+
+TEST_F(RunnerTest, TimingInterleavesTheRows) {
+  std::vector<std::string> log;
+  SolverRegistry registry;
+  ASSERT_TRUE(registry.add(std::make_unique<LoggingSolver>("test-a", log)).ok());
+  ASSERT_TRUE(registry.add(std::make_unique<LoggingSolver>("test-b", log)).ok());
+  RunOptions options;
+  options.repetitions = 6;
+  options.min_time_ms = 0.0;
+  const auto output = runBench(registry, generatedScenarios(1, 0), options);
+  ASSERT_TRUE(output.ok()) << output.error();
+  ASSERT_EQ(output->rows.size(), 2u);
+  for (const auto& row : output->rows) EXPECT_EQ(row.repetitions, 6) << row.solver;
+  // Each solve takes >= 100 µs, so batches are single solves: 1 quality solve, 1 calibration
+  // solve and 6 samples per row. Row after row would switch solvers 3 times (a, b | a..., b...);
+  // one sample of each row per round switches at every solve of the rounds.
+  ASSERT_EQ(log.size(), 2u * (1 + 1 + 6));
+  int switches = 0;
+  for (std::size_t i = 1; i < log.size(); ++i) switches += log[i] != log[i - 1] ? 1 : 0;
+  EXPECT_GE(switches, 2 * 6) << ::testing::PrintToString(log);
+}
+
+TEST(TimingSamples, MedianOfAnEvenCountIsTheMeanOfTheMiddleTwo) {
+  const SolveTiming even = summarizeSamples({4.0, 1.0, 3.0, 2.0});
+  EXPECT_EQ(even.median_us, 2.5);
+  EXPECT_EQ(even.min_us, 1.0);
+  EXPECT_EQ(even.max_us, 4.0);
+  EXPECT_EQ(even.samples, 4);
+  const SolveTiming odd = summarizeSamples({5.0, 1.0, 3.0});
+  EXPECT_EQ(odd.median_us, 3.0);
+  EXPECT_EQ(summarizeSamples({7.0, 9.0}).median_us, 8.0);
+}
+
+TEST_F(RunnerTest, ProgressCountsResultRowsLikeTheFinalSummary) {
+  // A table row that repeats a scenario setting (a duplicate known from the start) and a derived
+  // row that turns out to equal another table row (dropped only once its level runs).
+  const auto scenarios = generatedScenarios(2, 0);
+  TableDefinition table;
+  table.id = "t";
+  table.title = "t";
+  table.scenarios = {scenarios[0].name};
+  table.columns = {"length"};
+  TableRowDefinition same;
+  same.label = "same";
+  same.solver = "test-arc";
+  TableRowDefinition radius_one;
+  radius_one.label = "radius one";
+  radius_one.solver = "test-arc";
+  radius_one.params = {{"radius", 1.0}};
+  TableRowDefinition derived;
+  derived.label = "derived";
+  derived.solver = "test-arc";
+  derived.derived["radius"] = {"same", "max_curvature", "reciprocal"};  // 1/1: "radius one"
+  table.rows = {same, radius_one, derived};
+  RunOptions options;
+  options.solvers = {"test-arc", "test-throws"};
+  options.tables = {table};
+  options.repetitions = 1;
+  options.min_time_ms = 0.0;
+  struct Call {
+    std::string phase;
+    std::size_t done, total;
+  };
+  std::vector<Call> calls;
+  const auto output = runBench(registry_, scenarios, options,
+                               [&](std::string_view phase, std::size_t done, std::size_t total) {
+                                 calls.push_back({std::string(phase), done, total});
+                               });
+  ASSERT_TRUE(output.ok()) << output.error();
+  // test-arc and test-throws on each scenario, and "radius one" on the first.
+  ASSERT_EQ(output->rows.size(), 5u);
+  std::size_t ok_rows = 0;
+  for (const auto& row : output->rows) ok_rows += row.status == "ok" ? 1 : 0;
+  std::vector<Call> quality, timing;
+  for (const auto& call : calls) (call.phase == "quality" ? quality : timing).push_back(call);
+  ASSERT_FALSE(quality.empty());
+  for (std::size_t i = 0; i < quality.size(); ++i) {
+    EXPECT_LE(quality[i].done, quality[i].total);
+    if (i > 0) {
+      EXPECT_GE(quality[i].done, quality[i - 1].done);
+    }
+  }
+  EXPECT_EQ(quality.front().total, 6u);  // before the derived row turned out a duplicate
+  EXPECT_EQ(quality.back().done, output->rows.size());
+  EXPECT_EQ(quality.back().total, output->rows.size());
+  ASSERT_EQ(timing.size(), ok_rows);
+  EXPECT_EQ(timing.back().done, ok_rows);
+  EXPECT_EQ(timing.back().total, ok_rows);
+}
+
+// Timing on with several quality threads: under ThreadSanitizer (the tsan preset) this must run
+// without a report; anywhere, the rows equal the serial run's.
+TEST_F(RunnerTest, ParallelQualityPassWithTimingMatchesTheSerialRun) {
+  const auto scenarios = generatedScenarios(3, 1);
+  RunOptions options;
+  options.solvers = {"composite", "dubins", "test-arc", "test-throws", "test-nan"};
+  options.repetitions = 2;
+  options.min_time_ms = 0.0;
+  options.jobs = 2;
+  const auto parallel = runBench(registry_, scenarios, options);
+  options.jobs = 1;
+  const auto serial = runBench(registry_, scenarios, options);
+  ASSERT_TRUE(parallel.ok() && serial.ok());
+  EXPECT_EQ(qualityCsv(parallel->rows), qualityCsv(serial->rows));
+  for (const auto& row : parallel->rows) {
+    EXPECT_EQ(row.time_median_us.has_value(), row.status == "ok") << row.solver;
+    if (row.status == "ok") {
+      EXPECT_GE(row.repetitions, 2);
+    }
+  }
+}
+
+Problem arcProblem() {
+  return generatedScenarios(1, 0).front();
+}
+
+TEST_F(RunnerTest, MeasuringASolveJudgesThePathAndFillsTheSummary) {
+  const Problem problem = arcProblem();
+  const Solver& arc = *registry_.find("test-arc");
+  const auto identity = [&] { return identityRow(arc, problem, "radius=1", "label"); };
+
+  // An ok answer: measured; the summary's empty fields come from the diagnostics keys.
+  Result good = okResult(arcPath(problem, 1.0));
+  good.diagnostics.set("evaluations", std::int64_t{9});
+  good.diagnostics.set("objective", 0.75);
+  ResultRow row = measureResult(problem, good, identity());
+  ASSERT_EQ(row.status, "ok") << row.message;
+  ASSERT_TRUE(row.metrics.has_value());
+  EXPECT_EQ(row.metrics->length, computeMetrics(good.path, problem).length);
+  EXPECT_EQ(row.summary.iterations, 3);
+  EXPECT_EQ(row.summary.evaluations, 9);
+  EXPECT_EQ(row.summary.objective, 0.75);
+  EXPECT_EQ(row.setting, "label");
+  EXPECT_EQ(row.dim, problem.dim);
+
+  // A summary the solver filled wins over the diagnostics.
+  good.summary.iterations = 2;
+  good.summary.path_kind = PathKind::kAnswer;
+  row = measureResult(problem, good, identity());
+  EXPECT_EQ(row.summary.iterations, 2);
+  EXPECT_EQ(row.summary.path_kind, PathKind::kAnswer);
+
+  // "ok" with a path that cannot be an answer: an error row without metrics, path kept.
+  Result empty = okResult(Path{problem.dim, {}});
+  row = measureResult(problem, empty, identity());
+  EXPECT_EQ(row.status, "error");
+  EXPECT_NE(row.message.find("test-arc reported ok but the path has no segment"), std::string::npos)
+      << row.message;
+  EXPECT_FALSE(row.metrics.has_value());
+  Path zero_radius = arcPath(problem, 1.0);
+  std::get<ArcSegment>(zero_radius.segments[0]).radius = 0.0;
+  row = measureResult(problem, okResult(zero_radius), identity());
+  EXPECT_EQ(row.status, "error");
+  EXPECT_NE(row.message.find("has radius 0"), std::string::npos) << row.message;
+
+  // A failure is recorded as returned, path (a last iterate) included, and not measured.
+  Result failed = Result::failure(SolveStatus::kNotConverged, "stopped");
+  failed.path = arcPath(problem, 1.0);
+  failed.summary.path_kind = PathKind::kLastIterate;
+  row = measureResult(problem, failed, identity());
+  EXPECT_EQ(row.status, "not_converged");
+  EXPECT_EQ(row.message, "stopped");
+  EXPECT_FALSE(row.metrics.has_value());
+  EXPECT_EQ(row.path.segments.size(), 1u);
+  EXPECT_EQ(row.summary.path_kind, PathKind::kLastIterate);
+}
+
+TEST(ResultMerge, RefusesTwoShardsHoldingTheSameScenario) {
+  ResultSet first, second;
+  first.header.corpus_version = second.header.corpus_version = "sha256:x";
+  first.header.shard = "1/2";
+  second.header.shard = "2/2";
+  ResultRow row;
+  row.scenario = "shared";
+  row.solver = "composite";
+  row.status = "ok";
+  first.rows = {row};
+  second.rows = {row};
+  second.rows[0].solver = "dubins";  // even with other solvers: a scenario belongs to one shard
+  const auto merged = mergeShards({first, second}, "merge");
+  ASSERT_FALSE(merged.ok());
+  EXPECT_NE(merged.error().find("scenario 'shared' is in shard 1/2 and in shard 2/2"),
+            std::string::npos)
+      << merged.error();
+  second.rows[0].scenario = "other";
+  EXPECT_TRUE(mergeShards({first, second}, "merge").ok());
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // hand-computed control points, and every bad input of the format's list rejected with a message
 // that names the file, the field, the value and the rule.
 #include "bench/scenario/scenario_loader.hpp"
+#include "bench/scenario/corpus.hpp"
 #include "support/points.hpp"
 #include "support/temp_dir.hpp"
 
@@ -483,25 +484,15 @@ TEST(ScenarioFiles, LoadNamesTheFileInErrors) {
   EXPECT_NE(missing.error().find("absent.json: cannot read"), std::string::npos);
 }
 
-TEST(ScenarioFiles, ListsJsonFilesSortedByName) {
-  TempDir dir;
-  dir.write("b.json", "{}");
-  dir.write("a.json", "{}");
-  dir.write("notes.txt", "x");
-  std::filesystem::create_directories(dir.path() / "sub.json");
-  const auto files = listScenarioFiles(dir.path());
-  ASSERT_EQ(files.size(), 2u);
-  EXPECT_EQ(files[0].filename(), "a.json");
-  EXPECT_EQ(files[1].filename(), "b.json");
-  EXPECT_TRUE(listScenarioFiles(dir.path() / "absent").empty());
-}
-
 TEST(ScenarioFiles, EveryCorpusScenarioLoads) {
-  const auto files =
-      listScenarioFiles(std::filesystem::path(SMOOTHBENCH_SOURCE_DIR) / "data" / "scenarios");
+  std::vector<std::string> unlisted;
+  const auto files = collectCorpusFiles(
+      {std::filesystem::path(SMOOTHBENCH_SOURCE_DIR) / "data" / "scenarios"}, unlisted);
+  ASSERT_TRUE(unlisted.empty());
   ASSERT_FALSE(files.empty());
   int examples = 0;
-  for (const auto& file : files) {
+  for (const auto& corpus_file : files) {
+    const auto& file = corpus_file.file;
     auto problem = loadScenarioFile(file);
     ASSERT_TRUE(problem.ok()) << problem.error();
     if (file.stem().string().rfind("ex-", 0) == 0) {

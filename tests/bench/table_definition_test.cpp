@@ -8,8 +8,9 @@
 #include <filesystem>
 #include <string>
 
-#include "bench/scenario/scenario_loader.hpp"
+#include "bench/scenario/corpus.hpp"
 #include "solvers/solver_registry.hpp"
+#include "support/result_rows.hpp"
 
 namespace smoothbench {
 namespace {
@@ -64,8 +65,8 @@ TEST(TableDefinition, ParseErrorsNameFileFieldAndValue) {
     std::string text, expected;
   };
   const Case cases[] = {
-      {"{", "t.json: not valid JSON"},
-      {"[]", "t.json: the top level must be a JSON object"},
+      {"{", "t.json: malformed JSON"},
+      {"[]", "t.json: top level = []: must be a JSON object"},
       {variant("\"id\": \"t1\"", "\"id\": \"T 1\""), "field 'id' = \"T 1\""},
       {variant("\"title\": \"T\"", "\"kind\": \"bar\""), "field 'kind' = \"bar\""},
       {variant("\"notes\"", "\"nodes\""), "field 'nodes' = \"n\": unknown key"},
@@ -75,7 +76,9 @@ TEST(TableDefinition, ParseErrorsNameFileFieldAndValue) {
       {variant("\"solver\": \"dubins\"", "\"solver\": 3"), "field 'rows[1].solver' = 3"},
       {variant("\"label\": \"C\"", "\"label\": \"A\""), "field 'rows[2].label' = \"A\""},
       {variant("\"w1\": 1,", "\"w1\": [1],"), "field 'rows[0].params.w1' = [1]"},
-      {variant("\"w1\": 1,", "\"w1\": 1e999,"), "t.json: not valid JSON"},
+      {variant("\"w1\": 1,", "\"w1\": 1e999,"),
+       "t.json: field 'rows[0].params.w1' = 1e999: must be a finite number"},
+      {variant("\"rows\": [", "\"rowz\": ["), "field 'rowz' = [{\"label\""},
       {variant("\"transform\": \"reciprocal\"", "\"transform\": \"square\""),
        "field 'rows[1].params.radius.transform' = \"square\""},
       {variant("\"metric\": \"max_curvature\"", "\"metric\": \"colour\""),
@@ -128,14 +131,7 @@ TEST(TableDefinition, ValidationRejectsUnknownSolversScenariosRowsAndCycles) {
 
 ResultRow okRow(const std::string& scenario, const std::string& solver, const std::string& params,
                 double max_curvature) {
-  ResultRow row;
-  row.scenario = scenario;
-  row.solver = solver;
-  row.params = params;
-  row.status = "ok";
-  row.max_curvature = max_curvature;
-  row.length = 6.0;
-  return row;
+  return testing::okRow(scenario, solver, params, 6.0, max_curvature);
 }
 
 TEST(TableDefinition, DerivedParametersComeFromTheNamedRowOfTheSameScenario) {
@@ -160,7 +156,7 @@ TEST(TableDefinition, DerivedParametersComeFromTheNamedRowOfTheSameScenario) {
   // The dependency failed: the error says so, and the dependent row has no result by params.
   results[1].status = "not_converged";
   results[1].message = "stopped";
-  results[1].max_curvature.reset();
+  results[1].metrics.reset();
   auto failed = resolveRowSettings(table, table.rows[1], "s2", results);
   ASSERT_FALSE(failed.ok());
   EXPECT_NE(failed.error().find("row 'A' failed (not_converged: stopped)"), std::string::npos)
@@ -183,11 +179,9 @@ TEST(TableDefinition, DerivedParametersComeFromTheNamedRowOfTheSameScenario) {
 TEST(TableDefinition, CommittedTablesValidateAgainstBuiltinSolversAndCorpus) {
   const std::filesystem::path root = SMOOTHBENCH_SOURCE_DIR;
   std::vector<std::string> names;
-  for (const auto& file : listScenarioFiles(root / "data" / "scenarios")) {
-    auto problem = loadScenarioFile(file);
-    ASSERT_TRUE(problem.ok()) << problem.error();
-    names.push_back(problem->name);
-  }
+  const Corpus corpus = loadCorpus({root / "data" / "scenarios"});
+  ASSERT_TRUE(corpus.bad_files.empty());
+  for (const auto& problem : corpus.scenarios) names.push_back(problem.name);
   auto tables = loadTableDefinitions(root / "data" / "tables");
   ASSERT_TRUE(tables.ok()) << tables.error();
   std::vector<std::string> ids;

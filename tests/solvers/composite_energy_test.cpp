@@ -24,6 +24,7 @@ namespace smoothbench {
 namespace {
 
 using testing::exactMinimizer;
+using testing::relativeError;
 using testing::WideControlPoints;
 
 MovableMask bit(int i) {
@@ -62,19 +63,6 @@ double compositeEnergy(const ControlPoints& points, const CompositeWeights& weig
     if (weights.w[k - 1] != 0.0) energy += weights.w[k - 1] * internalEnergy(points, k);
   }
   return energy;
-}
-
-/// max |a − b| over all coordinates, divided by max |b|.
-double relativeError(const ControlPoints& a, const WideControlPoints& b) {
-  long double error = 0.0L;
-  long double scale = 0.0L;
-  for (int i = 0; i < b.rows(); ++i) {
-    for (int c = 0; c < b.cols(); ++c) {
-      error = std::max(error, std::fabs(static_cast<long double>(a(i, c)) - b(i, c)));
-      scale = std::max(scale, std::fabs(b(i, c)));
-    }
-  }
-  return static_cast<double>(error / scale);
 }
 
 double accuracyTarget(int n) {

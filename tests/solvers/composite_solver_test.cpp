@@ -18,6 +18,7 @@ namespace smoothbench {
 namespace {
 
 using testing::point;
+using testing::relativeError;
 
 Problem planarProblem() {
   Problem problem;
@@ -50,19 +51,6 @@ std::int64_t integerDiagnostic(const Result& result, std::string_view key) {
     return -1;
   }
   return std::get<std::int64_t>(*value);
-}
-
-/// max |a − b| / max |b| over all coordinates.
-double relativeError(const ControlPoints& a, const testing::WideControlPoints& b) {
-  long double error = 0.0L;
-  long double scale = 0.0L;
-  for (int i = 0; i < b.rows(); ++i) {
-    for (int c = 0; c < b.cols(); ++c) {
-      error = std::max(error, std::fabs(static_cast<long double>(a(i, c)) - b(i, c)));
-      scale = std::max(scale, std::fabs(b(i, c)));
-    }
-  }
-  return static_cast<double>(error / scale);
 }
 
 /// The fixed points by the scenario semantics, written out here independently of bezierTemplate:

@@ -5,7 +5,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <numeric>
 #include <vector>
 
@@ -62,6 +64,19 @@ inline BigMatrix scaledEnergyMatrix(int n, int k) {
 }
 
 using WideControlPoints = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+
+/// max |a − b| over all coordinates, divided by max |b|.
+inline double relativeError(const ControlPoints& a, const WideControlPoints& b) {
+  long double error = 0.0L;
+  long double scale = 0.0L;
+  for (int i = 0; i < b.rows(); ++i) {
+    for (int c = 0; c < b.cols(); ++c) {
+      error = std::max(error, std::fabs(static_cast<long double>(a(i, c)) - b(i, c)));
+      scale = std::max(scale, std::fabs(b(i, c)));
+    }
+  }
+  return static_cast<double>(error / scale);
+}
 
 /// The exact minimizer of Σ w_k E_k over the movable rows of `points` (fixed rows are read), for
 /// weights and coordinates taken as the exact values of the given doubles. Returns all rows,

@@ -12,25 +12,20 @@
 #include <vector>
 
 #include "baselines/builtin_solvers.hpp"
+#include "bench/scenario/corpus.hpp"
 #include "bench/scenario/scenario_loader.hpp"
 #include "solvers/composite_energy.hpp"
 #include "solvers/exact_functionals.hpp"
 #include "solvers/problem.hpp"
 #include "solvers/solver.hpp"
 #include "solvers/solver_registry.hpp"
+#include "support/points.hpp"
 
 namespace smoothbench::testing {
 
-inline Point point2(double x, double y) {
-  Point p(2);
-  p << x, y;
-  return p;
-}
-
-inline Point point3(double x, double y, double z) {
-  Point p(3);
-  p << x, y, z;
-  return p;
+/// Distance between the problem's start and goal positions (the natural length scale).
+inline double chord(const Problem& problem) {
+  return (problem.goal.position - problem.start.position).norm();
 }
 
 inline Problem poseProblem(std::string name, int degree, Point start, double start_yaw,
@@ -51,14 +46,14 @@ inline Problem poseProblem(std::string name, int degree, Point start, double sta
 /// The typical pose pairs used across tests (2D and 3D, degrees 5..10).
 inline std::vector<Problem> testProblems() {
   std::vector<Problem> problems;
-  problems.push_back(poseProblem("2d_deg6", 6, point2(0, 0), 0, 0, point2(10, 5), 30, 0));
-  problems.push_back(poseProblem("3d_deg7", 7, point3(0, 0, 0), 0, 0, point3(10, 5, 3), 30, 10));
-  problems.push_back(poseProblem("2d_deg10_turn", 10, point2(0, 0), 90, 0, point2(8, -2), -45, 0));
+  problems.push_back(poseProblem("2d_deg6", 6, point(0, 0), 0, 0, point(10, 5), 30, 0));
+  problems.push_back(poseProblem("3d_deg7", 7, point(0, 0, 0), 0, 0, point(10, 5, 3), 30, 10));
+  problems.push_back(poseProblem("2d_deg10_turn", 10, point(0, 0), 90, 0, point(8, -2), -45, 0));
   Problem zero_curvature =
-      poseProblem("3d_deg8_zero_curvature", 8, point3(1, 2, 0), 45, 5, point3(-6, 9, 4), 150, -10);
+      poseProblem("3d_deg8_zero_curvature", 8, point(1, 2, 0), 45, 5, point(-6, 9, 4), 150, -10);
   zero_curvature.end_curvature_zero = true;
   problems.push_back(zero_curvature);
-  problems.push_back(poseProblem("2d_deg5", 5, point2(0, 0), -20, 0, point2(6, 3), 60, 0));
+  problems.push_back(poseProblem("2d_deg5", 5, point(0, 0), -20, 0, point(6, 3), 60, 0));
   return problems;
 }
 
@@ -68,8 +63,9 @@ inline std::vector<Problem> corpusProblems() {
   const std::filesystem::path directory =
       std::filesystem::path(SMOOTHBENCH_SOURCE_DIR) / "data" / "scenarios";
   if (!std::filesystem::is_directory(directory)) return problems;
-  for (const auto& file : listScenarioFiles(directory)) {
-    auto problem = loadScenarioFile(file);
+  std::vector<std::string> unreadable;
+  for (const auto& file : collectCorpusFiles({directory}, unreadable)) {
+    auto problem = loadScenarioFile(file.file);
     if (!problem) continue;
     if (!bezierTemplate(*problem)) continue;  // not a single-Bézier problem for these solvers
     problems.push_back(std::move(problem).value());

@@ -1,6 +1,10 @@
-// JSON writers: the documented shapes, null for non-finite numbers, and doubles that read back
-// bit for bit.
-#include "bench/results/json_writer.hpp"
+// JSON writers: the documented shapes, the strings "nan", "inf", "-inf" for non-finite numbers
+// (null only for an absent value), and doubles that read back bit for bit.
+#include "bench/io/json_output.hpp"
+
+#include "bench/io/path_json.hpp"
+#include "bench/io/solver_json.hpp"
+#include "bench/results/result_schema.hpp"
 #include "support/points.hpp"
 
 #include <gtest/gtest.h>
@@ -35,11 +39,19 @@ TEST(JsonWriter, DoublesReadBackBitForBit) {
   EXPECT_EQ(numberToJson(0.1).dump(), "0.1");  // shortest form, not 17 digits
 }
 
-TEST(JsonWriter, NonFiniteBecomesNull) {
-  EXPECT_TRUE(numberToJson(std::nan("")).is_null());
-  EXPECT_TRUE(numberToJson(std::numeric_limits<double>::infinity()).is_null());
+TEST(JsonWriter, NonFiniteBecomesAStringAndAbsentNull) {
+  EXPECT_EQ(numberToJson(std::nan("")), "nan");
+  EXPECT_EQ(numberToJson(std::numeric_limits<double>::infinity()), "inf");
+  EXPECT_EQ(numberToJson(-std::numeric_limits<double>::infinity()), "-inf");
   EXPECT_TRUE(numberToJson(std::optional<double>{}).is_null());
-  EXPECT_EQ(pointToJson(point(1, std::nan(""))).dump(), "[1.0,null]");
+  EXPECT_EQ(pointToJson(point(1, std::nan(""))).dump(), "[1.0,\"nan\"]");
+  // The reader takes back exactly these three strings, and nothing else, as numbers.
+  for (const char* text : {"nan", "inf", "-inf"}) {
+    const double value = *nonFiniteFromText(text);
+    EXPECT_EQ(numberToJson(value), text);
+  }
+  EXPECT_FALSE(nonFiniteFromText("NaN").has_value());
+  EXPECT_FALSE(nonFiniteFromText("infinity").has_value());
 }
 
 TEST(JsonWriter, SegmentShapes) {
@@ -68,20 +80,35 @@ TEST(JsonWriter, MetricsDiagnosticsAndParams) {
   m.length = 2.5;
   m.e1 = 4.0;
   m.curvature_jumps = 2;
+  m.start_heading_error_deg = std::nan("");  // a tangent that vanishes
   const OutputJson metrics = metricsToJson(m);
   EXPECT_EQ(metrics["length"], 2.5);
   EXPECT_EQ(metrics["e1"], 4.0);
   EXPECT_TRUE(metrics["e2"].is_null());
   EXPECT_TRUE(metrics["min_speed"].is_null());
   EXPECT_EQ(metrics["curvature_jumps"], 2);
-  EXPECT_EQ(metrics.begin().key(), "length");  // documented order
+  EXPECT_EQ(metrics["start_heading_error_deg"], "nan");
+  EXPECT_EQ(metrics.begin().key(), "length");  // column order
 
   Diagnostics d;
   d.set("zeta", std::int64_t{3});
   d.set("alpha", 0.5);
   d.set("code", std::string("SUCCESS"));
-  EXPECT_EQ(diagnosticsToJson(d).dump(), R"({"zeta":3,"alpha":0.5,"code":"SUCCESS"})");
+  d.set("residual", std::nan(""));
+  EXPECT_EQ(diagnosticsToJson(d).dump(),
+            R"({"zeta":3,"alpha":0.5,"code":"SUCCESS","residual":"nan"})");
   EXPECT_EQ(diagnosticsToJson(Diagnostics{}).dump(), "{}");
+  // Read back in the same order, integers as integers; null (how NaN was written before) is NaN.
+  const InputJson document =
+      InputJson::parse(R"({"zeta":3,"alpha":0.5,"code":"SUCCESS","residual":"nan","old":null})");
+  const auto back = readDiagnostics(JsonCursor(document, "d"));
+  ASSERT_TRUE(back.ok()) << back.error();
+  ASSERT_EQ(back->entries().size(), 5u);
+  EXPECT_EQ(back->entries()[0].first, "zeta");
+  EXPECT_EQ(std::get<std::int64_t>(back->entries()[0].second), 3);
+  EXPECT_EQ(std::get<std::string>(back->entries()[2].second), "SUCCESS");
+  EXPECT_TRUE(std::isnan(std::get<double>(back->entries()[3].second)));
+  EXPECT_TRUE(std::isnan(std::get<double>(back->entries()[4].second)));
 
   const ParamSettings settings{{"w2", 0.8}, {"w1", 0.2}, {"mode", std::string("hermite")}};
   EXPECT_EQ(paramsToJson(settings).dump(), R"({"mode":"hermite","w1":0.2,"w2":0.8})");
@@ -89,7 +116,7 @@ TEST(JsonWriter, MetricsDiagnosticsAndParams) {
 
   // A plain (sorted) nlohmann::json can take the ordered output.
   const nlohmann::json plain = diagnosticsToJson(d);
-  EXPECT_EQ(plain.dump(), R"({"alpha":0.5,"code":"SUCCESS","zeta":3})");
+  EXPECT_EQ(plain.dump(), R"({"alpha":0.5,"code":"SUCCESS","residual":"nan","zeta":3})");
 }
 
 TEST(JsonWriter, OneMemberPerLine) {

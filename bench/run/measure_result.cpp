@@ -1,0 +1,127 @@
+#include "bench/run/measure_result.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <exception>
+#include <variant>
+
+#include "bench/measure/metrics.hpp"
+#include "bench/results/result_schema.hpp"
+#include "solvers/parameters.hpp"
+
+namespace smoothbench {
+namespace {
+
+std::optional<long> integerDiagnostic(const Diagnostics& diagnostics, std::string_view key) {
+  const DiagnosticValue* value = diagnostics.find(key);
+  if (!value) return std::nullopt;
+  if (const auto* integer = std::get_if<std::int64_t>(value)) return static_cast<long>(*integer);
+  if (const auto* real = std::get_if<double>(value)) {
+    if (std::isfinite(*real) && std::floor(*real) == *real) return static_cast<long>(*real);
+  }
+  return std::nullopt;
+}
+
+std::optional<double> realDiagnostic(const Diagnostics& diagnostics, std::string_view key) {
+  const DiagnosticValue* value = diagnostics.find(key);
+  if (!value) return std::nullopt;
+  if (const auto* integer = std::get_if<std::int64_t>(value)) return static_cast<double>(*integer);
+  if (const auto* real = std::get_if<double>(value)) return *real;
+  return std::nullopt;
+}
+
+void fillSummary(const Result& result, SolveSummary& summary) {
+  summary = result.summary;
+  if (!summary.iterations) summary.iterations = integerDiagnostic(result.diagnostics, "iterations");
+  if (!summary.evaluations) {
+    summary.evaluations = integerDiagnostic(result.diagnostics, "evaluations");
+  }
+  if (!summary.objective) summary.objective = realDiagnostic(result.diagnostics, "objective");
+}
+
+}  // namespace
+
+ResultRow identityRow(const Solver& solver, const Problem& problem, std::string params,
+                      std::string setting_label) {
+  ResultRow row;
+  row.scenario = problem.name;
+  row.solver = std::string(solver.name());
+  row.params = std::move(params);
+  row.setting = std::move(setting_label);
+  row.dim = problem.dim;
+  row.degree = problem.degree;
+  row.tags = fmt::format("{}", fmt::join(problem.tags, " "));
+  return row;
+}
+
+std::string pathDefect(const Path& path, const Problem& problem) {
+  if (path.empty()) return "the path has no segment";
+  if (path.dim != problem.dim) {
+    return fmt::format("the path has dim {}, the scenario {}", path.dim, problem.dim);
+  }
+  for (std::size_t i = 0; i < path.segments.size(); ++i) {
+    const Segment& segment = path.segments[i];
+    const std::string where = fmt::format("segment {} ({})", i, segmentTypeName(segment));
+    if (segmentDim(segment) != problem.dim) {
+      return fmt::format("{} has dim {}", where, segmentDim(segment));
+    }
+    if (const auto* bezier = std::get_if<BezierSegment>(&segment)) {
+      const auto& points = bezier->curve.controlPoints();
+      if (points.rows() < 2) return where + " has fewer than 2 control points";
+      if (!points.allFinite()) return where + " has a non-finite control point";
+    } else if (const auto* arc = std::get_if<ArcSegment>(&segment)) {
+      if (!arc->center.allFinite() || !std::isfinite(arc->radius) ||
+          !std::isfinite(arc->start_angle) || !std::isfinite(arc->sweep) ||
+          !std::isfinite(arc->climb)) {
+        return where + " has a non-finite value";
+      }
+      if (!(arc->radius > 0.0)) return where + " has radius " + formatNumber(arc->radius);
+    } else if (const auto* line = std::get_if<LineSegment>(&segment)) {
+      if (!line->start.allFinite() || !line->end.allFinite()) {
+        return where + " has a non-finite end";
+      }
+    }
+  }
+  return "";
+}
+
+ResultRow measureResult(const Problem& problem, Result result, ResultRow row) {
+  try {
+    row.status = std::string(statusName(result.status));
+    row.message = result.message;
+    fillSummary(result, row.summary);
+    row.diagnostics = std::move(result.diagnostics);
+    row.path = std::move(result.path);
+  } catch (const std::exception& e) {
+    row.status = "error";
+    row.message = std::string("recording the result failed: ") + e.what();
+    return row;
+  }
+  if (row.status != statusName(SolveStatus::kOk)) return row;
+  const std::string defect = pathDefect(row.path, problem);
+  if (!defect.empty()) {
+    row.status = "error";
+    row.message = row.solver + " reported ok but " + defect +
+                  (row.message.empty() ? "" : " (solver message: " + row.message + ")");
+    return row;
+  }
+  try {
+    PathMetrics metrics = computeMetrics(row.path, problem);
+    if (const std::string_view bad = failedMetric(metrics); !bad.empty()) {
+      row.status = "error";
+      row.message = fmt::format("metric '{}' of the {} path is NaN", bad, row.solver);
+      return row;
+    }
+    row.metrics = std::move(metrics);
+  } catch (const std::exception& e) {
+    row.status = "error";
+    row.message = std::string("computing the metrics failed: ") + e.what();
+  } catch (...) {
+    row.status = "error";
+    row.message = "computing the metrics failed with an unknown exception";
+  }
+  return row;
+}
+
+}  // namespace smoothbench

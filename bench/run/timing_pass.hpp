@@ -1,0 +1,43 @@
+// The timing pass: after the quality pass, on one thread with nothing else running, every row
+// whose status is ok is timed around Solver::solve() alone (problem loading, parameter checks and
+// metrics are outside), as kTimingMethod says. The rows are interleaved, so that the times of
+// different rows (the report's speed-up ratios) are taken over the same minutes of a drifting
+// machine, not minutes apart.
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+#include "bench/run/run_options.hpp"
+#include "bench/run/work_list.hpp"
+
+namespace smoothbench {
+
+inline constexpr std::string_view kTimingMethod =
+    "std::chrono::steady_clock around solve() only, one solve at a time on one thread after the "
+    "quality pass, the result kept from the optimizer by benchmark::DoNotOptimize; per row, "
+    "warm-up and calibration: solves in batches of 1, 2, 4, ... until one batch takes >= 20 us "
+    "(that batch size b is then kept, so a sample is never shorter than ~20 us, far above the "
+    "clock's resolution and read cost); then rounds over all rows, one sample of b solves of each "
+    "row per round (rows interleaved, so their times are taken over the same period), until every "
+    "row has at least `repetitions` samples and at least min_time of measured time; "
+    "time_median_us/min/max are per-solve times (sample / b) over the samples (median of an even "
+    "count: mean of the two middle ones), repetitions = number of samples; rows that are not ok "
+    "are not timed";
+
+struct SolveTiming {
+  double median_us = 0.0;
+  double min_us = 0.0;
+  double max_us = 0.0;
+  int samples = 0;
+};
+
+/// Median, minimum, maximum and count of per-solve sample times (microseconds; non-empty).
+SolveTiming summarizeSamples(std::vector<double> per_solve_us);
+
+/// Times every ok row of `work` that was solved (item.values) and stores the timing columns.
+/// `repetitions` >= 1.
+void runTimingPass(WorkList& work, int repetitions, double min_time_ms,
+                   const RunProgress& progress);
+
+}  // namespace smoothbench

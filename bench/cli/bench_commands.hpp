@@ -1,9 +1,9 @@
-// The bench-run subcommands (each in its own file, added to the application in bench/main.cpp):
-//   run      bench/command_run.cpp      run solvers over a corpus, write results (+ report)
-//   merge    bench/command_merge.cpp    join shard outputs into one result set
-//   compare  bench/command_compare.cpp  list changes between two result sets (regression mode)
-//   generate bench/command_generate.cpp write a seeded family of scenario files
-// Conventions (exit codes, one-line errors) are those of bench/commands.hpp.
+// The bench-run subcommands (each in its own file, added to the application in bench/cli/main.cpp):
+//   run      bench/cli/command_run.cpp      run solvers over a corpus, write results (+ report)
+//   merge    bench/cli/command_merge.cpp    join shard outputs into one result set
+//   compare  bench/cli/command_compare.cpp  list changes between two result sets (regression mode)
+//   generate bench/cli/command_generate.cpp write a seeded family of scenario files
+// Conventions (exit codes, one-line errors) are those of bench/cli/commands.hpp.
 #pragma once
 
 namespace CLI {

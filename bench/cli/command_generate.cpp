@@ -1,10 +1,12 @@
 // `smoothbench generate --family NAME --count N --seed S --out DIR`: a seeded family of scenario
-// files (bench/scenario_generator.hpp); the same arguments give the same files everywhere.
+// files (bench/scenario/scenario_generator.hpp); the same arguments give the same files everywhere.
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "bench/cli/bench_commands.hpp"
 #include "bench/cli/commands.hpp"
@@ -38,8 +40,7 @@ int runGenerate(const GenerateOptions& options) {
 
 void addGenerateCommand(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<GenerateOptions>();
-  std::string families;
-  for (const auto& name : scenarioFamilies()) families += (families.empty() ? "" : ", ") + name;
+  const std::string families = fmt::format("{}", fmt::join(scenarioFamilies(), ", "));
   CLI::App* command =
       app.add_subcommand("generate", "Write a seeded family of generated scenario files");
   command->add_option("--family", options->family, "Family: " + families)->required();

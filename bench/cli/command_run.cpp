@@ -1,6 +1,6 @@
-// `smoothbench run`: every selected solver over a corpus, measured the same way (bench/runner.hpp),
-// written to results.csv and results.json, then the report. Bad corpus files are reported by name
-// and skipped; the exit code is non-zero at the end when there were any.
+// `smoothbench run`: every selected solver over a corpus, measured the same way
+// (bench/run/runner.hpp), written to results.csv and results.json, then the report. Bad corpus
+// files are reported by name and skipped; the exit code is non-zero at the end when there were any.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>

@@ -1,5 +1,5 @@
-// smoothbench: the command line. Each subcommand is one file (bench/command_<name>.cpp, declared
-// in bench/commands.hpp); adding one is one more add...Command line below.
+// smoothbench: the command line. Each subcommand is one file (bench/cli/command_<name>.cpp,
+// declared in bench/cli/commands.hpp); adding one is one more add...Command line below.
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <string>

@@ -1,6 +1,7 @@
-// `smoothbench report --in DIR [--out DIR] [--tables DIR]` (bench/command_report.cpp): reads
-// DIR/results.json and writes report.md, the table CSVs and figures (bench/reporter.hpp) into
-// DIR, or into --out. Conventions (exit codes, one-line errors) are those of bench/commands.hpp.
+// `smoothbench report --in DIR [--out DIR] [--tables DIR]` (bench/cli/command_report.cpp): reads
+// DIR/results.json and writes report.md, the table CSVs and figures (bench/report/reporter.hpp)
+// into DIR, or into --out. Conventions (exit codes, one-line errors) are those of
+// bench/cli/commands.hpp.
 #pragma once
 
 namespace CLI {

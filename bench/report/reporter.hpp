@@ -1,7 +1,7 @@
 // The report of a bench run: report.md with the paper's Tables 1–4 mirrored (our numbers beside
 // the paper's), the composite solver's speed-up over exact-bending and exact-length measured in
 // the same run, a corpus-wide paired comparison, the weight sweep and a list of failure rows;
-// CSV files of every table; SVG figures (bench/svg_figure.hpp) under figures/.
+// CSV files of every table; SVG figures (bench/report/svg_figure.hpp) under figures/.
 //
 // Files written into out_dir: report.md, <table id>.csv for every table definition (the sweep
 // too), paired.csv, failures.csv, figures/*.svg. Every file is written atomically (temporary file

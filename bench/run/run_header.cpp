@@ -7,6 +7,9 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include "bench/build_info.hpp"
 
@@ -87,22 +90,19 @@ std::string currentCommandLine(const std::string& fallback) {
   std::ifstream in("/proc/self/cmdline", std::ios::binary);
   std::string raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (raw.empty()) return fallback;
-  std::string line;
-  std::size_t start = 0;
-  bool first = true;
-  while (start < raw.size()) {
+  std::vector<std::string> arguments;
+  for (std::size_t start = 0; start < raw.size();) {
     std::size_t end = raw.find('\0', start);
     if (end == std::string::npos) end = raw.size();
     std::string argument = raw.substr(start, end - start);
-    if (first) {
+    if (arguments.empty()) {
       argument = std::filesystem::path(argument).filename().string();  // not the build path
-      first = false;
     }
-    if (!line.empty()) line += ' ';
-    line += argument.find_first_of(" '\"") == std::string::npos ? argument : shellQuote(argument);
+    arguments.push_back(argument.find_first_of(" '\"") == std::string::npos ? argument
+                                                                            : shellQuote(argument));
     start = end + 1;
   }
-  return line;
+  return fmt::format("{}", fmt::join(arguments, " "));
 }
 
 RunHeader makeRunHeader() {

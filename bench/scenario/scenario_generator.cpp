@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <random>
 
+#include <fmt/format.h>
+
 #include "bench/io/atomic_write.hpp"
 #include "solvers/parameters.hpp"
 
@@ -67,9 +69,8 @@ Expected<GeneratedScenario> generateScenario(const std::string& family, std::uin
                                              int index) {
   const bool spatial = family == "random-3d";
   if (family != "random-2d" && !spatial) {
-    std::string known;
-    for (const auto& name : scenarioFamilies()) known += (known.empty() ? "" : ", ") + name;
-    return Error{"family '" + family + "': unknown, the families are: " + known};
+    return Error{fmt::format("family '{}': unknown, the families are: {}", family,
+                             fmt::join(scenarioFamilies(), ", "))};
   }
   if (index < 0) return Error{"index " + std::to_string(index) + ": must be >= 0"};
   // One generator per scenario, seeded from (seed, index) through SplitMix64-style mixing, so a

@@ -1,7 +1,20 @@
-# The harness, one static library per stage; links point downward only (README, "Layout"):
-#   io  <-  measure, scenario  <-  results  <-  tables  <-  run, report  <-  cli, microbench
-# (measure and io stand on solvers/ alone; results also needs measure's PathMetrics). No library
-# here links baselines/: the executables do, and hand the runner a SolverRegistry.
+# The harness, one static library per stage. Layering rule: a folder may include only the folders
+# it links (directly or through them), and links point downward only; the build enforces it, since
+# a library's headers are reachable only through the include root of what it links:
+#
+#   io                 text forms and files: JSON reading (path-tracking cursor) and writing
+#                      conventions, the JSON form of paths and solver values, CSV, the median
+#   measure            the harness's metrics of a path (PathMetrics)
+#   scenario  -> io    scenario files, the corpus, generated families
+#   results   -> io, measure     rows, the results schema, results.csv/json, compare, merge
+#   tables    -> results         table definitions (data/tables)
+#   run       -> tables          work list, measuring a solve into a row, quality and timing passes
+#   report    -> tables          report.md, table CSVs, figures, comparing two reports
+#   cli, microbench  (executables) -> run, report, scenario, and baselines/
+#
+# Every library stands on solvers/ only below it. No library here links baselines/: the
+# executables do, and hand the runner a SolverRegistry. A new file goes in the lowest folder whose
+# concept it belongs to, and is listed in that folder's CMakeLists.txt.
 add_subdirectory(io)
 add_subdirectory(measure)
 add_subdirectory(scenario)

@@ -52,14 +52,15 @@ std::string optionalText(const std::optional<double>& value) {
   return value ? formatNumber(*value) : std::string("n/a");
 }
 
-OutputJson summaryToJson(const SolveSummary& summary) {
+// The summary columns of the results schema (iterations, evaluations, objective), then path_kind.
+OutputJson summaryToJson(const ResultRow& row) {
   OutputJson out = OutputJson::object();
-  for (const char* name : {"iterations", "evaluations", "objective"}) {
-    ResultRow row;
-    row.summary = summary;
-    out[name] = cellJson(findResultColumn(name)->get(row));
+  for (const auto& column : resultColumns()) {
+    if (column.source == ColumnSource::kSolver && column.type != ColumnType::kText) {
+      out[std::string(column.name)] = cellJson(column.get(row));
+    }
   }
-  out["path_kind"] = pathKindName(summary.path_kind);
+  out["path_kind"] = pathKindName(row.summary.path_kind);
   return out;
 }
 
@@ -77,7 +78,7 @@ void printJson(const ResultRow& row, const ParamSettings& setting, double time_u
   out["metrics"] = row.metrics ? metricsToJson(*row.metrics) : OutputJson(nullptr);
   out["diagnostics"] = diagnosticsToJson(row.diagnostics);
   out["time_us"] = numberToJson(time_us);
-  out["summary"] = summaryToJson(row.summary);
+  out["summary"] = summaryToJson(row);
   std::printf("%s\n", dumpOneMemberPerLine(out).c_str());
 }
 

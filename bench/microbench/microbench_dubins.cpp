@@ -2,11 +2,15 @@
 // as the runner calls it (parameters resolved once, outside the loop), which includes building the
 // path (arcs and lines) and the diagnostics: on 256 random planar pose pairs taken in turn, on
 // ex-basic-2d-deg6 and on ex-basic-3d-deg7 (Dubins airplane, end_pitch=path since its end pitches
-// differ). Microbenchmarks see only the solvers' public interface (baselines/builtin_solvers.hpp).
+// differ), and on ex-basic-3d-deg7 with the goal raised into the medium-altitude case
+// (L_req = L_d + πρ: the intermediate-arc search) and the high-altitude case (L_req = L_d + 5πρ:
+// two helix turns). Microbenchmarks see only the solvers' public interface
+// (baselines/builtin_solvers.hpp).
 // Problems are built in code with the scenario files' values.
 // Run: smoothbench_microbench --benchmark_filter=Dubins
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <memory>
 #include <numbers>
 #include <random>
@@ -76,9 +80,33 @@ void BM_DubinsSolveRandom2D(benchmark::State& state) {
   }
 }
 
-void solveBenchmark(benchmark::State& state, int dim) {
+// ex-basic-3d-deg7 with the goal height set so that L_req = |Δz| / tan γ̄ = L_d + extra·2πρ, L_d
+// the planar Dubins length (from the planar solve, through the public interface).
+Problem raisedProblem(double extra_turns) {
+  Problem problem = basicProblem(3);
+  Problem planar = problem;
+  planar.dim = 2;
+  planar.start.position = problem.start.position.head(2);
+  planar.goal.position = problem.goal.position.head(2);
+  planar.start.pitch_deg = planar.goal.pitch_deg = 0.0;
   const auto solver = makeDubinsSolver();
-  const Problem problem = basicProblem(dim);
+  const auto params =
+      resolveParams(solver->parameters(), solver->scenarioSettings(planar).front());
+  double planar_length = 0.0;
+  if (params.ok()) {
+    for (const Segment& segment : solver->solve(planar, *params).path.segments) {
+      planar_length += segmentLength(segment);
+    }
+  }
+  const double required =
+      planar_length + extra_turns * 2 * std::numbers::pi * problem.turning_radius;
+  problem.goal.position(2) = required * std::tan(problem.max_climb_deg * std::numbers::pi / 180);
+  return problem;
+}
+
+void solveBenchmark(benchmark::State& state, int dim, double extra_turns = 0.0) {
+  const auto solver = makeDubinsSolver();
+  const Problem problem = extra_turns > 0.0 ? raisedProblem(extra_turns) : basicProblem(dim);
   ParamSettings settings = solver->scenarioSettings(problem).front();
   if (dim == 3) settings["end_pitch"] = std::string("path");
   const auto params = resolveParams(solver->parameters(), settings);
@@ -104,10 +132,18 @@ void BM_DubinsSolveBasic2D(benchmark::State& state) {
 void BM_DubinsSolveBasic3D(benchmark::State& state) {
   solveBenchmark(state, 3);
 }
+void BM_DubinsSolveMedium3D(benchmark::State& state) {
+  solveBenchmark(state, 3, 0.5);
+}
+void BM_DubinsSolveHigh3D(benchmark::State& state) {
+  solveBenchmark(state, 3, 2.5);
+}
 
 BENCHMARK(BM_DubinsSolveRandom2D);
 BENCHMARK(BM_DubinsSolveBasic2D);
 BENCHMARK(BM_DubinsSolveBasic3D);
+BENCHMARK(BM_DubinsSolveMedium3D);
+BENCHMARK(BM_DubinsSolveHigh3D);
 
 }  // namespace
 }  // namespace smoothbench

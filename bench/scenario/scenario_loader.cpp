@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bench/io/json_reader.hpp"
+#include "solvers/bezier_chain.hpp"
 #include "solvers/parameters.hpp"
 
 namespace smoothbench {
@@ -35,8 +36,13 @@ class ScenarioReader {
     problem.source = root.source();
     if (auto status = readAll(root, problem); !status) return Error{status.error()};
     // The Bézier template check is the solvers' own; running it here makes a template error
-    // (e.g. a control polygon the solvers cannot use) surface when the file is loaded.
-    if (auto tmpl = bezierTemplate(problem); !tmpl) return Error{tmpl.error()};
+    // (e.g. a control polygon the solvers cannot use) surface when the file is loaded. With
+    // waypoints the template is the chain's (solvers/bezier_chain.hpp).
+    if (problem.waypoints.empty()) {
+      if (auto tmpl = bezierTemplate(problem); !tmpl) return Error{tmpl.error()};
+    } else if (auto chain = ChainParametrization::build(problem); !chain) {
+      return Error{chain.error()};
+    }
     // Safety net: the rules every solver checks again before it runs (a subset of the above).
     if (auto valid = validateProblem(problem); !valid) return Error{valid.error()};
     return problem;
@@ -97,6 +103,93 @@ class ScenarioReader {
       if (auto status = readNumber(speed_value, speed); !status) return status;
       if (speed <= 0.0) return speed_value.error("must be > 0 (|P'| at this end)");
       pose.speed = speed;
+    }
+    return okStatus();
+  }
+
+  // One waypoint: a pose whose heading is given whole (yaw_deg, and pitch_deg in 3D) or not at
+  // all (free), whose speed needs a heading, and whose position differs from the previous point.
+  static Status readWaypoint(const JsonCursor& item, const Point& previous,
+                             const std::string& previous_name, Problem& problem) {
+    if (!item.isObject()) {
+      return item.error(
+          "must be an object {\"position\": [...], \"yaw_deg\", \"pitch_deg\", \"speed\"}");
+    }
+    if (auto status = item.checkKeys({"position", "yaw_deg", "pitch_deg", "speed"}); !status) {
+      return status;
+    }
+    Waypoint waypoint;
+    const JsonCursor position = item.member("position");
+    if (position.missing()) {
+      return position.missingError("an array of 2 or 3 numbers (x, y[, z]) in metres");
+    }
+    if (auto status = readPoint(position, problem.dim, waypoint.position); !status) return status;
+    if (waypoint.position == previous) {
+      return position.error("coincides with the previous point " + previous_name +
+                            ".position: consecutive points of the path (start, waypoints, goal) "
+                            "must differ");
+    }
+    const JsonCursor yaw = item.member("yaw_deg");
+    const JsonCursor pitch = item.member("pitch_deg");
+    Heading heading;
+    if (!yaw.missing()) {
+      if (auto status = readNumber(yaw, heading.yaw_deg); !status) return status;
+    }
+    if (!pitch.missing()) {
+      if (auto status = readNumber(pitch, heading.pitch_deg); !status) return status;
+    }
+    if (!pitch.missing() && yaw.missing()) {
+      return pitch.error(
+          "given without yaw_deg: a waypoint's heading is given whole (yaw_deg, and pitch_deg in "
+          "3D) or not at all (free heading)");
+    }
+    if (!yaw.missing() && pitch.missing() && problem.dim == 3) {
+      return yaw.error(
+          "given without pitch_deg: in 3D a waypoint's heading needs both yaw_deg and pitch_deg, "
+          "or neither (free heading)");
+    }
+    if (!yaw.missing()) waypoint.heading = heading;
+    if (const JsonCursor speed_value = item.member("speed"); !speed_value.missing()) {
+      double speed = 0.0;
+      if (auto status = readNumber(speed_value, speed); !status) return status;
+      if (speed <= 0.0) return speed_value.error("must be > 0 (|P'| at the join)");
+      if (!waypoint.heading) {
+        return speed_value.error(
+            "needs a heading (yaw_deg" + std::string(problem.dim == 3 ? " and pitch_deg" : "") +
+            "): a speed fixes |P'| along a given tangent, and at a free-heading waypoint the "
+            "solver chooses the tangent");
+      }
+      waypoint.speed = speed;
+    }
+    problem.waypoints.push_back(std::move(waypoint));
+    return okStatus();
+  }
+
+  static Status readWaypoints(const JsonCursor& value, const JsonCursor& degree, Problem& problem) {
+    if (!value.isArray()) {
+      return value.error(
+          "must be an array of poses {\"position\": [...], \"yaw_deg\", \"pitch_deg\", "
+          "\"speed\"} between start and goal");
+    }
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      const bool first = problem.waypoints.empty();
+      const Point previous = first ? problem.start.position : problem.waypoints.back().position;
+      const std::string previous_name = first ? "start" : value.element(i - 1).path();
+      if (auto status = readWaypoint(value.element(i), previous, previous_name, problem); !status) {
+        return status;
+      }
+    }
+    if (!problem.waypoints.empty() && problem.waypoints.back().position == problem.goal.position) {
+      return value.element(problem.waypoints.size() - 1)
+          .member("position")
+          .error(
+              "coincides with the next point goal.position: consecutive points of the path "
+              "(start, waypoints, goal) must differ");
+    }
+    if (problem.degree < 5) {
+      return degree.error(
+          "must be >= 5 with waypoints (at each join q0, q1, q2 of the next segment follow from "
+          "p_{n-2}, p_{n-1}, p_n of the previous one, six distinct control points)");
     }
     return okStatus();
   }
@@ -192,7 +285,7 @@ class ScenarioReader {
   }
 
   static Status readAll(const JsonCursor& root, Problem& problem) {
-    if (auto status = root.checkKeys({"name", "description", "degree", "start", "goal",
+    if (auto status = root.checkKeys({"name", "description", "degree", "start", "waypoints", "goal",
                                       "end_curvature_zero", "control_points", "weights",
                                       "turning_radius", "max_climb_deg", "obstacles", "tags"});
         !status) {
@@ -219,7 +312,12 @@ class ScenarioReader {
     if (auto status = readPose(root.member("start"), dim, problem.start); !status) return status;
     if (auto status = readPose(root.member("goal"), dim, problem.goal); !status) return status;
     problem.dim = dim;
-    if (problem.goal.position == problem.start.position &&
+    if (const JsonCursor waypoints = root.member("waypoints"); !waypoints.missing()) {
+      if (auto status = readWaypoints(waypoints, root.member("degree"), problem); !status) {
+        return status;
+      }
+    }
+    if (problem.waypoints.empty() && problem.goal.position == problem.start.position &&
         (!problem.start.speed || !problem.goal.speed)) {
       const char* which = problem.start.speed ? "goal" : "start";
       return root.member(which).member("speed").error(
@@ -239,6 +337,10 @@ class ScenarioReader {
 
     if (const JsonCursor points = root.member("control_points"); !points.missing()) {
       if (auto status = readControlPoints(points, problem); !status) return status;
+    }
+    if (!problem.control_points.empty() && !problem.waypoints.empty()) {
+      return root.member("control_points")
+          .error("cannot be combined with waypoints (explicit control points describe one curve)");
     }
     if (const JsonCursor weights = root.member("weights"); !weights.missing()) {
       if (auto status = readWeights(weights, problem); !status) return status;

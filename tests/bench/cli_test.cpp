@@ -119,6 +119,15 @@ TEST(Cli, SolveHelpDocumentsExitCodes) {
   EXPECT_NE(r.out.find("still printed"), std::string::npos);
 }
 
+TEST(Cli, CompareHelpDocumentsItsExitCodes) {
+  const RunResult r = run("compare --help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("Exit codes: 0 no regression; 1 bad input"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("4 a regression"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--all-columns"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--report"), std::string::npos) << r.out;
+}
+
 TEST(Cli, ListNamesEverySolverAndParameterAndTheExamples) {
   const RunResult r = run("list");
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -244,9 +253,13 @@ TEST(Cli, SolveJsonFollowsTheContract) {
   EXPECT_EQ(r.err, "");
   const Json j = parseOut(r);
   for (const char* key : {"scenario", "solver", "params", "status", "message", "control_points",
-                          "segments", "metrics", "diagnostics", "time_us"}) {
+                          "segments", "metrics", "diagnostics", "time_us", "summary"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
+  for (const char* key : {"iterations", "evaluations", "objective", "path_kind"}) {
+    EXPECT_TRUE(j["summary"].contains(key)) << key;
+  }
+  EXPECT_TRUE(j["summary"]["iterations"].is_null());  // a direct method
   EXPECT_EQ(j["scenario"], "ex-basic-2d-deg6");
   EXPECT_EQ(j["solver"], "composite");
   EXPECT_EQ(j["status"], "ok");
@@ -288,6 +301,7 @@ TEST(Cli, SolveJsonFollowsTheContract) {
   const PathMetrics metrics = computeMetrics(result.path, *problem);
   EXPECT_EQ(j["metrics"]["length"].get<double>(), metrics.length);
   EXPECT_EQ(j["metrics"]["max_curvature"].get<double>(), metrics.max_curvature);
+  EXPECT_EQ(j["metrics"]["length_error_estimate"].get<double>(), metrics.length_error_estimate);
 }
 
 TEST(Cli, SetOverridesTheScenarioSettingKeyByKey) {
@@ -367,11 +381,12 @@ TEST(Cli, SolveFlagsAMetricItCannotResolveAndExitsWith2) {
       run("solve --solver composite --scenario " + quoted(scenarioWith("1.000000000001").string()));
   EXPECT_EQ(flagged.exit_code, 2);
   expectOneLine(flagged.err);
-  EXPECT_NE(flagged.err.find("inaccurate_metric: max_curvature = "), std::string::npos)
+  EXPECT_NE(flagged.err.find("inaccurate_metric: metric not accurate: max_curvature = "),
+            std::string::npos)
       << flagged.err;
   const Json j = parseOut(flagged);
-  EXPECT_EQ(j["status"], "ok");  // the solver's status; the metrics carry the flag
-  const std::string accuracy = j["metrics"]["accuracy"];
+  EXPECT_EQ(j["status"], "inaccurate_metric");  // as `run` records the same answer
+  const std::string accuracy = j["metrics"]["inaccuracy"];
   EXPECT_NE(accuracy.find("max_curvature = "), std::string::npos) << accuracy;
   EXPECT_NE(accuracy.find("bending_energy = "), std::string::npos) << accuracy;
   EXPECT_NE(accuracy.find("below 1e-10"), std::string::npos) << accuracy;
@@ -381,7 +396,7 @@ TEST(Cli, SolveFlagsAMetricItCannotResolveAndExitsWith2) {
       run("solve --solver composite --scenario " + quoted(scenarioWith("1.000000001").string()));
   EXPECT_EQ(resolved.exit_code, 0) << resolved.err;
   const Json k = parseOut(resolved);
-  EXPECT_EQ(k["metrics"]["accuracy"], "ok");
+  EXPECT_EQ(k["metrics"]["inaccuracy"], "");
   EXPECT_NEAR(k["metrics"]["max_curvature"].get<double>(), 1.06666649015e19, 1e-6 * 1.07e19);
   EXPECT_NEAR(k["metrics"]["max_curvature_t"].get<double>(), 0.5, 1e-12);
 }

@@ -17,6 +17,8 @@
 // at the goal pose (it is built backwards from the goal); a straight middle piece joins the two
 // exactly, an arc middle piece (CCC words) starts at the first piece's end, so rounding only
 // appears as a ~1e−15·scale gap at one inner join.
+//
+// Summary: objective = the path length in metres; iterations and evaluations empty (closed form).
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -39,10 +41,6 @@ constexpr double kPitchMatchTolerance = 1e-9;
 
 std::string text(double value) {
   return formatNumber(value);
-}
-
-bool allFinite(const Point& p) {
-  return p.allFinite();
 }
 
 // Shortest angular distance between two angles, radians, in [0, π].
@@ -79,9 +77,9 @@ class DubinsSolver final : public Solver {
   }
   const std::vector<ParamSpec>& parameters() const override {
     static const std::vector<ParamSpec> specs{
-        ParamSpec::real("radius", 1.0, 0.0, 1e9,
+        ParamSpec::real("radius", 1.0, ParamRange::openClosed(0.0, 1e9),
                         "minimum turning radius, metres, > 0 (default: scenario turning_radius)"),
-        ParamSpec::real("max_climb_deg", 15.0, 0.0, 90.0,
+        ParamSpec::real("max_climb_deg", 15.0, ParamRange::open(0.0, 90.0),
                         "3D: climb-angle bound, degrees, in (0, 90) (default: scenario "
                         "max_climb_deg)"),
         ParamSpec::choice("end_pitch", {"match", "path"}, "match",
@@ -93,40 +91,24 @@ class DubinsSolver final : public Solver {
   std::vector<ParamSettings> scenarioSettings(const Problem& problem) const override {
     return {{{"radius", problem.turning_radius}, {"max_climb_deg", problem.max_climb_deg}}};
   }
+  SolverCapabilities capabilities() const override {
+    SolverCapabilities can;
+    can.minimizes =
+        "the length of a path of circular arcs and lines whose turning radius is at least the "
+        "radius parameter (exact, by comparing the Dubins words; 3D: at one constant climb angle)";
+    can.method = SolverCapabilities::Method::kDirect;
+    can.thread_safe = true;
+    can.planar = true;
+    can.spatial = true;
+    return can;
+  }
 
  protected:
   Result solveImpl(const Problem& problem, const ParamValues& params) const override {
+    // Ranges checked by resolveParams, the problem by validateProblem (Solver::solve).
     const double radius = params.real("radius");
-    if (!std::isfinite(radius) || !(radius > 0.0)) {
-      return Result::failure(SolveStatus::kInvalidInput,
-                             "parameter 'radius' = " + text(radius) +
-                                 ": must be finite and > 0 (turning radius, metres)");
-    }
     const double max_climb_deg = params.real("max_climb_deg");
-    if (!(max_climb_deg > 0.0 && max_climb_deg < 90.0)) {
-      return Result::failure(
-          SolveStatus::kInvalidInput,
-          "parameter 'max_climb_deg' = " + text(max_climb_deg) + ": must be in (0, 90) degrees");
-    }
     const int dim = problem.dim;
-    if (dim != 2 && dim != 3) {
-      return Result::failure(SolveStatus::kInvalidInput,
-                             "dim = " + std::to_string(dim) + ": must be 2 or 3");
-    }
-    for (const auto& [label, pose] :
-         {std::pair{"start", &problem.start}, std::pair{"goal", &problem.goal}}) {
-      if (pose->position.size() != dim) {
-        return Result::failure(SolveStatus::kInvalidInput,
-                               std::string(label) + ".position has " +
-                                   std::to_string(pose->position.size()) +
-                                   " coordinates: must have dim = " + std::to_string(dim));
-      }
-      if (!allFinite(pose->position) || !std::isfinite(pose->yaw_deg) ||
-          !std::isfinite(pose->pitch_deg)) {
-        return Result::failure(SolveStatus::kInvalidInput,
-                               std::string(label) + " pose must be finite (position, yaw, pitch)");
-      }
-    }
 
     const Point& p0 = problem.start.position;
     const Point& p1 = problem.goal.position;
@@ -181,6 +163,8 @@ class DubinsSolver final : public Solver {
     result.message = "ok";
     result.path = buildPath(planar, problem, slope);
     const double stretch = std::sqrt(1.0 + slope * slope);  // 3D length per horizontal metre
+    result.summary.objective = planar.length * stretch;     // a closed form: no iterations
+    result.summary.path_kind = PathKind::kAnswer;
 
     result.diagnostics.set("word", std::string(dubinsWordName(planar.word)));
     result.diagnostics.set("segment_lengths", text(planar.pieceLength(0) * stretch) + "," +

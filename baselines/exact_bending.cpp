@@ -15,14 +15,17 @@
 // the run with status not_converged ("no minimizer"). Diagnostics add near_cusp_evaluations,
 // runaway (yes/no), adaptive_objective and fine_rule.
 //
-// Parameters: algorithm, rel_tolerance, gradient_tolerance, max_evaluations, max_time_s, init
-// (see specs below). NLopt is restarted from the best point while it stops with the relative
-// gradient norm above gradient_tolerance (at most 20 restarts, within the budgets).
-// Diagnostics: nlopt_result, evaluations, iterations (= evaluations), restarts, objective (final
-// fixed-rule ∫κ²ds), gradient_norm (Euclidean norm over the movable coordinates),
-// relative_gradient_norm (gradient_norm · scale / max(objective, 1/scale), scale =
+// Parameters: algorithm, rel_tolerance, gradient_tolerance, max_evaluations, max_time_s (wall
+// clock: our steady_clock budget over all restarts, each run given what is left as NLopt's
+// maxtime, which NLopt also measures in wall time), init (see specs below). NLopt is restarted
+// from the best point while it stops with the relative gradient norm above gradient_tolerance (at
+// most 20 restarts, within the budgets).
+// Summary: evaluations (objective evaluations over all restarts), objective (final fixed-rule
+// ∫κ²ds); iterations empty: NLopt counts evaluations only, not iterations of its algorithms.
+// Diagnostics: nlopt_result, restarts, gradient_norm (Euclidean norm over the movable
+// coordinates), relative_gradient_norm (gradient_norm · scale / max(objective, 1/scale), scale =
 // fixedPointScale), init. On a status other than ok the path holds the best iterate found (the
-// message says so).
+// message says so; summary.path_kind = kLastIterate).
 #include <nlopt.hpp>
 
 #include <algorithm>
@@ -221,18 +224,31 @@ class ExactBendingSolver final : public Solver {
         ParamSpec::choice("algorithm", algorithmNames(), "LD_LBFGS",
                           "NLopt algorithm: gradient-based LD_* (exact gradients) or "
                           "derivative-free LN_*"),
-        ParamSpec::real("rel_tolerance", 1e-10, 1e-16, 1e-1,
+        ParamSpec::real("rel_tolerance", 1e-10, ParamRange::openClosed(0.0, 1e-1),
                         "NLopt's relative stopping tolerance on the objective and on x"),
-        ParamSpec::real("gradient_tolerance", 1e-6, 1e-14, 1e-1,
+        ParamSpec::real("gradient_tolerance", 1e-6, ParamRange::openClosed(0.0, 1e-1),
                         "a stop counts as converged only if |∇∫κ²ds|·scale/∫κ²ds is below "
                         "this (dimensionless; scale = largest distance between fixed points)"),
         ParamSpec::integer("max_evaluations", 20000, 1, 1000000000,
                            "maximum number of objective evaluations (over all restarts)"),
-        ParamSpec::real("max_time_s", 10.0, 1e-9, 86400.0,
-                        "maximum wall time in seconds (over all restarts)"),
+        ParamSpec::real("max_time_s", 10.0, ParamRange::openClosed(0.0, 86400.0),
+                        "time limit in seconds, wall clock, over all restarts"),
         initParamSpec("w1=0,w2=1"),
     };
     return specs;
+  }
+  SolverCapabilities capabilities() const override {
+    SolverCapabilities can;
+    can.minimizes =
+        "the exact bending energy ∫κ² ds over the same movable control points as the composite "
+        "solver (NLopt, gradient-based by default)";
+    can.method = SolverCapabilities::Method::kIterative;
+    can.thread_safe = true;  // NLopt keeps no global state for these algorithms
+    can.planar = true;
+    can.spatial = true;
+    can.explicit_control_points = true;
+    can.zero_curvature_ends = true;
+    return can;
   }
 
  protected:
@@ -320,13 +336,14 @@ class ExactBendingSolver final : public Solver {
     layout.scatter(x.data(), final_points);
     result.path.dim = bezier.dim();
     result.path.segments.push_back(BezierSegment{BezierCurve(final_points)});
+    result.summary.evaluations = objective.evaluations;
+    result.summary.objective = state.value;
+    // Every return below keeps this path: the best iterate, or the answer when ok.
+    result.summary.path_kind = PathKind::kLastIterate;
     result.diagnostics.set("nlopt_result", nloptResultName(code));
-    result.diagnostics.set("evaluations", static_cast<std::int64_t>(objective.evaluations));
-    result.diagnostics.set("iterations", static_cast<std::int64_t>(objective.evaluations));
     result.diagnostics.set("restarts", static_cast<std::int64_t>(restarts));
     result.diagnostics.set("near_cusp_evaluations", static_cast<std::int64_t>(objective.near_cusp));
     result.diagnostics.set("runaway", std::string(objective.runaway ? "yes" : "no"));
-    result.diagnostics.set("objective", state.value);
     result.diagnostics.set("gradient_norm", state.gradient_norm);
     result.diagnostics.set("relative_gradient_norm", state.relative_gradient);
     result.diagnostics.set("init", init);
@@ -365,6 +382,7 @@ class ExactBendingSolver final : public Solver {
     }
     if (layout.size() == 0) {
       result.status = SolveStatus::kOk;
+      result.summary.path_kind = PathKind::kAnswer;
       result.message = "no movable control point: the curve is fixed";
       return result;
     }
@@ -373,6 +391,7 @@ class ExactBendingSolver final : public Solver {
       // machine precision): for every stop of this kind the gradient decides.
       if (state.relative_gradient <= gradient_tolerance) {
         result.status = SolveStatus::kOk;
+        result.summary.path_kind = PathKind::kAnswer;
         result.message = "converged: relative gradient norm below gradient_tolerance" + facts;
       } else {
         result.status = SolveStatus::kNotConverged;

@@ -20,20 +20,23 @@
 // disagree by more than kRuleAgreement (relative) the status is numerical_failure.
 //
 // Parameters: tolerance (Ipopt tol of the last stage), max_iterations (max_iter, over all
-// stages), max_time_s (max_cpu_time, CPU seconds, over all stages), hessian (exact |
-// limited-memory), init (linear | composite with w1=1, w2=0).
-// Diagnostics: ipopt_status (of the last stage run), iterations and evaluations (over all
-// stages), stages, stage_summary ("ε:status:iterations" per stage), final_smoothing (ε of the last
-// stage, metres), rule_nodes (nodes of the final rule),
-// objective (final fixed-rule L), adaptive_objective (the harness's L), gradient_norm and
+// stages), max_time_s (wall clock, over all stages: Ipopt 3.11's own max_cpu_time measures CPU
+// time, so it is left at its default and our intermediate callback stops Ipopt at a steady_clock
+// deadline instead), hessian (exact | limited-memory), init (linear | composite with w1=1, w2=0).
+// Summary: iterations and evaluations (Ipopt iterations and objective evaluations, over all
+// stages), objective (final fixed-rule L).
+// Diagnostics: ipopt_status (of the last stage run), stages, stage_summary
+// ("ε:status:iterations" per stage), final_smoothing (ε of the last stage, metres), rule_nodes
+// (nodes of the final rule), adaptive_objective (the harness's L), gradient_norm and
 // relative_gradient_norm (of L_ε at the last stage; ∂L/∂p is dimensionless), init.
-// On a status other than ok the path holds Ipopt's last iterate (the message says so).
+// On a status other than ok the path holds Ipopt's last iterate (the message says so;
+// summary.path_kind = kLastIterate).
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpTNLP.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
-#include <ctime>
 #include <exception>
 #include <memory>
 #include <string>
@@ -114,22 +117,27 @@ constexpr int kMaxRuleUpdates = 4;
 // The fixed-rule L must agree with the adaptive arcLength to this (relative).
 constexpr double kRuleAgreement = 1e-11;
 
+using Clock = std::chrono::steady_clock;
+
 // The smoothed arc-length problem of one stage as Ipopt sees it: variables = movable
-// coordinates, no constraints.
+// coordinates, no constraints. Stops Ipopt (User_Requested_Stop) once `deadline` has passed.
 class SmoothedLengthNlp final : public Ipopt::TNLP {
  public:
   SmoothedLengthNlp(const ControlPoints& points, const MovableCoordinates& layout,
-                    const ArcLengthHessian& length, double epsilon, std::vector<double> start)
+                    const ArcLengthHessian& length, double epsilon, std::vector<double> start,
+                    Clock::time_point deadline)
       : layout_(layout),
         length_(length),
         epsilon_(epsilon),
         points_(points),
         start_(std::move(start)),
-        final_x_(start_) {}
+        final_x_(start_),
+        deadline_(deadline) {}
 
   long iterations() const { return iterations_; }
   long evaluations() const { return evaluations_; }
   bool finalized() const { return finalized_; }
+  bool timedOut() const { return timed_out_; }
   const std::vector<double>& finalX() const { return final_x_; }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
@@ -214,7 +222,9 @@ class SmoothedLengthNlp final : public Ipopt::TNLP {
                              Ipopt::Number, Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
-    return true;
+    // Called once per iteration, iteration 0 included: the wall-clock limit (max_time_s).
+    timed_out_ = Clock::now() >= deadline_;
+    return !timed_out_;
   }
 
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
@@ -234,9 +244,11 @@ class SmoothedLengthNlp final : public Ipopt::TNLP {
   Eigen::MatrixXd hessian_;
   std::vector<double> start_;
   std::vector<double> final_x_;
+  Clock::time_point deadline_;
   long iterations_ = 0;
   long evaluations_ = 0;
   bool finalized_ = false;
+  bool timed_out_ = false;
 };
 
 bool isConvergedStatus(Ipopt::ApplicationReturnStatus status) {
@@ -279,18 +291,30 @@ class ExactLengthSolver final : public Solver {
   std::string_view description() const override {
     return "minimizes the exact arc length ∫|P'| dt over the movable control points (Ipopt)";
   }
-  // Ipopt 3.11's MUMPS linear solver keeps global state: two solves at once crash (seen with
-  // the runner's --jobs 2), so the runner must serialize this solver.
-  bool allowsConcurrentSolves() const override { return false; }
+  SolverCapabilities capabilities() const override {
+    SolverCapabilities can;
+    can.minimizes =
+        "the exact arc length ∫|P'| dt over the same movable control points as the composite "
+        "solver (Ipopt, Newton's method on a smoothed length, within ε of the minimum)";
+    can.method = SolverCapabilities::Method::kIterative;
+    // Ipopt 3.11's MUMPS linear solver keeps global state: two solves at once crash (seen with
+    // the runner's --jobs 2), so the runner must serialize this solver.
+    can.thread_safe = false;
+    can.planar = true;
+    can.spatial = true;
+    can.explicit_control_points = true;
+    can.zero_curvature_ends = true;
+    return can;
+  }
   const std::vector<ParamSpec>& parameters() const override {
     static const std::vector<ParamSpec> specs{
-        ParamSpec::real("tolerance", 1e-10, 1e-14, 1e-1,
+        ParamSpec::real("tolerance", 1e-10, ParamRange::openClosed(0.0, 1e-1),
                         "Ipopt 'tol' of the last continuation stage: convergence tolerance on "
                         "the (scaled) gradient norm"),
         ParamSpec::integer("max_iterations", 1000, 0, 1000000,
                            "Ipopt 'max_iter', over all continuation stages"),
-        ParamSpec::real("max_time_s", 10.0, 1e-9, 86400.0,
-                        "Ipopt 'max_cpu_time': maximum CPU time in seconds, over all stages"),
+        ParamSpec::real("max_time_s", 10.0, ParamRange::openClosed(0.0, 86400.0),
+                        "time limit in seconds, wall clock, over all continuation stages"),
         ParamSpec::choice("hessian", {"exact", "limited-memory"}, "exact",
                           "exact Hessian or Ipopt's limited-memory quasi-Newton approximation"),
         initParamSpec("w1=1,w2=0"),
@@ -322,21 +346,22 @@ class ExactLengthSolver final : public Solver {
     long iterations = 0;
     long evaluations = 0;
     bool finalized = true;
+    bool timed_out = false;
     int stages = 0;
     double epsilon = kFinalSmoothingRelative * scale;
     std::string stage_summary;
     const long max_iterations = params.integer("max_iterations");
-    const double max_time = params.real("max_time_s");
-    const auto started = std::clock();
+    const auto deadline =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(params.real("max_time_s")));
 
     // One Ipopt run on L_ε from x; false when the continuation must stop.
     auto runStage = [&](double stage_epsilon, double tolerance) {
-      const double cpu_used = static_cast<double>(std::clock() - started) / CLOCKS_PER_SEC;
-      Ipopt::SmartPtr<SmoothedLengthNlp> nlp =
-          new SmoothedLengthNlp(bezier.points, layout, *stage_rule.length, stage_epsilon, x);
-      status = runIpopt(params, nlp, tolerance, std::max(max_iterations - iterations, 0L),
-                        std::max(max_time - cpu_used, 1e-9));
+      Ipopt::SmartPtr<SmoothedLengthNlp> nlp = new SmoothedLengthNlp(
+          bezier.points, layout, *stage_rule.length, stage_epsilon, x, deadline);
+      status = runIpopt(params, nlp, tolerance, std::max(max_iterations - iterations, 0L));
       status_text = statusName(status);
+      timed_out = nlp->timedOut();
       iterations += nlp->iterations();
       evaluations += nlp->evaluations();
       finalized = finalized && nlp->finalized();
@@ -384,15 +409,16 @@ class ExactLengthSolver final : public Solver {
     const double gradient_norm = norm(gradient);
 
     Result result;
+    result.summary.iterations = iterations;
+    result.summary.evaluations = evaluations;
+    result.summary.objective = value;
+    result.summary.path_kind = PathKind::kLastIterate;  // kAnswer below when ok
     result.diagnostics.set("init", init);
     result.diagnostics.set("ipopt_status", status_text);
-    result.diagnostics.set("iterations", static_cast<std::int64_t>(iterations));
-    result.diagnostics.set("evaluations", static_cast<std::int64_t>(evaluations));
     result.diagnostics.set("stages", static_cast<std::int64_t>(stages));
     result.diagnostics.set("stage_summary", stage_summary);
     result.diagnostics.set("final_smoothing", epsilon);
     result.diagnostics.set("rule_nodes", static_cast<std::int64_t>(stage_rule.rule->nodes.size()));
-    result.diagnostics.set("objective", value);
     result.diagnostics.set("adaptive_objective", adaptive_value);
     result.diagnostics.set("gradient_norm", gradient_norm);
     result.diagnostics.set("relative_gradient_norm", gradient_norm);
@@ -413,7 +439,13 @@ class ExactLengthSolver final : public Solver {
     }
     if (layout.size() == 0) {
       result.status = SolveStatus::kOk;
+      result.summary.path_kind = PathKind::kAnswer;
       result.message = "no movable control point: the curve is fixed";
+      return result;
+    }
+    if (timed_out) {
+      result.status = SolveStatus::kTimeLimit;
+      result.message = "max_time_s (wall clock) reached" + facts + holds_iterate;
       return result;
     }
     const bool last_stage_reached = epsilon <= kFinalSmoothingRelative * scale * (1 + 1e-12);
@@ -438,6 +470,7 @@ class ExactLengthSolver final : public Solver {
               holds_iterate;
         } else {
           result.status = SolveStatus::kOk;
+          result.summary.path_kind = PathKind::kAnswer;
           result.message = std::string(status == Ipopt::Solved_To_Acceptable_Level
                                            ? "converged to Ipopt's acceptable level, not to "
                                              "'tolerance'"
@@ -449,9 +482,9 @@ class ExactLengthSolver final : public Solver {
         result.status = SolveStatus::kIterationLimit;
         result.message = "max_iterations reached" + facts + holds_iterate;
         break;
-      case Ipopt::Maximum_CpuTime_Exceeded:
+      case Ipopt::Maximum_CpuTime_Exceeded:  // Ipopt's own CPU-time limit (1e6 s by default)
         result.status = SolveStatus::kTimeLimit;
-        result.message = "max_time_s (CPU time) reached" + facts + holds_iterate;
+        result.message = "Ipopt's max_cpu_time reached" + facts + holds_iterate;
         break;
       case Ipopt::Diverging_Iterates:
       case Ipopt::Restoration_Failed:
@@ -477,8 +510,7 @@ class ExactLengthSolver final : public Solver {
  private:
   static Ipopt::ApplicationReturnStatus runIpopt(const ParamValues& params,
                                                  const Ipopt::SmartPtr<SmoothedLengthNlp>& nlp,
-                                                 double tolerance, long max_iterations,
-                                                 double max_time) {
+                                                 double tolerance, long max_iterations) {
     try {
       // Console output off (print_level 0, no banner): the CLI's stdout must stay pure JSON.
       Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
@@ -486,7 +518,6 @@ class ExactLengthSolver final : public Solver {
       app->Options()->SetStringValue("sb", "yes");
       app->Options()->SetNumericValue("tol", tolerance);
       app->Options()->SetIntegerValue("max_iter", static_cast<int>(max_iterations));
-      app->Options()->SetNumericValue("max_cpu_time", max_time);
       app->Options()->SetStringValue("hessian_approximation", params.choice("hessian"));
       // An empty file name: do not read an "ipopt.opt" from the working directory.
       if (const auto status = app->Initialize(""); status != Ipopt::Solve_Succeeded) {

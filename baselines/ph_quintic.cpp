@@ -14,6 +14,10 @@
 //   it.
 // Objective in both modes: ∫κ² ds on a fixed composite Gauss–Legendre rule with the exact PH speed
 // (phBendingEnergy); the harness measures the result with its own adaptive quadrature.
+// Summary: objective (that ∫κ² ds of the chosen curve); evaluations (NLopt's objective
+// evaluations, mode=optimized; empty for hermite); iterations empty: NLopt counts evaluations
+// only. max_time_s is NLopt's maxtime, which NLopt measures in wall-clock time (gettimeofday).
+// On a status other than ok the path holds the best iterate (summary.path_kind = kLastIterate).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -22,6 +26,7 @@
 #include <new>
 #include <nlopt.hpp>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -165,27 +170,35 @@ class PhQuinticSolver final : public Solver {
                           "speeds, closed form"),
         ParamSpec::choice("algorithm", {"bobyqa", "sbplx", "neldermead", "cobyla"}, "bobyqa",
                           "derivative-free NLopt algorithm (mode=optimized)"),
-        ParamSpec::real("rel_tolerance", 1e-8, 1e-15, 1e-1,
+        ParamSpec::real("rel_tolerance", 1e-8, ParamRange::openClosed(0.0, 1e-1),
                         "relative tolerance on objective and variables (NLopt ftol_rel, xtol_rel)"),
         ParamSpec::integer("max_evaluations", 2000, 1, 10000000,
                            "objective evaluations allowed (NLopt maxeval)"),
-        ParamSpec::real("max_time_s", 10.0, 0.0, 3600.0,
-                        "wall time allowed in seconds (NLopt maxtime; 0 = unlimited)"),
+        ParamSpec::real("max_time_s", 10.0, ParamRange::closed(0.0, 3600.0),
+                        "time limit in seconds, wall clock (NLopt maxtime; 0 = unlimited)"),
         ParamSpec::integer("phi1_samples", 8, 1, 360,
                            "3D: number of equally spaced angles phi1 scanned (hermite, and the "
                            "optimizer's start)"),
-        ParamSpec::real("phi2_deg", 0.0, -360.0, 360.0,
+        ParamSpec::real("phi2_deg", 0.0, ParamRange::closed(-360.0, 360.0),
                         "3D: free angle phi2 in degrees for hermite (phi0 = 0) and the start"),
     };
     return specs;
   }
+  SolverCapabilities capabilities() const override {
+    SolverCapabilities can;
+    can.minimizes =
+        "the bending energy ∫κ² ds over the Pythagorean-hodograph quintics that meet both poses "
+        "(mode=optimized: free end speeds and 3D angles, NLopt; hermite: closed form, scenario "
+        "speeds)";
+    can.method = SolverCapabilities::Method::kIterative;  // the default mode, optimized
+    can.thread_safe = true;
+    can.planar = true;
+    can.spatial = true;
+    return can;
+  }
 
  protected:
   Result solveImpl(const Problem& problem, const ParamValues& params) const override {
-    if (problem.dim != 2 && problem.dim != 3) {
-      return Result::failure(SolveStatus::kInvalidInput,
-                             "field 'dim' = " + std::to_string(problem.dim) + ": must be 2 or 3");
-    }
     HermiteData data;
     data.dim = problem.dim;
     data.p0 = problem.start.position;
@@ -193,16 +206,12 @@ class PhQuinticSolver final : public Solver {
     data.u0 = headingVector(problem.start.yaw_deg, problem.start.pitch_deg, problem.dim);
     data.u1 = headingVector(problem.goal.yaw_deg, problem.goal.pitch_deg, problem.dim);
     data.chord = (data.p5 - data.p0).norm();
+    // The speeds are finite and > 0 (validateProblem); the PH construction also needs a chord.
     const double v0 = startSpeed(problem), v1 = goalSpeed(problem);
     if (!(data.chord > 0.0) || !std::isfinite(data.chord)) {
       return Result::failure(SolveStatus::kInvalidInput,
                              "start and goal positions: chord length = " +
                                  formatNumber(data.chord) + ": must be finite and > 0");
-    }
-    if (!(v0 > 0.0) || !(v1 > 0.0) || !std::isfinite(v0) || !std::isfinite(v1)) {
-      return Result::failure(SolveStatus::kInvalidInput, "end speeds = " + formatNumber(v0) + ", " +
-                                                             formatNumber(v1) +
-                                                             ": must be finite and > 0");
     }
 
     const bool hermite = params.choice("mode") == "hermite";
@@ -216,7 +225,7 @@ class PhQuinticSolver final : public Solver {
     const double s0 = hermite ? v0 : clampSpeed(v0), s1 = hermite ? v1 : clampSpeed(v1);
     const Candidate start = data.dim == 2 ? bestPlanar(data, s0, s1)
                                           : bestSpatialScan(data, s0, s1, phi2, phi1_samples);
-    if (hermite) return finish(start, data, "hermite", SolveStatus::kOk, "ok", 0, "");
+    if (hermite) return finish(start, data, "hermite", SolveStatus::kOk, "ok", std::nullopt, "");
     return optimize(start, data, s0, s1, params);
   }
 
@@ -314,19 +323,20 @@ class PhQuinticSolver final : public Solver {
   }
 
   static Result finish(const Candidate& chosen, const HermiteData& data, const std::string& mode,
-                       SolveStatus status, const std::string& message, long evaluations,
-                       const std::string& nlopt_result) {
+                       SolveStatus status, const std::string& message,
+                       std::optional<long> evaluations, const std::string& nlopt_result) {
     if (status == SolveStatus::kOk && !std::isfinite(chosen.energy)) {
       return Result::failure(SolveStatus::kNumericalFailure,
                              "bending energy of every PH candidate is not finite");
     }
     Result result = resultWithCurve(chosen, data, status, message);
+    result.summary.evaluations = evaluations;
+    result.summary.objective = chosen.energy;
+    result.summary.path_kind =
+        status == SolveStatus::kOk ? PathKind::kAnswer : PathKind::kLastIterate;
     result.diagnostics.set("mode", mode);
     result.diagnostics.set("candidate", std::int64_t{chosen.index});
-    result.diagnostics.set("evaluations", std::int64_t{evaluations});
-    result.diagnostics.set("iterations", std::int64_t{evaluations});
     if (!nlopt_result.empty()) result.diagnostics.set("nlopt_result", nlopt_result);
-    result.diagnostics.set("objective", chosen.energy);
     result.diagnostics.set("closed_form_length", chosen.curve.arc_length);
     if (data.dim == 3) {
       result.diagnostics.set("phi1_deg", chosen.phi1 * 180.0 / std::numbers::pi);

@@ -234,14 +234,18 @@ Status factorize(int degree, MovableMask movable, const CompositeWeights& weight
 
 Status validateWeights(const CompositeWeights& weights) {
   bool any_positive = false;
+  // The weight's name is built only on failure (this runs inside every timed composite solve).
+  const auto name = [](int k) {
+    std::string text = "w";
+    text += std::to_string(k);
+    return text;
+  };
   for (int k = 1; k <= kMaxEnergyOrder; ++k) {
     const double w = weights.w[static_cast<size_t>(k - 1)];
-    std::string name = "w";
-    name += std::to_string(k);
     if (!std::isfinite(w)) {
-      return Error{"weight " + name + " = " + formatNumber(w) + ": must be a finite number"};
+      return Error{"weight " + name(k) + " = " + formatNumber(w) + ": must be a finite number"};
     }
-    if (w < 0.0) return Error{"weight " + name + " = " + formatNumber(w) + ": must be >= 0"};
+    if (w < 0.0) return Error{"weight " + name(k) + " = " + formatNumber(w) + ": must be >= 0"};
     if (w > 0.0) any_positive = true;
   }
   if (!any_positive) {

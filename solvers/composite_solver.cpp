@@ -22,15 +22,30 @@ class CompositeSolver final : public Solver {
 
   const std::vector<ParamSpec>& parameters() const override {
     static const std::vector<ParamSpec> specs = {
-        ParamSpec::real("w1", 0.0, 0.0, 1e6,
+        ParamSpec::real("w1", 0.0, ParamRange::closed(0.0, 1e6),
                         "weight of the stretching energy E1 = int |P'|^2 dt (controls length)"),
-        ParamSpec::real("w2", 0.0, 0.0, 1e6,
+        ParamSpec::real("w2", 0.0, ParamRange::closed(0.0, 1e6),
                         "weight of the bending energy E2 = int |P''|^2 dt (controls smoothness)"),
-        ParamSpec::real("w3", 0.0, 0.0, 1e6,
+        ParamSpec::real("w3", 0.0, ParamRange::closed(0.0, 1e6),
                         "weight of the jerk energy E3 = int |P'''|^2 dt (curvature variation)"),
-        ParamSpec::real("w4", 0.0, 0.0, 1e6, "weight of the snap energy E4 = int |P''''|^2 dt"),
+        ParamSpec::real("w4", 0.0, ParamRange::closed(0.0, 1e6),
+                        "weight of the snap energy E4 = int |P''''|^2 dt"),
     };
     return specs;
+  }
+
+  SolverCapabilities capabilities() const override {
+    SolverCapabilities can;
+    can.minimizes =
+        "the composite energy w1·E1 + w2·E2 + w3·E3 + w4·E4 (E_k = ∫0^1 |P^(k)|² dt) over the "
+        "movable control points of one Bézier curve, by one linear solve";
+    can.method = SolverCapabilities::Method::kDirect;
+    can.thread_safe = true;  // the energy-matrix cache is built once per degree (call_once)
+    can.planar = true;
+    can.spatial = true;
+    can.explicit_control_points = true;
+    can.zero_curvature_ends = true;
+    return can;
   }
 
   // One setting per entry of the scenario's `weights`, holding exactly the weights it gives
@@ -59,11 +74,9 @@ class CompositeSolver final : public Solver {
     for (int k = 0; k < kMaxEnergyOrder; ++k) {
       weights.w[static_cast<size_t>(k)] = params.real(kWeightNames[k]);
     }
-    if (auto status = validateWeights(weights); !status) {
-      return Result::failure(SolveStatus::kInvalidInput, status.error());
-    }
     BezierTemplate& curve = *bezier;
     CompositeSolveInfo info;
+    // Checks the weights first (a failure names the weight, the value and the rule).
     if (auto status = solveCompositeInPlace(curve.points, curve.movable, weights, &info); !status) {
       const bool singular = info.failure == CompositeSolveInfo::Failure::kSingular;
       return Result::failure(singular ? SolveStatus::kSingular : SolveStatus::kInvalidInput,
@@ -73,6 +86,7 @@ class CompositeSolver final : public Solver {
     Result result;
     result.status = SolveStatus::kOk;
     result.message.clear();
+    result.summary.path_kind = PathKind::kAnswer;  // a direct method: no iterations to count
     result.path.dim = curve.dim();
     result.diagnostics.set("degree", static_cast<std::int64_t>(curve.degree()));
     result.diagnostics.set("movable_points", static_cast<std::int64_t>(info.movable_count));

@@ -4,8 +4,10 @@
 // setting per entry, with w1 and w2 always and w3, w4 only when the entry has them.
 // Result: one BezierSegment (the template's fixed points plus the minimizer). Failures:
 // kInvalidInput (bad weights, degree or template; the message names the field), kSingular
-// (minimizer not unique). Diagnostics: "degree", "movable_points" (integers), "min_pivot_ratio"
-// (≥ 1/cond(Q_MM)). "iterations" is not set: the method is one direct linear solve.
+// (minimizer not unique). Summary: iterations and evaluations empty (one direct linear solve),
+// objective empty (computing the energy would cost a good part of the solve; the harness measures
+// E1–E3 of the path). Diagnostics: "degree", "movable_points" (integers), "min_pivot_ratio"
+// (≥ 1/cond(Q_MM)).
 #pragma once
 
 #include <memory>

@@ -62,23 +62,41 @@ Status checkValue(const ParamSpec& spec, const ParamValue& value) {
   if (spec.type == ParamType::kInteger && std::floor(*number) != *number) {
     return Error{prefix + " = " + formatNumber(*number) + ": must be an integer"};
   }
-  if (*number < spec.min || *number > spec.max) {
-    return Error{prefix + " = " + formatNumber(*number) + ": must be in [" +
-                 formatNumber(spec.min) + ", " + formatNumber(spec.max) + "]"};
+  if (!spec.range.contains(*number)) {
+    return Error{prefix + " = " + formatNumber(*number) + ": must be in " + spec.range.text()};
   }
   return okStatus();
 }
 
 }  // namespace
 
-ParamSpec ParamSpec::real(std::string name, double default_value, double min, double max,
+bool ParamRange::contains(double value) const {
+  const bool above = lower_end == End::kOpen ? value > lower : value >= lower;
+  const bool below = upper_end == End::kOpen ? value < upper : value <= upper;
+  return above && below;
+}
+
+std::string ParamRange::text() const {
+  // Appended piece by piece (a leading "(" + std::string trips GCC 12's -Wrestrict).
+  std::string out(lower_end == End::kOpen ? "(" : "[");
+  out += formatNumber(lower);
+  out += ", ";
+  out += formatNumber(upper);
+  out += upper_end == End::kOpen ? ")" : "]";
+  return out;
+}
+
+std::string_view endName(ParamRange::End end) {
+  return end == ParamRange::End::kOpen ? "open" : "closed";
+}
+
+ParamSpec ParamSpec::real(std::string name, double default_value, ParamRange range,
                           std::string description) {
   ParamSpec spec;
   spec.name = std::move(name);
   spec.type = ParamType::kReal;
   spec.default_number = default_value;
-  spec.min = min;
-  spec.max = max;
+  spec.range = range;
   spec.description = std::move(description);
   return spec;
 }
@@ -86,7 +104,8 @@ ParamSpec ParamSpec::real(std::string name, double default_value, double min, do
 ParamSpec ParamSpec::integer(std::string name, long default_value, long min, long max,
                              std::string description) {
   ParamSpec spec = real(std::move(name), static_cast<double>(default_value),
-                        static_cast<double>(min), static_cast<double>(max), std::move(description));
+                        ParamRange::closed(static_cast<double>(min), static_cast<double>(max)),
+                        std::move(description));
   spec.type = ParamType::kInteger;
   return spec;
 }

@@ -16,18 +16,50 @@ namespace smoothbench {
 
 enum class ParamType { kReal, kInteger, kChoice };
 
+/// The allowed values of a numeric parameter: an interval whose ends are each open or closed,
+/// e.g. (0, 1e9] for a radius. resolveParams checks it (the one check: solvers do not repeat it)
+/// and `smoothbench list` prints it as text().
+struct ParamRange {
+  enum class End { kClosed, kOpen };
+  double lower = 0.0;
+  double upper = 0.0;
+  End lower_end = End::kClosed;
+  End upper_end = End::kClosed;
+
+  static constexpr ParamRange closed(double lower, double upper) {  // [lower, upper]
+    return {lower, upper, End::kClosed, End::kClosed};
+  }
+  static constexpr ParamRange open(double lower, double upper) {  // (lower, upper)
+    return {lower, upper, End::kOpen, End::kOpen};
+  }
+  static constexpr ParamRange openClosed(double lower, double upper) {  // (lower, upper]
+    return {lower, upper, End::kOpen, End::kClosed};
+  }
+  static constexpr ParamRange closedOpen(double lower, double upper) {  // [lower, upper)
+    return {lower, upper, End::kClosed, End::kOpen};
+  }
+
+  /// Whether `value` lies in the range (NaN never does).
+  bool contains(double value) const;
+  /// "[0, 1e+06]", "(0, 1e+09]", "(0, 90)": the form of resolveParams' messages and of `list`.
+  std::string text() const;
+};
+
+/// "closed" or "open" (the `list --format json` keys min_bound, max_bound).
+std::string_view endName(ParamRange::End end);
+
 struct ParamSpec {
   std::string name;
   ParamType type = ParamType::kReal;
-  std::string description;      // one line, with the unit
-  double default_number = 0.0;  // kReal, kInteger
-  double min = 0.0;             // inclusive bounds for kReal, kInteger
-  double max = 0.0;
+  std::string description;           // one line, with the unit
+  double default_number = 0.0;       // kReal, kInteger
+  ParamRange range;                  // kReal, kInteger (integers: closed at both ends)
   std::vector<std::string> choices;  // kChoice: allowed values
   std::string default_choice;        // kChoice
 
-  static ParamSpec real(std::string name, double default_value, double min, double max,
+  static ParamSpec real(std::string name, double default_value, ParamRange range,
                         std::string description);
+  /// An integer in [min, max].
   static ParamSpec integer(std::string name, long default_value, long min, long max,
                            std::string description);
   static ParamSpec choice(std::string name, std::vector<std::string> choices,
@@ -41,11 +73,12 @@ using ParamValue = std::variant<double, std::string>;
 using ParamSettings =
     std::map<std::string, ParamValue, std::less<>>;  // transparent: find(string_view)
 
-/// A complete, validated set of values for one solver's declared parameters.
+/// A complete, validated set of values for one solver's declared parameters. Only resolveParams
+/// makes a non-empty one, so every value a solver reads has passed its spec's type and range
+/// check (an empty one, default-constructed, makes every lookup throw std::logic_error).
 class ParamValues {
  public:
   ParamValues() = default;
-  explicit ParamValues(ParamSettings values) : values_(std::move(values)) {}
 
   double real(std::string_view name) const;   // kReal or kInteger
   long integer(std::string_view name) const;  // kInteger
@@ -54,12 +87,16 @@ class ParamValues {
   const ParamSettings& all() const { return values_; }
 
  private:
+  explicit ParamValues(ParamSettings values) : values_(std::move(values)) {}
+  friend Expected<ParamValues> resolveParams(const std::vector<ParamSpec>& specs,
+                                             const ParamSettings& given);
+
   ParamSettings values_;
 };
 
 /// Checks `given` against `specs` (known names, types, ranges, choices) and fills in defaults.
 /// The error names the parameter, the value and the rule, e.g.
-///   "parameter 'w1' = -1: must be in [0, 1e+06]".
+///   "parameter 'w1' = -1: must be in [0, 1e+06]", "parameter 'radius' = 0: must be in (0, 1e+09]".
 Expected<ParamValues> resolveParams(const std::vector<ParamSpec>& specs,
                                     const ParamSettings& given);
 

@@ -48,10 +48,19 @@ struct Problem {
   std::vector<std::string> tags;
 };
 
-/// Checks what every solver relies on: every number finite, every point of size `dim` (2 or 3),
-/// speeds, turning radius and obstacle radii > 0, weights ≥ 0, max_climb_deg in (0, 90).
-/// Solver::solve() calls it before any solver runs; the scenario loader reports the same rules
-/// with file names first.
+/// The rules every solver relies on, in one place (the scenario loader adds only the file format's
+/// own checks: JSON types, unknown keys, names). The first broken rule gives
+/// "<source or problem 'name'>: field '<field>' = <value>: <rule>", with the field named as in
+/// the scenario format (e.g. "obstacles[1].radius"). The rules:
+///  - dim is 2 or 3; degree in [kMinProblemDegree, kMaxDegree]; end_curvature_zero needs
+///    degree >= 5; control_points is empty or has degree + 1 entries;
+///  - every point (poses, explicit control points, obstacle centres) has dim finite coordinates;
+///    yaw and pitch are finite; a given speed is finite and > 0; when start and goal positions
+///    coincide, both speeds are given (the default speed, the chord length, would be 0);
+///  - each weights entry has 2 to 4 finite weights >= 0, at least one > 0 (an empty list means
+///    the format's default);
+///  - turning_radius and every obstacle radius are finite and > 0; max_climb_deg is in (0, 90).
+/// Solver::solve() calls it before any solver runs. Allocates nothing unless a rule is broken.
 Status validateProblem(const Problem& problem);
 
 /// Unit heading u(yaw, pitch) in `dim` dimensions (pitch ignored in 2D).
@@ -72,9 +81,9 @@ struct BezierTemplate {
 };
 
 /// Fixed control points from the poses (p0, p1, p_{n−1}, p_n; with end_curvature_zero also p2 and
-/// p_{n−2}) or from explicit control_points. Fails with a message naming the field and rule when the
-/// problem cannot define a Bézier template (degree out of range, zero-curvature ends on a degree < 5
-/// where p2 and p_{n−2} cannot be fixed separately, explicit control points of the wrong count).
+/// p_{n−2}) or from explicit control_points, for a problem that passes validateProblem. It checks
+/// again (with validateProblem's messages) the rules without which no template can be built: dim,
+/// degree range, zero-curvature ends on a degree < 5, explicit control points of the wrong count.
 /// A template with no movable point is valid: the curve is then fully determined.
 Expected<BezierTemplate> bezierTemplate(const Problem& problem);
 

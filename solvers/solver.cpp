@@ -57,15 +57,36 @@ std::vector<ParamSettings> Solver::scenarioSettings(const Problem&) const {
   return {{}};
 }
 
+namespace {
+
+// Built only on failure, so that a solve that goes ahead allocates nothing here.
+Result unsupportedDimension(std::string_view solver, int dim) {
+  return Result::failure(SolveStatus::kUnsupported,
+                         std::string(solver) + " does not take " + std::to_string(dim) +
+                             "D problems (its capabilities: " + (dim == 2 ? "3D" : "2D") +
+                             " only)");
+}
+
+}  // namespace
+
 Result Solver::solve(const Problem& problem, const ParamValues& params) const noexcept {
   try {
     if (auto valid = validateProblem(problem); !valid) {
       return Result::failure(SolveStatus::kInvalidInput, valid.error());
     }
+    const SolverCapabilities can = capabilities();
+    if (!(problem.dim == 2 ? can.planar : can.spatial)) {
+      return unsupportedDimension(name(), problem.dim);
+    }
     Result result = solveImpl(problem, params);
     if (result.ok() && result.path.empty()) {
       return Result::failure(SolveStatus::kInternalError,
                              std::string(name()) + " reported ok but returned no path");
+    }
+    if (result.ok()) {
+      result.summary.path_kind = PathKind::kAnswer;
+    } else if (result.path.empty()) {
+      result.summary.path_kind = PathKind::kNone;
     }
     return result;
   } catch (const std::exception& e) {

@@ -3,6 +3,15 @@
 // Every solver (the composite-energy method in solvers/, the compared methods in baselines/)
 // implements Solver. The harness, not the solver, measures time and metrics. Nothing throws
 // across Solver::solve(): an exception escaping solveImpl() becomes status kInternalError.
+//
+// Conventions every solver follows:
+//  - Parameters are declared with their ranges (ParamSpec) and checked once, by resolveParams;
+//    a solver reads them without re-checking.
+//  - The problem is checked once, by validateProblem (solvers/problem.hpp), inside solve(); a
+//    solver relies on its rules without re-checking them.
+//  - Every time limit (a `max_time_s` parameter) is wall-clock time (std::chrono::steady_clock),
+//    whatever the library's own limit measures, over the whole solve (all restarts and stages).
+//  - Result::summary carries the counts in one meaning across solvers (see SolveSummary).
 #pragma once
 
 #include <cstdint>
@@ -36,8 +45,9 @@ std::string_view statusName(SolveStatus status);
 
 using DiagnosticValue = std::variant<std::int64_t, double, std::string>;
 
-/// Solver-specific facts in insertion order: iterations, evaluations, library return codes,
-/// final objective, tolerances. Iterative solvers report "iterations" (the runner's column).
+/// Solver-specific facts in insertion order beyond Result::summary: library return codes,
+/// tolerances, words, gradient norms. Iterations, evaluations and the final objective are
+/// SolveSummary fields, never diagnostics keys.
 class Diagnostics {
  public:
   void set(std::string key, DiagnosticValue value);
@@ -59,7 +69,8 @@ enum class PathKind {
 /// `iterations`, `evaluations`, `objective`). Empty means "not applicable or not counted".
 struct SolveSummary {
   /// Iterations of the method itself (optimizer iterations, exchange rounds, search steps), not
-  /// function evaluations. Empty for a direct method (closed form, one linear solve).
+  /// function evaluations. Empty for a direct method (closed form, one linear solve), and when
+  /// the library does not count them (NLopt counts evaluations only): never a copy of evaluations.
   std::optional<long> iterations;
   /// Evaluations of the objective (with or without its gradient).
   std::optional<long> evaluations;
@@ -83,8 +94,8 @@ struct SolverCapabilities {
   /// False for a solver built on a library with global state (Ipopt with MUMPS is one); the
   /// runner then never runs two of its solves at once.
   bool thread_safe = true;
-  bool planar = true;   // accepts 2D problems
-  bool spatial = true;  // accepts 3D problems
+  bool planar = true;   // accepts 2D problems (else Solver::solve answers kUnsupported)
+  bool spatial = true;  // accepts 3D problems (else Solver::solve answers kUnsupported)
   /// Honours Problem::control_points (fixed explicit control points) rather than only the poses.
   bool explicit_control_points = false;
   /// Honours Problem::end_curvature_zero (zero curvature at both ends).
@@ -127,16 +138,14 @@ class Solver {
   /// composite solver returns one setting per entry of the scenario's `weights`.
   virtual std::vector<ParamSettings> scenarioSettings(const Problem& problem) const;
 
-  /// What the solver is and what it can take (see SolverCapabilities). Every solver says so.
-  /// (Default only until every solver overrides it; then pure virtual.)
-  virtual SolverCapabilities capabilities() const { return {}; }
+  /// What the solver is and what it can take (see SolverCapabilities).
+  virtual SolverCapabilities capabilities() const = 0;
 
-  /// Whether several solves of this solver may run at the same time on different threads (the
-  /// runner's --jobs). False for a solver built on a library with global state (Ipopt with MUMPS
-  /// is one); the runner then never runs two of its solves at once. Default: true.
-  virtual bool allowsConcurrentSolves() const { return true; }
-
-  /// Solves `problem` with resolved `params` (see resolveParams). Never throws.
+  /// Solves `problem` with resolved `params` (see resolveParams). Never throws. Before solveImpl
+  /// runs: validateProblem (a broken rule gives kInvalidInput), then the capabilities (a
+  /// dimension the solver does not take gives kUnsupported). After it: an ok result without a
+  /// path becomes kInternalError; summary.path_kind is kAnswer when ok and kNone without a path.
+  /// On the success path this allocates nothing beyond what solveImpl allocates.
   Result solve(const Problem& problem, const ParamValues& params) const noexcept;
 
  protected:

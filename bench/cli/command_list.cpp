@@ -42,9 +42,7 @@ std::string defaultText(const ParamSpec& spec) {
 }
 
 std::string domainText(const ParamSpec& spec) {
-  if (spec.type != ParamType::kChoice) {
-    return "[" + formatNumber(spec.min) + ", " + formatNumber(spec.max) + "]";
-  }
+  if (spec.type != ParamType::kChoice) return spec.range.text();  // e.g. (0, 1e+09]
   std::string out;
   for (const auto& c : spec.choices) out += (out.empty() ? "" : "|") + c;
   return "{" + out + "}";
@@ -77,8 +75,10 @@ OutputJson solversToJson() {
         p["choices"] = spec.choices;
       } else {
         p["default"] = numberToJson(spec.default_number);
-        p["min"] = numberToJson(spec.min);
-        p["max"] = numberToJson(spec.max);
+        p["min"] = numberToJson(spec.range.lower);
+        p["max"] = numberToJson(spec.range.upper);
+        p["min_bound"] = std::string(endName(spec.range.lower_end));  // "open" or "closed"
+        p["max_bound"] = std::string(endName(spec.range.upper_end));
       }
       p["description"] = spec.description;
       entry["parameters"].push_back(std::move(p));

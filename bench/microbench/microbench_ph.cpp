@@ -57,8 +57,8 @@ void BM_PhQuintic(benchmark::State& state, const std::string& mode) {
       state.SkipWithError(check.message.c_str());
       return;
     }
-    if (const auto* evaluations = check.diagnostics.find("evaluations")) {
-      state.counters["evaluations"] = static_cast<double>(std::get<std::int64_t>(*evaluations));
+    if (check.summary.evaluations) {
+      state.counters["evaluations"] = static_cast<double>(*check.summary.evaluations);
     }
   }
   for (auto _ : state) {

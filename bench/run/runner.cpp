@@ -67,14 +67,8 @@ std::string pathDefect(const Path& path, const Problem& problem) {
   return "";
 }
 
-std::optional<long> iterationsOf(const Diagnostics& diagnostics) {
-  const DiagnosticValue* value = diagnostics.find("iterations");
-  if (!value) return std::nullopt;
-  if (const auto* integer = std::get_if<std::int64_t>(value)) return static_cast<long>(*integer);
-  if (const auto* real = std::get_if<double>(value)) {
-    if (std::isfinite(*real) && std::floor(*real) == *real) return static_cast<long>(*real);
-  }
-  return std::nullopt;
+std::optional<long> iterationsOf(const Result& result) {
+  return result.summary.iterations;
 }
 
 std::string joinTags(const std::vector<std::string>& tags) {
@@ -155,7 +149,7 @@ ResultRow measureResolved(const Solver& solver, const Problem& problem, const Pa
   try {
     row.status = std::string(statusName(result.status));
     row.message = result.message;
-    row.iterations = iterationsOf(result.diagnostics);
+    row.iterations = iterationsOf(result);
     row.diagnostics_json = normalizeJsonText(
         diagnosticsToJson(result.diagnostics)
             .dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace));
@@ -470,7 +464,7 @@ Expected<RunOutput> runBench(const SolverRegistry& registry, const std::vector<P
       const Solver& solver = *all_solvers[item.solver];
       const Problem& problem = *sorted[item.scenario];
       std::unique_lock<std::mutex> exclusive;
-      if (options.jobs > 1 && !solver.allowsConcurrentSolves()) {
+      if (options.jobs > 1 && !solver.capabilities().thread_safe) {
         exclusive = may_defer
                         ? std::unique_lock<std::mutex>(solver_locks[item.solver], std::try_to_lock)
                         : std::unique_lock<std::mutex>(solver_locks[item.solver]);

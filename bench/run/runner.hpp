@@ -10,7 +10,7 @@
 //
 // Quality pass: every item is solved once, with up to `jobs` worker threads; results go back into
 // work-list order, so the rows do not depend on `jobs`. Two solves of a solver whose
-// allowsConcurrentSolves() is false never run at the same time (other solvers run beside it).
+// capabilities().thread_safe is false never run at the same time (other solvers run beside it).
 // Each row gets the status and message of the solver's Result; when the status is ok, the path
 // is checked (segment dimensions, finite coordinates) and measured with computeMetrics(). Nothing
 // is lost: a solver that throws (caught by Solver::solve) gives its internal_error row; one that

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <iterator>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
@@ -120,8 +121,10 @@ bool isValidName(const std::string& name) {
   });
 }
 
-// Reads one scenario object field by field. The first broken rule stops reading; its message is
-// "<source>: field '<path>' = <value>: <rule>".
+// Reads one scenario object field by field, checking what belongs to the file format (JSON types,
+// unknown keys, names, the dimension set by start.position); the problem's own rules are
+// validateProblem's, whose messages name the same fields. The first broken rule stops reading;
+// its message is "<source>: field '<path>' = <value>: <rule>".
 class ScenarioReader {
  public:
   explicit ScenarioReader(std::string source) : source_(std::move(source)) {}
@@ -134,10 +137,7 @@ class ScenarioReader {
     Problem problem;
     problem.source = source_;
     if (!readAll(root, problem)) return Error{*error_};
-    // The Bézier template check is the solvers' own; running it here makes a template error
-    // (e.g. a control polygon the solvers cannot use) surface when the file is loaded.
-    if (auto tmpl = bezierTemplate(problem); !tmpl) return Error{tmpl.error()};
-    // Safety net: the rules every solver checks again before it runs (a subset of the above).
+    // The rules every solver relies on (source = this file, fields named as in the file).
     if (auto valid = validateProblem(problem); !valid) return Error{valid.error()};
     return problem;
   }
@@ -227,39 +227,35 @@ class ScenarioReader {
     }
     if (object.contains("speed")) {
       double speed = 0.0;
-      const std::string speed_path = member(path, "speed");
-      if (!readNumber(object["speed"], speed_path, speed)) return false;
-      if (speed <= 0.0) return fail(speed_path, object["speed"], "must be > 0 (|P'| at this end)");
+      if (!readNumber(object["speed"], member(path, "speed"), speed)) return false;
       pose.speed = speed;
     }
     return true;
   }
 
   bool readDegree(const Json& root, Problem& problem) {
+    // The range is validateProblem's rule; the same words here for a value that is no integer.
     const std::string rule = "must be an integer in [" + std::to_string(kMinProblemDegree) + ", " +
                              std::to_string(kMaxDegree) + "]";
     if (!root.contains("degree")) return missing("degree", rule);
     const Json& value = root["degree"];
     if (!value.is_number_integer()) return fail("degree", value, rule);
     const auto degree = value.get<long long>();
-    if (degree < kMinProblemDegree || degree > kMaxDegree) return fail("degree", value, rule);
+    // Beyond int the value cannot reach validateProblem intact (which checks the range).
+    if (degree < std::numeric_limits<int>::min() || degree > std::numeric_limits<int>::max()) {
+      return fail("degree", value, rule);
+    }
     problem.degree = static_cast<int>(degree);
     return true;
   }
 
   bool readControlPoints(const Json& value, Problem& problem) {
     const std::string path = "control_points";
-    const auto expected = static_cast<std::size_t>(problem.degree + 1);
     if (!value.is_array()) {
       return fail(path, value, "must be an array of degree + 1 entries, each a point or null");
     }
-    if (value.size() != expected) {
-      return fail(path, value,
-                  "has " + std::to_string(value.size()) +
-                      " entries: must have degree + 1 = " + std::to_string(expected));
-    }
-    problem.control_points.assign(expected, std::nullopt);
-    for (std::size_t i = 0; i < expected; ++i) {
+    problem.control_points.assign(value.size(), std::nullopt);
+    for (std::size_t i = 0; i < value.size(); ++i) {
       if (value[i].is_null()) continue;  // movable
       Point p;
       if (!readPoint(value[i], index(path, i), problem.dim, "start.position", p)) return false;
@@ -277,22 +273,16 @@ class ScenarioReader {
     for (std::size_t i = 0; i < value.size(); ++i) {
       const Json& setting = value[i];
       const std::string setting_path = index(path, i);
-      if (!setting.is_array() || setting.size() < 2 || setting.size() > 4) {
+      if (!setting.is_array()) {
         return fail(setting_path, setting,
                     "must be an array of 2 to 4 weights [w1, w2[, w3[, w4]]]");
       }
       std::vector<double> weights;
-      bool any_positive = false;
       for (std::size_t k = 0; k < setting.size(); ++k) {
         double w = 0.0;
-        const std::string weight_path = index(setting_path, k);
-        if (!readNumber(setting[k], weight_path, w)) return false;
-        if (w < 0.0)
-          return fail(weight_path, setting[k], "must be >= 0 (weights are non-negative)");
-        any_positive = any_positive || w > 0.0;
+        if (!readNumber(setting[k], index(setting_path, k), w)) return false;
         weights.push_back(w);
       }
-      if (!any_positive) return fail(setting_path, setting, "at least one weight must be > 0");
       problem.weights.push_back(std::move(weights));
     }
     return true;
@@ -319,7 +309,6 @@ class ScenarioReader {
       }
       if (!item.contains("radius")) return missing(radius_path, "a radius > 0 in metres");
       if (!readNumber(item["radius"], radius_path, obstacle.radius)) return false;
-      if (obstacle.radius <= 0.0) return fail(radius_path, item["radius"], "must be > 0 (metres)");
       problem.obstacles.push_back(std::move(obstacle));
     }
     return true;
@@ -361,23 +350,11 @@ class ScenarioReader {
     if (!readPose(root, "start", dim, problem.start)) return false;
     if (!readPose(root, "goal", dim, problem.goal)) return false;
     problem.dim = dim;
-    if (problem.goal.position == problem.start.position &&
-        (!problem.start.speed || !problem.goal.speed)) {
-      const std::string which = problem.start.speed ? "goal.speed" : "start.speed";
-      return fail(which, std::string("(missing)"),
-                  "required when start and goal positions coincide (the default, the chord "
-                  "length, would be 0)");
-    }
 
     if (root.contains("end_curvature_zero")) {
       const Json& value = root["end_curvature_zero"];
       if (!value.is_boolean()) return fail("end_curvature_zero", value, "must be true or false");
       problem.end_curvature_zero = value.get<bool>();
-      if (problem.end_curvature_zero && problem.degree < 5) {
-        return fail("end_curvature_zero", value,
-                    "needs degree >= 5 so that p2 and p_{n-2} are distinct (degree is " +
-                        std::to_string(problem.degree) + ")");
-      }
     }
 
     if (root.contains("control_points") && !readControlPoints(root["control_points"], problem)) {
@@ -385,19 +362,13 @@ class ScenarioReader {
     }
     if (root.contains("weights") && !readWeights(root["weights"], problem)) return false;
 
-    if (root.contains("turning_radius")) {
-      if (!readNumber(root["turning_radius"], "turning_radius", problem.turning_radius)) {
-        return false;
-      }
-      if (problem.turning_radius <= 0.0) {
-        return fail("turning_radius", root["turning_radius"], "must be > 0 (metres)");
-      }
+    if (root.contains("turning_radius") &&
+        !readNumber(root["turning_radius"], "turning_radius", problem.turning_radius)) {
+      return false;
     }
-    if (root.contains("max_climb_deg")) {
-      if (!readNumber(root["max_climb_deg"], "max_climb_deg", problem.max_climb_deg)) return false;
-      if (problem.max_climb_deg <= 0.0 || problem.max_climb_deg >= 90.0) {
-        return fail("max_climb_deg", root["max_climb_deg"], "must be in (0, 90) degrees");
-      }
+    if (root.contains("max_climb_deg") &&
+        !readNumber(root["max_climb_deg"], "max_climb_deg", problem.max_climb_deg)) {
+      return false;
     }
     if (root.contains("obstacles") && !readObstacles(root["obstacles"], problem)) return false;
     if (root.contains("tags") && !readTags(root["tags"], problem)) return false;

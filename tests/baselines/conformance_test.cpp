@@ -1,8 +1,10 @@
 // Conformance tests run over every registered solver (builtinSolvers()), so a new baseline is
-// picked up with no test edits: poses met to 1e-9, status ok ⇔ a path, finite metrics,
-// determinism, and a bad problem gives an error status instead of a crash.
+// picked up with no test edits: declared defaults inside their ranges and a capabilities
+// description, poses met to 1e-9, status ok ⇔ a path, a summary that agrees with status and path,
+// finite metrics, determinism, and a bad problem gives an error status instead of a crash.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -87,6 +89,47 @@ TEST_P(SolverConformance, DeclaresValidDefaults) {
   for (const auto& spec : solver().parameters()) {
     EXPECT_FALSE(spec.name.empty());
     EXPECT_FALSE(spec.description.empty()) << spec.name;
+    // resolveParams checks given values only: a default must lie in its own range.
+    if (spec.type == smoothbench::ParamType::kChoice) {
+      EXPECT_NE(std::find(spec.choices.begin(), spec.choices.end(), spec.default_choice),
+                spec.choices.end())
+          << spec.name;
+    } else {
+      EXPECT_TRUE(spec.range.contains(spec.default_number))
+          << spec.name << " default " << spec.default_number << " outside " << spec.range.text();
+    }
+  }
+  const SolverCapabilities can = solver().capabilities();
+  EXPECT_GT(can.minimizes.size(), 20u) << "one sentence for the report";
+  EXPECT_TRUE(can.planar || can.spatial);
+}
+
+TEST_P(SolverConformance, SummaryAgreesWithStatusAndPath) {
+  const SolverCapabilities can = solver().capabilities();
+  for (const Problem& problem : conformanceProblems()) {
+    SCOPED_TRACE(problem.name);
+    const Result result = solveDefault(problem);
+    if (!(problem.dim == 2 ? can.planar : can.spatial)) {
+      EXPECT_EQ(result.status, SolveStatus::kUnsupported);
+      continue;
+    }
+    const SolveSummary& summary = result.summary;
+    if (result.ok()) {
+      EXPECT_EQ(summary.path_kind, PathKind::kAnswer);
+    } else if (result.path.empty()) {
+      EXPECT_EQ(summary.path_kind, PathKind::kNone);
+    } else {
+      EXPECT_EQ(summary.path_kind, PathKind::kLastIterate);
+    }
+    if (can.method == SolverCapabilities::Method::kDirect) {
+      EXPECT_FALSE(summary.iterations.has_value()) << "a direct method has no iterations";
+    }
+    EXPECT_GE(summary.iterations.value_or(0), 0);
+    EXPECT_GE(summary.evaluations.value_or(0), 0);
+    EXPECT_TRUE(!result.ok() || std::isfinite(summary.objective.value_or(0.0)));
+    for (const char* key : {"iterations", "evaluations", "objective"}) {
+      EXPECT_EQ(result.diagnostics.find(key), nullptr) << key << " is a summary field";
+    }
   }
 }
 

@@ -338,34 +338,40 @@ TEST(DubinsSolver, TurnOnTheSpotIsALoopNotAnError) {
   // Same position, opposite heading: a valid (non-empty) Dubins path.
   const PlanarPose a{1, 1, 0};
   const PlanarPose b{1, 1, kPi};
-  const Result result = solveWith(planarProblem(a, b, 1.0));
+  Problem problem = planarProblem(a, b, 1.0);
+  // A problem with coincident positions must give its end speeds (validateProblem: the default,
+  // the chord length, would be 0); Dubins does not use them.
+  problem.start.speed = problem.goal.speed = 1.0;
+  const Result result = solveWith(problem);
   ASSERT_TRUE(result.ok()) << result.message;
   EXPECT_NEAR(pathLength(result.path), omplDubinsLength(a, b, 1.0), 1e-9);
   expectWellFormed(result.path, 1.0, 2.0);
 }
 
-TEST(DubinsSolver, BadRadiusIsInvalidInput) {
-  const Problem problem = planarProblem({0, 0, 0}, {3, 1, 1.0}, 1.0);
+TEST(DubinsSolver, BadRadiusAndClimbAreRefusedByTheParameterRanges) {
+  // The ranges are the one check (a ParamValues comes only from resolveParams).
   const Solver& solver = dubinsSolver();
   for (double radius : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(),
                         std::numeric_limits<double>::infinity()}) {
     SCOPED_TRACE(radius);
-    // Straight to solve(), past resolveParams, so the solver's own check is what is tested.
-    const ParamValues params(ParamSettings{
-        {"radius", radius}, {"max_climb_deg", 15.0}, {"end_pitch", std::string("match")}});
-    const Result result = solver.solve(problem, params);
-    EXPECT_EQ(result.status, SolveStatus::kInvalidInput);
-    EXPECT_NE(result.message.find("radius"), std::string::npos) << result.message;
-    EXPECT_TRUE(result.path.empty());
+    const auto params = resolveParams(solver.parameters(), {{"radius", radius}});
+    ASSERT_FALSE(params.ok());
+    EXPECT_NE(params.error().find("parameter 'radius'"), std::string::npos) << params.error();
   }
-  // Through the CLI's route a negative radius is refused by the parameter range.
-  EXPECT_FALSE(resolveParams(solver.parameters(), {{"radius", -1.0}}).ok());
+  EXPECT_TRUE(resolveParams(solver.parameters(), {{"radius", 1e-300}}).ok());
+  for (double climb : {0.0, 90.0}) {
+    const auto params = resolveParams(solver.parameters(), {{"max_climb_deg", climb}});
+    ASSERT_FALSE(params.ok());
+    EXPECT_NE(params.error().find("must be in (0, 90)"), std::string::npos) << params.error();
+  }
 }
 
 TEST(DubinsSolver, CoincidentPosesAreInvalidInput) {
-  const Result result = solveWith(planarProblem({2, 3, 0.5}, {2, 3, 0.5}, 1.0));
+  Problem problem = planarProblem({2, 3, 0.5}, {2, 3, 0.5}, 1.0);
+  problem.start.speed = problem.goal.speed = 1.0;  // past validateProblem, to Dubins' own rule
+  const Result result = solveWith(problem);
   EXPECT_EQ(result.status, SolveStatus::kInvalidInput);
-  EXPECT_NE(result.message.find("coincide"), std::string::npos) << result.message;
+  EXPECT_NE(result.message.find("start and goal coincide"), std::string::npos) << result.message;
 }
 
 TEST(DubinsSolver, NonFinitePoseIsInvalidInput) {

@@ -47,7 +47,7 @@ void expectOptimal(const Problem& problem, const Result& result) {
   EXPECT_LE(energy, composite_energy * (1 + 1e-12)) << problem.name;
   EXPECT_LT(relativeFdGradient(problem, points), 1e-5) << problem.name << ": " << result.message;
   // The objective it reports (fixed rule) is the harness's value to far below the tolerance.
-  EXPECT_NEAR(diagnosticNumber(result, "objective"), energy, 1e-11 * energy) << problem.name;
+  EXPECT_NEAR(result.summary.objective.value(), energy, 1e-11 * energy) << problem.name;
 }
 
 TEST(ExactBending, FixedRuleMatchesAdaptiveUpToDegree20) {
@@ -78,7 +78,7 @@ TEST(ExactBending, NoWorseThanCompositeAndStationaryOnBuiltProblems) {
     const Result result = solveWith(solver(), problem);
     expectOptimal(problem, result);
     EXPECT_NE(diagnosticText(result, "nlopt_result"), "");
-    EXPECT_GT(diagnosticNumber(result, "evaluations"), 0);
+    EXPECT_GT(result.summary.evaluations.value(), 0);
   }
 }
 
@@ -148,7 +148,9 @@ TEST(ExactBending, MaxEvaluationsIsHonoured) {
   const Result result = solveWith(solver(), problem, {{"max_evaluations", 5.0}});
   EXPECT_EQ(result.status, SolveStatus::kIterationLimit) << result.message;
   EXPECT_EQ(diagnosticText(result, "nlopt_result"), "MAXEVAL_REACHED");
-  EXPECT_LE(diagnosticNumber(result, "evaluations"), 5);
+  EXPECT_LE(result.summary.evaluations.value(), 5);
+  EXPECT_FALSE(result.summary.iterations.has_value()) << "NLopt counts evaluations only";
+  EXPECT_EQ(result.summary.path_kind, PathKind::kLastIterate);
   ASSERT_FALSE(result.path.empty());  // the best iterate
   testing::expectFixedPointsExact(problem, resultPoints(result));
   EXPECT_NE(result.message.find("best iterate"), std::string::npos) << result.message;
@@ -159,7 +161,7 @@ TEST(ExactBending, MaxTimeIsHonoured) {
   const Result result = solveWith(solver(), problem, {{"max_time_s", 1e-9}});
   EXPECT_EQ(result.status, SolveStatus::kTimeLimit) << result.message;
   EXPECT_EQ(diagnosticText(result, "nlopt_result"), "MAXTIME_REACHED");
-  EXPECT_LT(diagnosticNumber(result, "evaluations"), 10);
+  EXPECT_LT(result.summary.evaluations.value(), 10);
 }
 
 TEST(ExactBending, LinearAndCompositeStartsReachTheSameOptimum) {

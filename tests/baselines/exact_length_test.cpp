@@ -65,7 +65,7 @@ void expectOptimal(const Problem& problem, const Result& result) {
       }
     }
   }
-  EXPECT_NEAR(diagnosticNumber(result, "objective"), length, 1e-11 * length) << problem.name;
+  EXPECT_NEAR(result.summary.objective.value(), length, 1e-11 * length) << problem.name;
 }
 
 TEST(BernsteinBasisDerivatives, MatchFiniteDifferencesAndSumToZero) {
@@ -218,7 +218,7 @@ TEST(ExactLength, NoLongerThanCompositeAndStationaryOnBuiltProblems) {
     const Result result = solveWith(solver(), problem);
     expectOptimal(problem, result);
     EXPECT_EQ(diagnosticText(result, "ipopt_status"), "Solve_Succeeded") << result.message;
-    EXPECT_GT(diagnosticNumber(result, "iterations"), 0);
+    EXPECT_GT(result.summary.iterations.value(), 0);
   }
 }
 
@@ -271,7 +271,9 @@ TEST(ExactLength, MaxIterationsIsHonoured) {
   const Result result = solveWith(solver(), problem, {{"max_iterations", 1.0}});
   EXPECT_EQ(result.status, SolveStatus::kIterationLimit) << result.message;
   EXPECT_EQ(diagnosticText(result, "ipopt_status"), "Maximum_Iterations_Exceeded");
-  EXPECT_LE(diagnosticNumber(result, "iterations"), 1);
+  EXPECT_LE(result.summary.iterations.value(), 1);
+  EXPECT_GT(result.summary.evaluations.value(), 0);
+  EXPECT_EQ(result.summary.path_kind, PathKind::kLastIterate);
   ASSERT_FALSE(result.path.empty());
   testing::expectFixedPointsExact(problem, resultPoints(result));
   EXPECT_NE(result.message.find("last iterate"), std::string::npos) << result.message;
@@ -281,7 +283,10 @@ TEST(ExactLength, MaxTimeIsHonoured) {
   const Problem problem = testing::testProblems()[2];
   const Result result = solveWith(solver(), problem, {{"max_time_s", 1e-9}});
   EXPECT_EQ(result.status, SolveStatus::kTimeLimit) << result.message;
-  EXPECT_EQ(diagnosticText(result, "ipopt_status"), "Maximum_CpuTime_Exceeded");
+  // Stopped by the wall-clock deadline in the intermediate callback, not by Ipopt's CPU timer.
+  EXPECT_EQ(diagnosticText(result, "ipopt_status"), "User_Requested_Stop");
+  EXPECT_NE(result.message.find("wall clock"), std::string::npos) << result.message;
+  EXPECT_EQ(result.summary.path_kind, PathKind::kLastIterate);
 }
 
 TEST(ExactLength, Deterministic) {

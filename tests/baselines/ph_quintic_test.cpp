@@ -352,7 +352,7 @@ TEST(PhQuinticSolver, WorkedExampleInHermiteMode) {
   expectExactPoses(problem, result);
   EXPECT_NEAR(diagnosticNumber(result, "closed_form_length"), 4.824164, 5e-7);
   EXPECT_NEAR(referenceBending(pointsOf(result)), 2.8257, 5e-5);
-  EXPECT_NEAR(diagnosticNumber(result, "objective"), referenceBending(pointsOf(result)), 1e-6);
+  EXPECT_NEAR(result.summary.objective.value(), referenceBending(pointsOf(result)), 1e-6);
 }
 
 TEST(PhQuinticSolver, BothModesReturnExactPosesIn2DAnd3D) {
@@ -377,7 +377,7 @@ TEST(PhQuinticSolver, OptimizedBendsNoMoreThanHermite) {
     const double e_hermite = referenceBending(pointsOf(hermite));
     const double e_optimized = referenceBending(pointsOf(optimized));
     EXPECT_LE(e_optimized, e_hermite * (1.0 + 1e-9));
-    EXPECT_GT(diagnosticNumber(optimized, "evaluations"), 1.0);
+    EXPECT_GT(optimized.summary.evaluations.value(), 1);
   }
 }
 
@@ -396,7 +396,9 @@ TEST(PhQuinticSolver, EvaluationLimitIsAStatusWithTheBestIterate) {
   const Result result =
       solve(problem, {{"mode", std::string("optimized")}, {"max_evaluations", 3.0}});
   EXPECT_EQ(result.status, SolveStatus::kIterationLimit) << result.message;
-  EXPECT_EQ(diagnosticNumber(result, "evaluations"), 3.0);
+  EXPECT_EQ(result.summary.evaluations.value(), 3);
+  EXPECT_FALSE(result.summary.iterations.has_value()) << "NLopt counts evaluations only";
+  EXPECT_EQ(result.summary.path_kind, PathKind::kLastIterate);
   expectExactPoses(problem, result);
 }
 

@@ -127,6 +127,14 @@ TEST(Cli, ListNamesEverySolverAndParameterAndTheExamples) {
     for (const auto& spec : solver->parameters()) {
       EXPECT_NE(r.out.find(" " + spec.name + " "), std::string::npos)
           << solver->name() << " parameter " << spec.name;
+      // The range as declared, each end open or closed (e.g. "(0, 1e+09]").
+      if (spec.type != ParamType::kChoice) {
+        std::string range = " ";  // appended: " " + std::string trips GCC 12's -Wrestrict
+        range += spec.range.text();
+        range += ' ';
+        EXPECT_NE(r.out.find(range), std::string::npos)
+            << solver->name() << " parameter " << spec.name << range;
+      }
     }
   }
   for (const char* name : {"ex-basic-2d-deg6", "ex-basic-3d-deg7", "ex-zero-curvature-2d-deg8",
@@ -145,6 +153,21 @@ TEST(Cli, ListJsonHasSolversParametersAndScenarios) {
   EXPECT_EQ(j["solvers"][0]["name"], "composite");
   const auto& composite = *builtinSolvers().find("composite");
   EXPECT_EQ(j["solvers"][0]["parameters"].size(), composite.parameters().size());
+  // Every numeric parameter's bounds and their kinds, as the solver declares them.
+  for (const auto& solver_json : j["solvers"]) {
+    const Solver& solver = *builtinSolvers().find(solver_json["name"].get<std::string>());
+    ASSERT_EQ(solver_json["parameters"].size(), solver.parameters().size());
+    for (std::size_t i = 0; i < solver.parameters().size(); ++i) {
+      const ParamSpec& spec = solver.parameters()[i];
+      const Json& p = solver_json["parameters"][i];
+      EXPECT_EQ(p["name"], spec.name);
+      if (spec.type == ParamType::kChoice) continue;
+      EXPECT_EQ(p["min"].get<double>(), spec.range.lower) << spec.name;
+      EXPECT_EQ(p["max"].get<double>(), spec.range.upper) << spec.name;
+      EXPECT_EQ(p["min_bound"], std::string(endName(spec.range.lower_end))) << spec.name;
+      EXPECT_EQ(p["max_bound"], std::string(endName(spec.range.upper_end))) << spec.name;
+    }
+  }
   bool found = false;
   for (const auto& s : j["scenarios"]) {
     if (s["name"] == "ex-basic-3d-deg7") {

@@ -26,11 +26,18 @@ class TestSolver : public Solver {
  public:
   using Body = std::function<Result(const Problem&, const ParamValues&)>;
   TestSolver(std::string name, Body body) : name_(std::move(name)), body_(std::move(body)) {
-    specs_.push_back(ParamSpec::real("radius", 1.0, 0.01, 100.0, "arc radius, m"));
+    specs_.push_back(
+        ParamSpec::real("radius", 1.0, ParamRange::openClosed(0.0, 100.0), "arc radius, m"));
   }
   std::string_view name() const override { return name_; }
   std::string_view description() const override { return "test-only solver"; }
   const std::vector<ParamSpec>& parameters() const override { return specs_; }
+  SolverCapabilities capabilities() const override {
+    SolverCapabilities can;
+    can.minimizes = "nothing: a test-only solver that returns what its body makes";
+    can.thread_safe = thread_safe_;
+    return can;
+  }
 
  protected:
   Result solveImpl(const Problem& problem, const ParamValues& params) const override {
@@ -41,6 +48,9 @@ class TestSolver : public Solver {
   std::string name_;
   Body body_;
   std::vector<ParamSpec> specs_;
+
+ protected:
+  bool thread_safe_ = true;  // ExclusiveSolver sets false
 };
 
 // A quarter circle of the given radius starting at the problem's start (not meeting the goal:
@@ -60,7 +70,8 @@ Result okResult(Path path) {
   result.status = SolveStatus::kOk;
   result.message = "";
   result.path = std::move(path);
-  result.diagnostics.set("iterations", std::int64_t{3});
+  result.summary.iterations = 3;
+  result.diagnostics.set("word", std::string("arc"));
   return result;
 }
 
@@ -179,7 +190,7 @@ TEST_F(RunnerTest, BrokenSolversGiveFailureRowsAndTheRunIsComplete) {
       EXPECT_NEAR(*row.bending_energy, M_PI / 2, 1e-9);
       EXPECT_FALSE(row.e1.has_value());  // not defined for arcs
       EXPECT_EQ(row.iterations, 3);
-      EXPECT_EQ(row.diagnostics_json, R"({"iterations":3})");
+      EXPECT_EQ(row.diagnostics_json, R"({"word":"arc"})");
     }
   }
   EXPECT_EQ(throws, 4);
@@ -317,8 +328,9 @@ class ExclusiveSolver : public TestSolver {
                      active_.fetch_sub(1);
                      return okResult(arcPath(problem, 1.0));
                    }),
-        overlaps_(overlaps) {}
-  bool allowsConcurrentSolves() const override { return false; }
+        overlaps_(overlaps) {
+    thread_safe_ = false;
+  }
 
  private:
   std::atomic<int> active_{0};

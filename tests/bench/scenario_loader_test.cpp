@@ -348,7 +348,7 @@ TEST(ScenarioLoaderErrors, MixedDimensions) {
 TEST(ScenarioLoaderErrors, WrongNumberOfControlPoints) {
   Json j = minimal2d();  // degree 5 needs 6
   j["control_points"] = Json::parse("[[0, 0], [1, 0], null, [3, 3], [3, 4]]");
-  expectError(j, "control_points", j["control_points"].dump(), "must have degree + 1 = 6");
+  expectError(j, "control_points", "5 entries", "must have degree + 1 = 6");
   j["control_points"] = "none";
   expectError(j, "control_points", "\"none\"", "must be an array");
 }
@@ -379,10 +379,11 @@ TEST(ScenarioLoaderErrors, WeightSettingShape) {
 }
 
 TEST(ScenarioLoaderErrors, SpeedMustBePositive) {
-  for (const char* speed : {"0", "-2", "0.0"}) {
+  // The value as validateProblem prints the number read (0.0 reads as 0).
+  for (const auto& [speed, shown] : {std::pair{"0", "0"}, {"-2", "-2"}, {"0.0", "0"}}) {
     Json j = minimal2d();
     j["goal"]["speed"] = Json::parse(speed);
-    expectError(j, "goal.speed", Json::parse(speed).dump(), "must be > 0");
+    expectError(j, "goal.speed", shown, "must be > 0");
   }
 }
 

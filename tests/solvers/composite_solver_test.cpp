@@ -109,8 +109,7 @@ TEST(CompositeSolverTest, DeclaresItsNameAndWeightParameters) {
     EXPECT_EQ(specs[k].name, "w" + std::to_string(k + 1));
     EXPECT_EQ(specs[k].type, ParamType::kReal);
     EXPECT_EQ(specs[k].default_number, 0.0);
-    EXPECT_EQ(specs[k].min, 0.0);
-    EXPECT_EQ(specs[k].max, 1e6);
+    EXPECT_EQ(specs[k].range.text(), "[0, 1e+06]");  // a weight may be 0
     EXPECT_NE(specs[k].description.find("E" + std::to_string(k + 1)), std::string::npos);
   }
   const Solver* registered = builtinSolvers().find("composite");
@@ -136,7 +135,10 @@ TEST(CompositeSolverTest, SolvesAPlanarProblemToTheExactMinimizer) {
             1e-12);
   EXPECT_EQ(integerDiagnostic(result, "degree"), 6);
   EXPECT_EQ(integerDiagnostic(result, "movable_points"), 3);
-  EXPECT_EQ(result.diagnostics.find("iterations"), nullptr) << "a direct solve has no iterations";
+  EXPECT_FALSE(result.summary.iterations.has_value()) << "a direct solve has no iterations";
+  EXPECT_FALSE(result.summary.evaluations.has_value());
+  EXPECT_EQ(result.summary.path_kind, PathKind::kAnswer);
+  EXPECT_EQ(result.diagnostics.find("iterations"), nullptr) << "counts are summary fields";
   EXPECT_NE(result.diagnostics.find("min_pivot_ratio"), nullptr);
 }
 

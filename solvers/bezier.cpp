@@ -4,7 +4,12 @@
 
 namespace smoothbench {
 
-BezierCurve::BezierCurve(ControlPoints points) : points_(std::move(points)) {
+BezierCurve::BezierCurve(const ControlPoints& points) : points_(points) {
+  assert(points_.rows() >= 1 && points_.rows() <= kMaxDegree + 1);
+  assert(points_.cols() == 2 || points_.cols() == 3);
+}
+
+BezierCurve::BezierCurve(ControlPoints&& points) : points_(std::move(points)) {
   assert(points_.rows() >= 1 && points_.rows() <= kMaxDegree + 1);
   assert(points_.cols() == 2 || points_.cols() == 3);
 }

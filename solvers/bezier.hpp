@@ -17,7 +17,8 @@ class BezierCurve {
   BezierCurve() = default;
   /// Takes ownership of `points` (rows = degree + 1 ≥ 1, cols = dimension 2 or 3). The caller
   /// guarantees the sizes (checked by debug assertions); problem loading validates user input.
-  explicit BezierCurve(ControlPoints points);
+  explicit BezierCurve(const ControlPoints& points);
+  explicit BezierCurve(ControlPoints&& points);  // one copy fewer (the storage is inline)
 
   int degree() const { return static_cast<int>(points_.rows()) - 1; }
   int dim() const { return static_cast<int>(points_.cols()); }

@@ -1,7 +1,10 @@
 #include "solvers/composite_solver.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
+#include <string_view>
+#include <variant>
 
 #include "solvers/composite_energy.hpp"
 #include "solvers/energy_matrices.hpp"
@@ -9,7 +12,22 @@
 namespace smoothbench {
 namespace {
 
-constexpr const char* kWeightNames[kMaxEnergyOrder] = {"w1", "w2", "w3", "w4"};
+constexpr std::string_view kWeightNames[kMaxEnergyOrder] = {"w1", "w2", "w3", "w4"};
+
+// The resolved weights. Resolved parameters hold exactly w1..w4, in name order (a std::map), so
+// one pass reads them: four name lookups would cost a quarter of a degree-6 solve.
+CompositeWeights weightsOf(const ParamValues& params) {
+  CompositeWeights weights;
+  std::size_t k = 0;
+  for (const auto& [name, value] : params.all()) {
+    if (k == weights.w.size() || name != kWeightNames[k]) break;
+    weights.w[k++] = std::get<double>(value);
+  }
+  if (k != weights.w.size()) {
+    throw std::logic_error("composite: parameters not resolved with its parameters() (w1..w4)");
+  }
+  return weights;
+}
 
 class CompositeSolver final : public Solver {
  public:
@@ -58,7 +76,7 @@ class CompositeSolver final : public Solver {
       ParamSettings setting;
       const size_t count = std::min<size_t>(std::max<size_t>(entry.size(), 2), 4);
       for (size_t k = 0; k < count; ++k) {
-        setting[kWeightNames[k]] = k < entry.size() ? entry[k] : 0.0;
+        setting[std::string(kWeightNames[k])] = k < entry.size() ? entry[k] : 0.0;
       }
       settings.push_back(std::move(setting));
     }
@@ -70,10 +88,7 @@ class CompositeSolver final : public Solver {
     auto bezier = bezierTemplate(problem);
     if (!bezier) return Result::failure(SolveStatus::kInvalidInput, bezier.error());
 
-    CompositeWeights weights;
-    for (int k = 0; k < kMaxEnergyOrder; ++k) {
-      weights.w[static_cast<size_t>(k)] = params.real(kWeightNames[k]);
-    }
+    const CompositeWeights weights = weightsOf(params);
     BezierTemplate& curve = *bezier;
     CompositeSolveInfo info;
     // Checks the weights first (a failure names the weight, the value and the rule).

@@ -15,7 +15,10 @@ struct Error {
 template <class T>
 class [[nodiscard]] Expected {
  public:
-  Expected(T value) : state_(std::move(value)) {}  // NOLINT(google-explicit-constructor)
+  // Two overloads rather than one by value: a T with inline storage (control points) is then
+  // copied once, not twice, on its way into the Expected.
+  Expected(const T& value) : state_(value) {}          // NOLINT(google-explicit-constructor)
+  Expected(T&& value) : state_(std::move(value)) {}    // NOLINT(google-explicit-constructor)
   Expected(Error error) : state_(std::move(error)) {}  // NOLINT(google-explicit-constructor)
 
   bool ok() const { return std::holds_alternative<T>(state_); }
@@ -38,6 +41,8 @@ class [[nodiscard]] Expected {
 /// For functions that return nothing but may fail.
 struct Success {};
 using Status = Expected<Success>;
-inline Status okStatus() { return Success{}; }
+inline Status okStatus() {
+  return Success{};
+}
 
 }  // namespace smoothbench

@@ -78,17 +78,7 @@ Result Solver::solve(const Problem& problem, const ParamValues& params) const no
     if (!(problem.dim == 2 ? can.planar : can.spatial)) {
       return unsupportedDimension(name(), problem.dim);
     }
-    Result result = solveImpl(problem, params);
-    if (result.ok() && result.path.empty()) {
-      return Result::failure(SolveStatus::kInternalError,
-                             std::string(name()) + " reported ok but returned no path");
-    }
-    if (result.ok()) {
-      result.summary.path_kind = PathKind::kAnswer;
-    } else if (result.path.empty()) {
-      result.summary.path_kind = PathKind::kNone;
-    }
-    return result;
+    return checkedSolveImpl(problem, params);  // constructed in place: no Result is moved
   } catch (const std::exception& e) {
     try {
       return Result::failure(SolveStatus::kInternalError,
@@ -100,6 +90,22 @@ Result Solver::solve(const Problem& problem, const ParamValues& params) const no
     return Result::failure(SolveStatus::kInternalError,
                            std::string(name()) + " threw an unknown exception");
   }
+}
+
+Result Solver::checkedSolveImpl(const Problem& problem, const ParamValues& params) const {
+  // One named result and one return, so that it is built in the caller's place.
+  Result result = solveImpl(problem, params);
+  if (result.ok() && result.path.empty()) {
+    result.status = SolveStatus::kInternalError;
+    result.message = std::string(name()) + " reported ok but returned no path";
+    result.summary = SolveSummary{};
+  }
+  if (result.ok()) {
+    result.summary.path_kind = PathKind::kAnswer;
+  } else if (result.path.empty()) {
+    result.summary.path_kind = PathKind::kNone;
+  }
+  return result;
 }
 
 }  // namespace smoothbench

@@ -151,6 +151,10 @@ class Solver {
  protected:
   /// The solver's work. May throw; solve() turns an exception into a kInternalError result.
   virtual Result solveImpl(const Problem& problem, const ParamValues& params) const = 0;
+
+ private:
+  /// solveImpl, then the checks on its result (see solve()).
+  Result checkedSolveImpl(const Problem& problem, const ParamValues& params) const;
 };
 
 }  // namespace smoothbench

@@ -9,7 +9,7 @@
 //    a solver reads them without re-checking.
 //  - The problem is checked once, by validateProblem (solvers/problem.hpp), inside solve(); a
 //    solver relies on its rules without re-checking them.
-//  - Every time limit (a `max_time_s` parameter) is wall-clock time (std::chrono::steady_clock),
+//  - Every time limit (a `max_time_s` parameter) is elapsed wall-clock time, never CPU time,
 //    whatever the library's own limit measures, over the whole solve (all restarts and stages).
 //  - Result::summary carries the counts in one meaning across solvers (see SolveSummary).
 #pragma once

@@ -20,6 +20,8 @@
 // starts where the previous piece ended, so rounding only appears as a ~1e−15·scale gap at one
 // inner join. Medium and high altitude paths (found by a search) are checked for gaps and kinks
 // above 1e−9 before they are returned.
+//
+// Summary: objective = the path length in metres; iterations and evaluations empty (closed form).
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -61,10 +63,6 @@ std::string shortText(double value) {
   const auto [end, error] =
       std::to_chars(buffer, buffer + sizeof(buffer), value, std::chars_format::general, 6);
   return error == std::errc() ? std::string(buffer, end) : std::string("?");
-}
-
-bool allFinite(const Point& p) {
-  return p.allFinite();
 }
 
 // Shortest angular distance between two angles, radians, in [0, π].
@@ -208,9 +206,9 @@ class DubinsSolver final : public Solver {
   }
   const std::vector<ParamSpec>& parameters() const override {
     static const std::vector<ParamSpec> specs{
-        ParamSpec::real("radius", 1.0, 0.0, 1e9,
+        ParamSpec::real("radius", 1.0, ParamRange::openClosed(0.0, 1e9),
                         "minimum turning radius, metres, > 0 (default: scenario turning_radius)"),
-        ParamSpec::real("max_climb_deg", 15.0, 0.0, 90.0,
+        ParamSpec::real("max_climb_deg", 15.0, ParamRange::open(0.0, 90.0),
                         "3D: climb-angle bound, degrees, in (0, 90) (default: scenario "
                         "max_climb_deg)"),
         ParamSpec::choice("end_pitch", {"match", "path"}, "match",
@@ -228,40 +226,24 @@ class DubinsSolver final : public Solver {
     if (problem.dim == 3) settings["end_pitch"] = std::string("path");
     return {settings};
   }
+  SolverCapabilities capabilities() const override {
+    SolverCapabilities can;
+    can.minimizes =
+        "the length of a path of circular arcs and lines whose turning radius is at least the "
+        "radius parameter (exact, by comparing the Dubins words; 3D: at one constant climb angle)";
+    can.method = SolverCapabilities::Method::kDirect;
+    can.thread_safe = true;
+    can.planar = true;
+    can.spatial = true;
+    return can;
+  }
 
  protected:
   Result solveImpl(const Problem& problem, const ParamValues& params) const override {
+    // Ranges checked by resolveParams, the problem by validateProblem (Solver::solve).
     const double radius = params.real("radius");
-    if (!std::isfinite(radius) || !(radius > 0.0)) {
-      return Result::failure(SolveStatus::kInvalidInput,
-                             "parameter 'radius' = " + text(radius) +
-                                 ": must be finite and > 0 (turning radius, metres)");
-    }
     const double max_climb_deg = params.real("max_climb_deg");
-    if (!(max_climb_deg > 0.0 && max_climb_deg < 90.0)) {
-      return Result::failure(
-          SolveStatus::kInvalidInput,
-          "parameter 'max_climb_deg' = " + text(max_climb_deg) + ": must be in (0, 90) degrees");
-    }
     const int dim = problem.dim;
-    if (dim != 2 && dim != 3) {
-      return Result::failure(SolveStatus::kInvalidInput,
-                             "dim = " + std::to_string(dim) + ": must be 2 or 3");
-    }
-    for (const auto& [label, pose] :
-         {std::pair{"start", &problem.start}, std::pair{"goal", &problem.goal}}) {
-      if (pose->position.size() != dim) {
-        return Result::failure(SolveStatus::kInvalidInput,
-                               std::string(label) + ".position has " +
-                                   std::to_string(pose->position.size()) +
-                                   " coordinates: must have dim = " + std::to_string(dim));
-      }
-      if (!allFinite(pose->position) || !std::isfinite(pose->yaw_deg) ||
-          !std::isfinite(pose->pitch_deg)) {
-        return Result::failure(SolveStatus::kInvalidInput,
-                               std::string(label) + " pose must be finite (position, yaw, pitch)");
-      }
-    }
 
     const Point& p0 = problem.start.position;
     const Point& p1 = problem.goal.position;
@@ -358,6 +340,8 @@ class DubinsSolver final : public Solver {
     result.status = SolveStatus::kOk;
     result.message = airplaneMessage(airplane, problem, max_climb_deg, accept_path_pitch);
     result.path = std::move(path);
+    result.summary.objective = airplane.length;  // a closed form: no iterations
+    result.summary.path_kind = PathKind::kAnswer;
 
     const double stretch = std::sqrt(1.0 + slope * slope);  // 3D length per horizontal metre
     // One length per letter of the word; the helix turns have their own diagnostics.

@@ -1,7 +1,10 @@
 #include "solvers/composite_solver.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
+#include <string_view>
+#include <variant>
 
 #include "solvers/bezier_chain.hpp"
 #include "solvers/chain_composite.hpp"
@@ -11,7 +14,22 @@
 namespace smoothbench {
 namespace {
 
-constexpr const char* kWeightNames[kMaxEnergyOrder] = {"w1", "w2", "w3", "w4"};
+constexpr std::string_view kWeightNames[kMaxEnergyOrder] = {"w1", "w2", "w3", "w4"};
+
+// The resolved weights. Resolved parameters are a name-sorted map ("joining", then w1..w4), so one
+// pass reads them: four name lookups would cost a quarter of a degree-6 solve.
+CompositeWeights weightsOf(const ParamValues& params) {
+  CompositeWeights weights;
+  std::size_t k = 0;
+  for (const auto& [name, value] : params.all()) {
+    if (k < weights.w.size() && name == kWeightNames[k]) weights.w[k++] = std::get<double>(value);
+  }
+  if (k != weights.w.size()) {
+    throw std::logic_error("composite: parameters not resolved with its parameters() (w1..w4)");
+  }
+  return weights;
+}
+
 constexpr const char* kJoiningJoint = "joint";
 constexpr const char* kJoiningSequential = "sequential";
 
@@ -37,19 +55,36 @@ class CompositeSolver final : public Solver {
 
   const std::vector<ParamSpec>& parameters() const override {
     static const std::vector<ParamSpec> specs = {
-        ParamSpec::real("w1", 0.0, 0.0, 1e6,
+        ParamSpec::real("w1", 0.0, ParamRange::closed(0.0, 1e6),
                         "weight of the stretching energy E1 = int |P'|^2 dt (controls length)"),
-        ParamSpec::real("w2", 0.0, 0.0, 1e6,
+        ParamSpec::real("w2", 0.0, ParamRange::closed(0.0, 1e6),
                         "weight of the bending energy E2 = int |P''|^2 dt (controls smoothness)"),
-        ParamSpec::real("w3", 0.0, 0.0, 1e6,
+        ParamSpec::real("w3", 0.0, ParamRange::closed(0.0, 1e6),
                         "weight of the jerk energy E3 = int |P'''|^2 dt (curvature variation)"),
-        ParamSpec::real("w4", 0.0, 0.0, 1e6, "weight of the snap energy E4 = int |P''''|^2 dt"),
+        ParamSpec::real("w4", 0.0, ParamRange::closed(0.0, 1e6),
+                        "weight of the snap energy E4 = int |P''''|^2 dt"),
         ParamSpec::choice("joining", {kJoiningJoint, kJoiningSequential}, kJoiningJoint,
                           "segments at waypoints: joint (one minimizer of the total energy over "
                           "every free point, C2 joins) or sequential (the paper's Fig. 9: "
                           "bisector headings, zero curvature at joins); ignored without waypoints"),
     };
     return specs;
+  }
+
+  SolverCapabilities capabilities() const override {
+    SolverCapabilities can;
+    can.minimizes =
+        "the composite energy w1·E1 + w2·E2 + w3·E3 + w4·E4 (E_k = ∫0^1 |P^(k)|² dt) over the "
+        "movable control points of one Bézier curve (a C2 chain of them through waypoints), by "
+        "one linear solve";
+    can.method = SolverCapabilities::Method::kDirect;
+    can.thread_safe = true;  // the energy-matrix cache is built once per degree (call_once)
+    can.planar = true;
+    can.spatial = true;
+    can.explicit_control_points = true;
+    can.zero_curvature_ends = true;
+    can.waypoints = true;  // a C2 chain, one segment per leg
+    return can;
   }
 
   // One setting per entry of the scenario's `weights`, holding exactly the weights it gives
@@ -62,14 +97,12 @@ class CompositeSolver final : public Solver {
       ParamSettings setting;
       const size_t count = std::min<size_t>(std::max<size_t>(entry.size(), 2), 4);
       for (size_t k = 0; k < count; ++k) {
-        setting[kWeightNames[k]] = k < entry.size() ? entry[k] : 0.0;
+        setting[std::string(kWeightNames[k])] = k < entry.size() ? entry[k] : 0.0;
       }
       settings.push_back(std::move(setting));
     }
     return settings;
   }
-
-  bool supportsWaypoints() const override { return true; }
 
  protected:
   Result solveImpl(const Problem& problem, const ParamValues& params) const override {
@@ -78,11 +111,9 @@ class CompositeSolver final : public Solver {
     if (!bezier) return Result::failure(SolveStatus::kInvalidInput, bezier.error());
 
     const CompositeWeights weights = weightsOf(params);
-    if (auto status = validateWeights(weights); !status) {
-      return Result::failure(SolveStatus::kInvalidInput, status.error());
-    }
     BezierTemplate& curve = *bezier;
     CompositeSolveInfo info;
+    // Checks the weights first (a failure names the weight, the value and the rule).
     if (auto status = solveCompositeInPlace(curve.points, curve.movable, weights, &info); !status) {
       const bool singular = info.failure == CompositeSolveInfo::Failure::kSingular;
       return Result::failure(singular ? SolveStatus::kSingular : SolveStatus::kInvalidInput,
@@ -92,6 +123,7 @@ class CompositeSolver final : public Solver {
     Result result;
     result.status = SolveStatus::kOk;
     result.message.clear();
+    result.summary.path_kind = PathKind::kAnswer;  // a direct method: no iterations to count
     result.path.dim = curve.dim();
     result.diagnostics.set("degree", static_cast<std::int64_t>(curve.degree()));
     result.diagnostics.set("movable_points", static_cast<std::int64_t>(info.movable_count));
@@ -101,14 +133,6 @@ class CompositeSolver final : public Solver {
   }
 
  private:
-  static CompositeWeights weightsOf(const ParamValues& params) {
-    CompositeWeights weights;
-    for (int k = 0; k < kMaxEnergyOrder; ++k) {
-      weights.w[static_cast<size_t>(k)] = params.real(kWeightNames[k]);
-    }
-    return weights;
-  }
-
   // A chain through the waypoints, one segment per leg (chain_composite.hpp).
   static Result solveChain(const Problem& problem, const ParamValues& params) {
     if (!problem.control_points.empty()) {  // also refused by validateProblem

@@ -18,12 +18,28 @@ constexpr const char* kDistinctPointsRule =
 constexpr const char* kControlPointsWithWaypointsRule =
     "cannot be combined with waypoints (explicit control points describe one curve)";
 
+// The checks below return true when their rules hold, and otherwise false with `error` set (the
+// first broken rule). They run inside every timed solve, so the success path builds no text and
+// allocates nothing: a failure's text is made by a lambda that only fail() calls, out of line.
+
+// A broken rule: the field (named as in the scenario format), its value, the rule.
+struct Breach {
+  std::string field;
+  std::string value;
+  std::string rule;
+};
+
 std::string where(const Problem& problem) {
   return problem.source.empty() ? std::string("problem '" + problem.name + "'") : problem.source;
 }
 
-bool finitePoint(const Point& p) {
-  return p.allFinite();
+// Sets "<where>: field '<field>' = <value>: <rule>" (the form of the scenario loader's messages).
+template <class Describe>
+[[gnu::cold, gnu::noinline]] bool fail(Error& error, const Problem& problem, Describe describe) {
+  const Breach breach = describe();
+  error.message =
+      where(problem) + ": field '" + breach.field + "' = " + breach.value + ": " + breach.rule;
+  return false;
 }
 
 // Junction j (0 start, last goal) by its field name, for messages.
@@ -33,117 +49,269 @@ std::string junctionName(const Problem& problem, int junction) {
   return "waypoints[" + std::to_string(junction - 1) + "]";
 }
 
-std::string fieldError(const Problem& problem, const std::string& field, const std::string& rule) {
-  return where(problem) + ": field '" + field + "': " + rule;
-}
-
-std::string dimensionRule(const Problem& problem) {
-  return "must have " + std::to_string(problem.dim) + " finite coordinates";
-}
-
-// Names are built only on failure: a chain of 1000 waypoints is validated before every solve.
-Status validateWaypoint(const Problem& problem, size_t index) {
-  const Waypoint& waypoint = problem.waypoints[index];
-  const auto field = [&](const char* name) {
-    return "waypoints[" + std::to_string(index) + "]." + name;
-  };
-  if (waypoint.position.size() != problem.dim || !finitePoint(waypoint.position))
-    return Error{fieldError(problem, field("position"), dimensionRule(problem))};
-  if (waypoint.heading) {
-    if (!std::isfinite(waypoint.heading->yaw_deg))
-      return Error{fieldError(problem, field("yaw_deg"), "must be finite")};
-    if (!std::isfinite(waypoint.heading->pitch_deg))
-      return Error{fieldError(problem, field("pitch_deg"), "must be finite")};
+std::string listText(const double* values, Eigen::Index count) {
+  std::string out = "[";
+  for (Eigen::Index i = 0; i < count; ++i) {
+    if (i > 0) out += ',';
+    out += formatNumber(values[i]);
   }
-  if (waypoint.speed) {
-    if (!(std::isfinite(*waypoint.speed) && *waypoint.speed > 0.0)) {
-      return Error{fieldError(problem, field("speed"),
-                              "= " + formatNumber(*waypoint.speed) + ": must be finite and > 0")};
+  out += ']';
+  return out;
+}
+
+std::string pointText(const Point& p) {
+  return listText(p.data(), p.size());
+}
+
+std::string indexed(const std::string& field, std::size_t i) {
+  return field + "[" + std::to_string(i) + "]";
+}
+
+// A point of the problem: `dim` coordinates, all finite. `field` names it (called on failure).
+template <class FieldName>
+bool checkPoint(const Problem& problem, const Point& p, FieldName field, Error& error) {
+  if (p.size() != problem.dim) {
+    return fail(error, problem, [&] {
+      const std::string dim = std::to_string(problem.dim);
+      return Breach{field(), pointText(p), "must have " + dim + " coordinates (dim = " + dim + ")"};
+    });
+  }
+  for (Eigen::Index c = 0; c < p.size(); ++c) {  // a plain loop: cheaper than allFinite() here
+    if (!std::isfinite(p[c])) {
+      return fail(error, problem, [&] { return Breach{field(), pointText(p), "must be finite"}; });
     }
-    if (!waypoint.heading)
-      return Error{fieldError(problem, field("speed"), kSpeedNeedsHeadingRule)};
   }
-  return okStatus();
+  return true;
+}
+
+// A speed or a length in metres: finite and > 0.
+template <class FieldName>
+bool checkPositive(const Problem& problem, double value, FieldName field, const char* meaning,
+                   Error& error) {
+  if (!std::isfinite(value)) {
+    return fail(error, problem, [&] {
+      return Breach{field(), formatNumber(value), "must be a finite number"};
+    });
+  }
+  if (!(value > 0.0)) {
+    return fail(error, problem, [&] {
+      return Breach{field(), formatNumber(value), std::string("must be > 0 (") + meaning + ")"};
+    });
+  }
+  return true;
+}
+
+// The rules bezierTemplate needs to build a control polygon at all (so it checks them too, for a
+// caller that did not validate): dimension, degree, zero-curvature ends, explicit point count.
+bool checkShape(const Problem& problem, Error& error) {
+  if (problem.dim != 2 && problem.dim != 3) {
+    return fail(error, problem, [&] {
+      return Breach{"dim", std::to_string(problem.dim), "must be 2 or 3"};
+    });
+  }
+  if (problem.degree < kMinProblemDegree || problem.degree > kMaxDegree) {
+    return fail(error, problem, [&] {
+      return Breach{"degree", std::to_string(problem.degree),
+                    "must be an integer in [" + std::to_string(kMinProblemDegree) + ", " +
+                        std::to_string(kMaxDegree) + "]"};
+    });
+  }
+  if (problem.end_curvature_zero && problem.degree < 5) {
+    return fail(error, problem, [&] {
+      return Breach{"end_curvature_zero", "true",
+                    "needs degree >= 5 so that p2 and p_{n-2} are distinct (degree is " +
+                        std::to_string(problem.degree) + ")"};
+    });
+  }
+  const std::size_t points = static_cast<std::size_t>(problem.degree) + 1;
+  if (!problem.control_points.empty() && problem.control_points.size() != points) {
+    return fail(error, problem, [&] {
+      return Breach{"control_points", std::to_string(problem.control_points.size()) + " entries",
+                    "must have degree + 1 = " + std::to_string(points) +
+                        " entries (a point, or null for a movable one)"};
+    });
+  }
+  return true;
+}
+
+bool checkPose(const Problem& problem, const Pose& pose, const char* label, Error& error) {
+  const auto field = [label](const char* member) { return std::string(label) + "." + member; };
+  if (!checkPoint(
+          problem, pose.position, [&] { return field("position"); }, error))
+    return false;
+  if (!std::isfinite(pose.yaw_deg)) {
+    return fail(error, problem, [&] {
+      return Breach{field("yaw_deg"), formatNumber(pose.yaw_deg), "must be a finite number"};
+    });
+  }
+  if (!std::isfinite(pose.pitch_deg)) {
+    return fail(error, problem, [&] {
+      return Breach{field("pitch_deg"), formatNumber(pose.pitch_deg), "must be a finite number"};
+    });
+  }
+  return !pose.speed ||
+         checkPositive(
+             problem, *pose.speed, [&] { return field("speed"); }, "|P'| at this end", error);
+}
+
+// The default end speed is the chord length: with the ends at one position it would be 0.
+// With waypoints the chain's end speeds default to the first and last legs (a loop is fine).
+bool checkCoincidentEnds(const Problem& problem, Error& error) {
+  if (problem.waypoints.empty() && problem.start.position == problem.goal.position &&
+      (!problem.start.speed || !problem.goal.speed)) {
+    return fail(error, problem, [&] {
+      return Breach{problem.start.speed ? "goal.speed" : "start.speed", "(missing)",
+                    "required when start and goal positions coincide (the default, the chord "
+                    "length, would be 0)"};
+    });
+  }
+  return true;
+}
+
+bool checkControlPoints(const Problem& problem, Error& error) {
+  for (std::size_t i = 0; i < problem.control_points.size(); ++i) {
+    if (!problem.control_points[i]) continue;
+    const auto field = [i] { return indexed("control_points", i); };
+    if (!checkPoint(problem, *problem.control_points[i], field, error)) return false;
+  }
+  return true;
+}
+
+bool checkWeights(const Problem& problem, Error& error) {
+  for (std::size_t i = 0; i < problem.weights.size(); ++i) {
+    const std::vector<double>& setting = problem.weights[i];
+    const auto setting_text = [&] {
+      return listText(setting.data(), static_cast<Eigen::Index>(setting.size()));
+    };
+    if (setting.size() < 2 || setting.size() > 4) {
+      return fail(error, problem, [&] {
+        return Breach{indexed("weights", i), setting_text(),
+                      "must have 2 to 4 weights [w1, w2[, w3[, w4]]]"};
+      });
+    }
+    bool any_positive = false;
+    for (std::size_t k = 0; k < setting.size(); ++k) {
+      const double w = setting[k];
+      if (!std::isfinite(w)) {
+        return fail(error, problem, [&] {
+          return Breach{indexed(indexed("weights", i), k), formatNumber(w),
+                        "must be a finite number"};
+        });
+      }
+      if (w < 0.0) {
+        return fail(error, problem, [&] {
+          return Breach{indexed(indexed("weights", i), k), formatNumber(w),
+                        "must be >= 0 (weights are non-negative)"};
+        });
+      }
+      any_positive = any_positive || w > 0.0;
+    }
+    if (!any_positive) {
+      return fail(error, problem, [&] {
+        return Breach{indexed("weights", i), setting_text(), "at least one weight must be > 0"};
+      });
+    }
+  }
+  return true;
+}
+
+bool checkTurnAndClimb(const Problem& problem, Error& error) {
+  if (!checkPositive(
+          problem, problem.turning_radius, [] { return "turning_radius"; }, "metres", error)) {
+    return false;
+  }
+  if (!(problem.max_climb_deg > 0.0 && problem.max_climb_deg < 90.0)) {
+    return fail(error, problem, [&] {
+      return Breach{"max_climb_deg", formatNumber(problem.max_climb_deg),
+                    "must be in (0, 90) degrees"};
+    });
+  }
+  return true;
+}
+
+bool checkObstacles(const Problem& problem, Error& error) {
+  for (std::size_t i = 0; i < problem.obstacles.size(); ++i) {
+    const auto field = [i](const char* member) { return indexed("obstacles", i) + "." + member; };
+    const Obstacle& obstacle = problem.obstacles[i];
+    if (!checkPoint(
+            problem, obstacle.center, [&] { return field("center"); }, error) ||
+        !checkPositive(
+            problem, obstacle.radius, [&] { return field("radius"); }, "metres", error)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Waypoints: each point and heading finite, a speed only with a heading; consecutive points of
+// the path (start, waypoints, goal) distinct; no explicit control points beside them. Names are
+// built only on failure: a chain of 1000 waypoints is validated before every solve.
+bool checkWaypoints(const Problem& problem, Error& error) {
+  for (std::size_t i = 0; i < problem.waypoints.size(); ++i) {
+    const Waypoint& waypoint = problem.waypoints[i];
+    const auto field = [i](const char* member) { return indexed("waypoints", i) + "." + member; };
+    if (!checkPoint(
+            problem, waypoint.position, [&] { return field("position"); }, error))
+      return false;
+    if (waypoint.heading) {
+      if (!std::isfinite(waypoint.heading->yaw_deg)) {
+        return fail(error, problem, [&] {
+          return Breach{field("yaw_deg"), formatNumber(waypoint.heading->yaw_deg),
+                        "must be a finite number"};
+        });
+      }
+      if (!std::isfinite(waypoint.heading->pitch_deg)) {
+        return fail(error, problem, [&] {
+          return Breach{field("pitch_deg"), formatNumber(waypoint.heading->pitch_deg),
+                        "must be a finite number"};
+        });
+      }
+    }
+    if (waypoint.speed) {
+      if (!checkPositive(
+              problem, *waypoint.speed, [&] { return field("speed"); }, "|P'| at the join",
+              error))
+        return false;
+      if (!waypoint.heading) {
+        return fail(error, problem, [&] {
+          return Breach{field("speed"), formatNumber(*waypoint.speed), kSpeedNeedsHeadingRule};
+        });
+      }
+    }
+  }
+  // A segment between equal points has no chord (default speeds 0) and no direction.
+  for (int j = 0; j < segmentCount(problem) && !problem.waypoints.empty(); ++j) {
+    if (junctionPosition(problem, j) == junctionPosition(problem, j + 1)) {
+      const int waypoint = j < static_cast<int>(problem.waypoints.size()) ? j : j - 1;
+      return fail(error, problem, [&] {
+        return Breach{indexed("waypoints", static_cast<std::size_t>(waypoint)) + ".position",
+                      pointText(problem.waypoints[static_cast<std::size_t>(waypoint)].position),
+                      "coincides with " + junctionName(problem, waypoint == j ? j : j + 1) +
+                          ".position: " + kDistinctPointsRule};
+      });
+    }
+  }
+  if (!problem.waypoints.empty() && !problem.control_points.empty()) {
+    return fail(error, problem, [&] {
+      return Breach{"control_points", std::to_string(problem.control_points.size()) + " entries",
+                    kControlPointsWithWaypointsRule};
+    });
+  }
+  return true;
 }
 
 }  // namespace
 
 Status validateProblem(const Problem& problem) {
-  if (problem.dim != 2 && problem.dim != 3) {
-    return Error{
-        fieldError(problem, "dim", "= " + std::to_string(problem.dim) + ": must be 2 or 3")};
-  }
-  const auto check_point = [&](const Point& p, const std::string& field) -> Status {
-    if (p.size() != problem.dim || !finitePoint(p))
-      return Error{fieldError(problem, field, dimensionRule(problem))};
+  Error error;  // an empty string: no allocation
+  if (checkShape(problem, error) && checkPose(problem, problem.start, "start", error) &&
+      checkPose(problem, problem.goal, "goal", error) && checkCoincidentEnds(problem, error) &&
+      checkWaypoints(problem, error) && checkControlPoints(problem, error) &&
+      checkWeights(problem, error) && checkTurnAndClimb(problem, error) &&
+      checkObstacles(problem, error)) {
     return okStatus();
-  };
-  for (const auto& [pose, label] :
-       {std::pair{&problem.start, "start"}, std::pair{&problem.goal, "goal"}}) {
-    const std::string base(label);
-    if (auto s = check_point(pose->position, base + ".position"); !s) return s;
-    if (!std::isfinite(pose->yaw_deg))
-      return Error{fieldError(problem, base + ".yaw_deg", "must be finite")};
-    if (!std::isfinite(pose->pitch_deg))
-      return Error{fieldError(problem, base + ".pitch_deg", "must be finite")};
-    if (pose->speed && !(std::isfinite(*pose->speed) && *pose->speed > 0.0)) {
-      return Error{fieldError(problem, base + ".speed",
-                              "= " + formatNumber(*pose->speed) + ": must be finite and > 0")};
-    }
   }
-  for (size_t i = 0; i < problem.waypoints.size(); ++i) {
-    if (auto s = validateWaypoint(problem, i); !s) return s;
-  }
-  // Consecutive points of the path must differ: a segment between equal points has no chord
-  // (default speeds 0) and no direction.
-  for (int j = 0; j < segmentCount(problem) && !problem.waypoints.empty(); ++j) {
-    if (junctionPosition(problem, j) == junctionPosition(problem, j + 1)) {
-      const int waypoint = j < static_cast<int>(problem.waypoints.size()) ? j : j - 1;
-      return Error{fieldError(problem, "waypoints[" + std::to_string(waypoint) + "].position",
-                              "coincides with " + junctionName(problem, waypoint == j ? j : j + 1) +
-                                  ".position: " + kDistinctPointsRule)};
-    }
-  }
-  if (!problem.waypoints.empty() && !problem.control_points.empty()) {
-    return Error{fieldError(problem, "control_points", kControlPointsWithWaypointsRule)};
-  }
-  for (size_t i = 0; i < problem.control_points.size(); ++i) {
-    if (problem.control_points[i]) {
-      if (auto s =
-              check_point(*problem.control_points[i], "control_points[" + std::to_string(i) + "]");
-          !s)
-        return s;
-    }
-  }
-  for (size_t i = 0; i < problem.weights.size(); ++i) {
-    for (size_t k = 0; k < problem.weights[i].size(); ++k) {
-      const double w = problem.weights[i][k];
-      if (!(std::isfinite(w) && w >= 0.0)) {
-        return Error{fieldError(problem,
-                                "weights[" + std::to_string(i) + "][" + std::to_string(k) + "]",
-                                "= " + formatNumber(w) + ": must be finite and >= 0")};
-      }
-    }
-  }
-  if (!(std::isfinite(problem.turning_radius) && problem.turning_radius > 0.0)) {
-    return Error{
-        fieldError(problem, "turning_radius",
-                   "= " + formatNumber(problem.turning_radius) + ": must be finite and > 0")};
-  }
-  if (!(problem.max_climb_deg > 0.0 && problem.max_climb_deg < 90.0)) {
-    return Error{fieldError(problem, "max_climb_deg",
-                            "= " + formatNumber(problem.max_climb_deg) + ": must be in (0, 90)")};
-  }
-  for (size_t i = 0; i < problem.obstacles.size(); ++i) {
-    const std::string base = "obstacles[" + std::to_string(i) + "]";
-    if (auto s = check_point(problem.obstacles[i].center, base + ".center"); !s) return s;
-    const double r = problem.obstacles[i].radius;
-    if (!(std::isfinite(r) && r > 0.0)) {
-      return Error{fieldError(problem, base + ".radius",
-                              "= " + formatNumber(r) + ": must be finite and > 0")};
-    }
-  }
-  return okStatus();
+  return error;
 }
 
 Point headingVector(double yaw_deg, double pitch_deg, int dim) {
@@ -228,12 +396,8 @@ EndControlPoints goalControlPoints(const Problem& problem) {
 }
 
 Expected<BezierTemplate> bezierTemplate(const Problem& problem) {
+  if (Error error; !checkShape(problem, error)) return error;
   const int n = problem.degree;
-  if (n < kMinProblemDegree || n > kMaxDegree) {
-    return Error{where(problem) + ": field 'degree' = " + std::to_string(n) +
-                 ": must be an integer in [" + std::to_string(kMinProblemDegree) + ", " +
-                 std::to_string(kMaxDegree) + "]"};
-  }
   BezierTemplate result;
   result.points = ControlPoints::Zero(n + 1, problem.dim);
 
@@ -244,11 +408,6 @@ Expected<BezierTemplate> bezierTemplate(const Problem& problem) {
         std::to_string(segmentCount(problem)) + " segments is built by solvers/bezier_chain.hpp)"};
   }
   if (!problem.control_points.empty()) {
-    if (static_cast<int>(problem.control_points.size()) != n + 1) {
-      return Error{where(problem) + ": field 'control_points' has " +
-                   std::to_string(problem.control_points.size()) +
-                   " entries: must have degree + 1 = " + std::to_string(n + 1)};
-    }
     for (int i = 0; i <= n; ++i) {
       const auto& p = problem.control_points[static_cast<size_t>(i)];
       if (p) {
@@ -260,23 +419,31 @@ Expected<BezierTemplate> bezierTemplate(const Problem& problem) {
     return result;
   }
 
-  if (problem.end_curvature_zero && n < 5) {
-    return Error{where(problem) + ": field 'end_curvature_zero' = true with 'degree' = " +
-                 std::to_string(n) + ": needs degree >= 5 so that p2 and p_{n-2} are distinct"};
+  // p1 = p0 + (v_s/n)·u_s, p_{n−1} = p_n − (v_g/n)·u_g (and with zero-curvature ends p2 = 2p1 − p0,
+  // p_{n−2} = 2p_{n−1} − p_n), coordinate by coordinate: it runs inside every timed solve.
+  const Point u_start = headingVector(problem.start.yaw_deg, problem.start.pitch_deg, problem.dim);
+  const Point u_goal = headingVector(problem.goal.yaw_deg, problem.goal.pitch_deg, problem.dim);
+  const double chord = segmentChord(problem, 0);  // no waypoints here: the start-goal chord
+  const double start_step = problem.start.speed.value_or(chord) / n;
+  const double goal_step = problem.goal.speed.value_or(chord) / n;
+  ControlPoints& points = result.points;
+  for (int c = 0; c < problem.dim; ++c) {
+    const double p0 = problem.start.position(c);
+    const double pn = problem.goal.position(c);
+    const double p1 = p0 + start_step * u_start(c);
+    const double pn1 = pn - goal_step * u_goal(c);
+    points(0, c) = p0;
+    points(1, c) = p1;
+    points(n - 1, c) = pn1;
+    points(n, c) = pn;
+    if (problem.end_curvature_zero) {
+      points(2, c) = 2.0 * p1 - p0;
+      points(n - 2, c) = 2.0 * pn1 - pn;
+    }
   }
-  const EndControlPoints start = startControlPoints(problem);
-  const EndControlPoints goal = goalControlPoints(problem);
-  result.points.row(0) = start.p0.transpose();
-  result.points.row(1) = start.p1.transpose();
-  result.points.row(n - 1) = goal.p1.transpose();
-  result.points.row(n) = goal.p0.transpose();
   MovableMask fixed = (MovableMask{1} << 0) | (MovableMask{1} << 1) | (MovableMask{1} << (n - 1)) |
                       (MovableMask{1} << n);
-  if (problem.end_curvature_zero) {
-    result.points.row(2) = start.p2.transpose();
-    result.points.row(n - 2) = goal.p2.transpose();
-    fixed |= (MovableMask{1} << 2) | (MovableMask{1} << (n - 2));
-  }
+  if (problem.end_curvature_zero) fixed |= (MovableMask{1} << 2) | (MovableMask{1} << (n - 2));
   result.movable = lowBits(n + 1) & ~fixed;
   return result;
 }

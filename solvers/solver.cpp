@@ -58,22 +58,33 @@ std::vector<ParamSettings> Solver::scenarioSettings(const Problem&) const {
   return {{}};
 }
 
+namespace {
+
+// Built only on failure, so that a solve that goes ahead allocates nothing here.
+Result unsupportedDimension(std::string_view solver, int dim) {
+  return Result::failure(SolveStatus::kUnsupported,
+                         std::string(solver) + " does not take " + std::to_string(dim) +
+                             "D problems (its capabilities: " + (dim == 2 ? "3D" : "2D") +
+                             " only)");
+}
+
+}  // namespace
+
 Result Solver::solve(const Problem& problem, const ParamValues& params) const noexcept {
   try {
     if (auto valid = validateProblem(problem); !valid) {
       return Result::failure(SolveStatus::kInvalidInput, valid.error());
     }
-    if (!problem.waypoints.empty() && !supportsWaypoints()) {
+    const SolverCapabilities can = capabilities();
+    if (!(problem.dim == 2 ? can.planar : can.spatial)) {
+      return unsupportedDimension(name(), problem.dim);
+    }
+    if (!problem.waypoints.empty() && !can.waypoints) {
       return Result::failure(SolveStatus::kUnsupported,
-                             std::string(name()) + " does not support waypoints (the problem has " +
+                             std::string(name()) + " does not take waypoints (the problem has " +
                                  std::to_string(problem.waypoints.size()) + ")");
     }
-    Result result = solveImpl(problem, params);
-    if (result.ok() && result.path.empty()) {
-      return Result::failure(SolveStatus::kInternalError,
-                             std::string(name()) + " reported ok but returned no path");
-    }
-    return result;
+    return checkedSolveImpl(problem, params);  // constructed in place: no Result is moved
   } catch (const std::exception& e) {
     try {
       return Result::failure(SolveStatus::kInternalError,
@@ -85,6 +96,22 @@ Result Solver::solve(const Problem& problem, const ParamValues& params) const no
     return Result::failure(SolveStatus::kInternalError,
                            std::string(name()) + " threw an unknown exception");
   }
+}
+
+Result Solver::checkedSolveImpl(const Problem& problem, const ParamValues& params) const {
+  // One named result and one return, so that it is built in the caller's place.
+  Result result = solveImpl(problem, params);
+  if (result.ok() && result.path.empty()) {
+    result.status = SolveStatus::kInternalError;
+    result.message = std::string(name()) + " reported ok but returned no path";
+    result.summary = SolveSummary{};
+  }
+  if (result.ok()) {
+    result.summary.path_kind = PathKind::kAnswer;
+  } else if (result.path.empty()) {
+    result.summary.path_kind = PathKind::kNone;
+  }
+  return result;
 }
 
 }  // namespace smoothbench

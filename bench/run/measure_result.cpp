@@ -11,37 +11,6 @@
 #include "solvers/parameters.hpp"
 
 namespace smoothbench {
-namespace {
-
-std::optional<long> integerDiagnostic(const Diagnostics& diagnostics, std::string_view key) {
-  const DiagnosticValue* value = diagnostics.find(key);
-  if (!value) return std::nullopt;
-  if (const auto* integer = std::get_if<std::int64_t>(value)) return static_cast<long>(*integer);
-  if (const auto* real = std::get_if<double>(value)) {
-    if (std::isfinite(*real) && std::floor(*real) == *real) return static_cast<long>(*real);
-  }
-  return std::nullopt;
-}
-
-std::optional<double> realDiagnostic(const Diagnostics& diagnostics, std::string_view key) {
-  const DiagnosticValue* value = diagnostics.find(key);
-  if (!value) return std::nullopt;
-  if (const auto* integer = std::get_if<std::int64_t>(value)) return static_cast<double>(*integer);
-  if (const auto* real = std::get_if<double>(value)) return *real;
-  return std::nullopt;
-}
-
-void fillSummary(const Result& result, SolveSummary& summary) {
-  summary = result.summary;
-  if (!summary.iterations) summary.iterations = integerDiagnostic(result.diagnostics, "iterations");
-  if (!summary.evaluations) {
-    summary.evaluations = integerDiagnostic(result.diagnostics, "evaluations");
-  }
-  if (!summary.objective) summary.objective = realDiagnostic(result.diagnostics, "objective");
-}
-
-}  // namespace
-
 ResultRow identityRow(const Solver& solver, const Problem& problem, std::string params,
                       std::string setting_label) {
   ResultRow row;
@@ -90,7 +59,7 @@ ResultRow measureResult(const Problem& problem, Result result, ResultRow row) {
   try {
     row.status = std::string(statusName(result.status));
     row.message = result.message;
-    fillSummary(result, row.summary);
+    row.summary = result.summary;
     row.diagnostics = std::move(result.diagnostics);
     row.path = std::move(result.path);
   } catch (const std::exception& e) {

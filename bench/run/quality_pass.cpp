@@ -30,10 +30,8 @@ void runParallel(std::size_t count, int jobs, const std::function<void(std::size
   for (auto& thread : threads) thread.join();
 }
 
-// Either declaration saying no is enough (allowsConcurrentSolves() goes once every solver states
-// capabilities().thread_safe).
 bool mayRunConcurrently(const Solver& solver) {
-  return solver.allowsConcurrentSolves() && solver.capabilities().thread_safe;
+  return solver.capabilities().thread_safe;
 }
 
 // Every row of the work list made so far (for derived parameters).

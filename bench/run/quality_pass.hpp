@@ -4,7 +4,7 @@
 //
 // Up to `jobs` worker threads solve the items of a level; each worker writes only its own item,
 // so the rows do not depend on `jobs`. Two solves of a solver that is not thread-safe
-// (allowsConcurrentSolves() false, or capabilities().thread_safe false) never run at the same time:
+// (capabilities().thread_safe false) never run at the same time:
 // a worker that finds such a solver busy defers the item, and deferred items run afterwards.
 #pragma once
 

@@ -26,8 +26,10 @@ bool isValidName(const std::string& name) {
   });
 }
 
-// Reads one scenario object field by field. The first broken rule stops reading; its message is
-// "<source>: field '<path>' = <value>: <rule>" (JsonCursor).
+// Reads one scenario object field by field, checking what belongs to the file format (JSON types,
+// unknown keys, names, the dimension set by start.position); the problem's own rules are
+// validateProblem's, whose messages name the same fields. The first broken rule stops reading;
+// its message is "<source>: field '<path>' = <value>: <rule>" (JsonCursor).
 class ScenarioReader {
  public:
   Expected<Problem> read(const JsonCursor& root) {
@@ -35,16 +37,15 @@ class ScenarioReader {
     Problem problem;
     problem.source = root.source();
     if (auto status = readAll(root, problem); !status) return Error{status.error()};
-    // The Bézier template check is the solvers' own; running it here makes a template error
-    // (e.g. a control polygon the solvers cannot use) surface when the file is loaded. With
-    // waypoints the template is the chain's (solvers/bezier_chain.hpp).
+    // The rules every solver relies on (source = this file, fields named as in the file).
+    if (auto valid = validateProblem(problem); !valid) return Error{valid.error()};
+    // Then the curve family's own construction, so that a problem no Bézier solver can use (e.g. a
+    // free waypoint heading where the path reverses) is refused when the file is loaded.
     if (problem.waypoints.empty()) {
       if (auto tmpl = bezierTemplate(problem); !tmpl) return Error{tmpl.error()};
     } else if (auto chain = ChainParametrization::build(problem); !chain) {
       return Error{chain.error()};
     }
-    // Safety net: the rules every solver checks again before it runs (a subset of the above).
-    if (auto valid = validateProblem(problem); !valid) return Error{valid.error()};
     return problem;
   }
 
@@ -101,16 +102,15 @@ class ScenarioReader {
     if (const JsonCursor speed_value = object.member("speed"); !speed_value.missing()) {
       double speed = 0.0;
       if (auto status = readNumber(speed_value, speed); !status) return status;
-      if (speed <= 0.0) return speed_value.error("must be > 0 (|P'| at this end)");
       pose.speed = speed;
     }
     return okStatus();
   }
 
   // One waypoint: a pose whose heading is given whole (yaw_deg, and pitch_deg in 3D) or not at
-  // all (free), whose speed needs a heading, and whose position differs from the previous point.
-  static Status readWaypoint(const JsonCursor& item, const Point& previous,
-                             const std::string& previous_name, Problem& problem) {
+  // all (free heading). Its rules (distinct consecutive points, a speed only with a heading) are
+  // validateProblem's; the chain's (degree >= 5) ChainParametrization's.
+  static Status readWaypoint(const JsonCursor& item, Problem& problem) {
     if (!item.isObject()) {
       return item.error(
           "must be an object {\"position\": [...], \"yaw_deg\", \"pitch_deg\", \"speed\"}");
@@ -124,11 +124,6 @@ class ScenarioReader {
       return position.missingError("an array of 2 or 3 numbers (x, y[, z]) in metres");
     }
     if (auto status = readPoint(position, problem.dim, waypoint.position); !status) return status;
-    if (waypoint.position == previous) {
-      return position.error("coincides with the previous point " + previous_name +
-                            ".position: consecutive points of the path (start, waypoints, goal) "
-                            "must differ");
-    }
     const JsonCursor yaw = item.member("yaw_deg");
     const JsonCursor pitch = item.member("pitch_deg");
     Heading heading;
@@ -152,44 +147,20 @@ class ScenarioReader {
     if (const JsonCursor speed_value = item.member("speed"); !speed_value.missing()) {
       double speed = 0.0;
       if (auto status = readNumber(speed_value, speed); !status) return status;
-      if (speed <= 0.0) return speed_value.error("must be > 0 (|P'| at the join)");
-      if (!waypoint.heading) {
-        return speed_value.error(
-            "needs a heading (yaw_deg" + std::string(problem.dim == 3 ? " and pitch_deg" : "") +
-            "): a speed fixes |P'| along a given tangent, and at a free-heading waypoint the "
-            "solver chooses the tangent");
-      }
       waypoint.speed = speed;
     }
     problem.waypoints.push_back(std::move(waypoint));
     return okStatus();
   }
 
-  static Status readWaypoints(const JsonCursor& value, const JsonCursor& degree, Problem& problem) {
+  static Status readWaypoints(const JsonCursor& value, Problem& problem) {
     if (!value.isArray()) {
       return value.error(
           "must be an array of poses {\"position\": [...], \"yaw_deg\", \"pitch_deg\", "
           "\"speed\"} between start and goal");
     }
     for (std::size_t i = 0; i < value.size(); ++i) {
-      const bool first = problem.waypoints.empty();
-      const Point previous = first ? problem.start.position : problem.waypoints.back().position;
-      const std::string previous_name = first ? "start" : value.element(i - 1).path();
-      if (auto status = readWaypoint(value.element(i), previous, previous_name, problem); !status) {
-        return status;
-      }
-    }
-    if (!problem.waypoints.empty() && problem.waypoints.back().position == problem.goal.position) {
-      return value.element(problem.waypoints.size() - 1)
-          .member("position")
-          .error(
-              "coincides with the next point goal.position: consecutive points of the path "
-              "(start, waypoints, goal) must differ");
-    }
-    if (problem.degree < 5) {
-      return degree.error(
-          "must be >= 5 with waypoints (at each join q0, q1, q2 of the next segment follow from "
-          "p_{n-2}, p_{n-1}, p_n of the previous one, six distinct control points)");
+      if (auto status = readWaypoint(value.element(i), problem); !status) return status;
     }
     return okStatus();
   }
@@ -200,20 +171,15 @@ class ScenarioReader {
     if (value.missing()) return value.missingError(rule);
     auto degree = value.integer(rule);
     if (!degree) return Error{degree.error()};
-    if (*degree < kMinProblemDegree || *degree > kMaxDegree) return value.error(rule);
     problem.degree = static_cast<int>(*degree);
     return okStatus();
   }
 
   static Status readControlPoints(const JsonCursor& value, Problem& problem) {
-    const auto expected = static_cast<std::size_t>(problem.degree + 1);
     if (!value.isArray()) {
       return value.error("must be an array of degree + 1 entries, each a point or null");
     }
-    if (value.size() != expected) {
-      return value.error("has " + std::to_string(value.size()) +
-                         " entries: must have degree + 1 = " + std::to_string(expected));
-    }
+    const std::size_t expected = value.size();  // degree + 1: validateProblem's rule
     problem.control_points.assign(expected, std::nullopt);
     for (std::size_t i = 0; i < expected; ++i) {
       const JsonCursor entry = value.element(i);
@@ -232,20 +198,15 @@ class ScenarioReader {
     problem.weights.clear();
     for (std::size_t i = 0; i < value.size(); ++i) {
       const JsonCursor setting = value.element(i);
-      if (!setting.isArray() || setting.size() < 2 || setting.size() > 4) {
+      if (!setting.isArray()) {
         return setting.error("must be an array of 2 to 4 weights [w1, w2[, w3[, w4]]]");
       }
-      std::vector<double> weights;
-      bool any_positive = false;
+      std::vector<double> weights;  // count, signs: validateProblem's rules
       for (std::size_t k = 0; k < setting.size(); ++k) {
-        const JsonCursor weight = setting.element(k);
         double w = 0.0;
-        if (auto status = readNumber(weight, w); !status) return status;
-        if (w < 0.0) return weight.error("must be >= 0 (weights are non-negative)");
-        any_positive = any_positive || w > 0.0;
+        if (auto status = readNumber(setting.element(k), w); !status) return status;
         weights.push_back(w);
       }
-      if (!any_positive) return setting.error("at least one weight must be > 0");
       problem.weights.push_back(std::move(weights));
     }
     return okStatus();
@@ -268,7 +229,6 @@ class ScenarioReader {
       if (auto status = readPoint(center, problem.dim, obstacle.center); !status) return status;
       if (radius.missing()) return radius.missingError("a radius > 0 in metres");
       if (auto status = readNumber(radius, obstacle.radius); !status) return status;
-      if (obstacle.radius <= 0.0) return radius.error("must be > 0 (metres)");
       problem.obstacles.push_back(std::move(obstacle));
     }
     return okStatus();
@@ -313,7 +273,7 @@ class ScenarioReader {
     if (auto status = readPose(root.member("goal"), dim, problem.goal); !status) return status;
     problem.dim = dim;
     if (const JsonCursor waypoints = root.member("waypoints"); !waypoints.missing()) {
-      if (auto status = readWaypoints(waypoints, root.member("degree"), problem); !status) {
+      if (auto status = readWaypoints(waypoints, problem); !status) {
         return status;
       }
     }
@@ -338,23 +298,15 @@ class ScenarioReader {
     if (const JsonCursor points = root.member("control_points"); !points.missing()) {
       if (auto status = readControlPoints(points, problem); !status) return status;
     }
-    if (!problem.control_points.empty() && !problem.waypoints.empty()) {
-      return root.member("control_points")
-          .error("cannot be combined with waypoints (explicit control points describe one curve)");
-    }
     if (const JsonCursor weights = root.member("weights"); !weights.missing()) {
       if (auto status = readWeights(weights, problem); !status) return status;
     }
 
     if (const JsonCursor radius = root.member("turning_radius"); !radius.missing()) {
       if (auto status = readNumber(radius, problem.turning_radius); !status) return status;
-      if (problem.turning_radius <= 0.0) return radius.error("must be > 0 (metres)");
     }
     if (const JsonCursor climb = root.member("max_climb_deg"); !climb.missing()) {
       if (auto status = readNumber(climb, problem.max_climb_deg); !status) return status;
-      if (problem.max_climb_deg <= 0.0 || problem.max_climb_deg >= 90.0) {
-        return climb.error("must be in (0, 90) degrees");
-      }
     }
     if (const JsonCursor obstacles = root.member("obstacles"); !obstacles.missing()) {
       if (auto status = readObstacles(obstacles, problem); !status) return status;

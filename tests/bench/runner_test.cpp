@@ -28,11 +28,18 @@ class TestSolver : public Solver {
  public:
   using Body = std::function<Result(const Problem&, const ParamValues&)>;
   TestSolver(std::string name, Body body) : name_(std::move(name)), body_(std::move(body)) {
-    specs_.push_back(ParamSpec::real("radius", 1.0, 0.01, 100.0, "arc radius, m"));
+    specs_.push_back(
+        ParamSpec::real("radius", 1.0, ParamRange::openClosed(0.0, 100.0), "arc radius, m"));
   }
   std::string_view name() const override { return name_; }
   std::string_view description() const override { return "test-only solver"; }
   const std::vector<ParamSpec>& parameters() const override { return specs_; }
+  SolverCapabilities capabilities() const override {
+    SolverCapabilities can;
+    can.minimizes = "nothing: a test-only solver that returns what its body makes";
+    can.thread_safe = thread_safe_;
+    return can;
+  }
 
  protected:
   Result solveImpl(const Problem& problem, const ParamValues& params) const override {
@@ -43,6 +50,9 @@ class TestSolver : public Solver {
   std::string name_;
   Body body_;
   std::vector<ParamSpec> specs_;
+
+ protected:
+  bool thread_safe_ = true;  // ExclusiveSolver sets false
 };
 
 // A quarter circle of the given radius starting at the problem's start (not meeting the goal:
@@ -62,7 +72,8 @@ Result okResult(Path path) {
   result.status = SolveStatus::kOk;
   result.message = "";
   result.path = std::move(path);
-  result.diagnostics.set("iterations", std::int64_t{3});
+  result.summary.iterations = 3;
+  result.diagnostics.set("word", std::string("arc"));
   return result;
 }
 
@@ -185,7 +196,7 @@ TEST_F(RunnerTest, BrokenSolversGiveFailureRowsAndTheRunIsComplete) {
       EXPECT_FALSE(row.metrics->e1.has_value());  // not defined for arcs
       EXPECT_EQ(row.summary.iterations, 3);
       ASSERT_EQ(row.diagnostics.entries().size(), 1u);
-      EXPECT_EQ(std::get<std::int64_t>(*row.diagnostics.find("iterations")), 3);
+      EXPECT_EQ(std::get<std::string>(*row.diagnostics.find("word")), "arc");
       EXPECT_EQ(row.path.segments.size(), 1u);
     }
   }
@@ -362,8 +373,9 @@ class ExclusiveSolver : public TestSolver {
                      active_.fetch_sub(1);
                      return okResult(arcPath(problem, 1.0));
                    }),
-        overlaps_(overlaps) {}
-  bool allowsConcurrentSolves() const override { return false; }
+        overlaps_(overlaps) {
+    thread_safe_ = false;
+  }
 
  private:
   std::atomic<int> active_{0};
@@ -615,10 +627,11 @@ TEST_F(RunnerTest, MeasuringASolveJudgesThePathAndFillsTheSummary) {
   const Solver& arc = *registry_.find("test-arc");
   const auto identity = [&] { return identityRow(arc, problem, "radius=1", "label"); };
 
-  // An ok answer: measured; the summary's empty fields come from the diagnostics keys.
+  // An ok answer: measured; the summary is the solver's, the diagnostics kept beside it.
   Result good = okResult(arcPath(problem, 1.0));
-  good.diagnostics.set("evaluations", std::int64_t{9});
-  good.diagnostics.set("objective", 0.75);
+  good.summary.evaluations = 9;
+  good.summary.objective = 0.75;
+  good.diagnostics.set("evaluations", std::int64_t{1});  // a diagnostics key is not the summary
   ResultRow row = measureResult(problem, good, identity());
   ASSERT_EQ(row.status, "ok") << row.message;
   ASSERT_TRUE(row.metrics.has_value());
@@ -629,7 +642,7 @@ TEST_F(RunnerTest, MeasuringASolveJudgesThePathAndFillsTheSummary) {
   EXPECT_EQ(row.setting, "label");
   EXPECT_EQ(row.dim, problem.dim);
 
-  // A summary the solver filled wins over the diagnostics.
+  // The summary as the solver filled it.
   good.summary.iterations = 2;
   good.summary.path_kind = PathKind::kAnswer;
   row = measureResult(problem, good, identity());

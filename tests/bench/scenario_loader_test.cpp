@@ -350,7 +350,7 @@ TEST(ScenarioLoaderErrors, MixedDimensions) {
 TEST(ScenarioLoaderErrors, WrongNumberOfControlPoints) {
   Json j = minimal2d();  // degree 5 needs 6
   j["control_points"] = Json::parse("[[0, 0], [1, 0], null, [3, 3], [3, 4]]");
-  expectError(j, "control_points", j["control_points"].dump(), "must have degree + 1 = 6");
+  expectError(j, "control_points", "5 entries", "must have degree + 1 = 6");
   j["control_points"] = "none";
   expectError(j, "control_points", "\"none\"", "must be an array");
 }
@@ -381,10 +381,11 @@ TEST(ScenarioLoaderErrors, WeightSettingShape) {
 }
 
 TEST(ScenarioLoaderErrors, SpeedMustBePositive) {
-  for (const char* speed : {"0", "-2", "0.0"}) {
+  // The value as validateProblem prints the number read (0.0 reads as 0).
+  for (const auto& [speed, shown] : {std::pair{"0", "0"}, {"-2", "-2"}, {"0.0", "0"}}) {
     Json j = minimal2d();
     j["goal"]["speed"] = Json::parse(speed);
-    expectError(j, "goal.speed", Json::parse(speed).dump(), "must be > 0");
+    expectError(j, "goal.speed", shown, "must be > 0");
   }
 }
 
@@ -568,14 +569,14 @@ TEST(ScenarioLoaderWaypointErrors, WrongDimension) {
 TEST(ScenarioLoaderWaypointErrors, CoincidentConsecutivePoints) {
   Json j = withWaypoints2d();
   j["waypoints"][0]["position"] = Json::parse("[0, 0]");
-  expectError(j, "waypoints[0].position", "[0,0]", "coincides with the previous point start");
+  expectError(j, "waypoints[0].position", "[0,0]", "coincides with start.position");
   j = withWaypoints2d();
   j["waypoints"][1]["position"] = Json::parse("[4, 2]");
   expectError(j, "waypoints[1].position", "[4,2]",
-              "coincides with the previous point waypoints[0]");
+              "coincides with waypoints[0].position");
   j = withWaypoints2d();
   j["waypoints"][1]["position"] = Json::parse("[12, 0]");
-  expectError(j, "waypoints[1].position", "[12,0]", "coincides with the next point goal");
+  expectError(j, "waypoints[1].position", "[12,0]", "coincides with goal.position");
   // Equal points that are not consecutive are fine (the path may cross itself).
   j = withWaypoints2d();
   j["waypoints"].push_back(Json::parse(R"({"position": [4, 2]})"));
@@ -614,10 +615,10 @@ TEST(ScenarioLoaderWaypointErrors, SpeedMustBePositiveAndNeedsAHeading) {
 TEST(ScenarioLoaderWaypointErrors, DegreeBelowFiveAndControlPoints) {
   Json j = withWaypoints2d();
   j["degree"] = 4;
-  expectError(j, "degree", "4", "must be >= 5 with waypoints");
+  expectError(j, "degree", "4 with 2 waypoint(s)", "must be >= 5");
   j = withWaypoints2d();
   j["control_points"] = Json::parse("[[0, 0], null, null, null, null, null, [12, 0]]");
-  expectError(j, "control_points", j["control_points"].dump(), "cannot be combined with waypoints");
+  expectError(j, "control_points", "7 entries", "cannot be combined with waypoints");
 }
 
 TEST(ScenarioLoaderWaypointErrors, TheSameRulesHoldInValidateProblem) {
@@ -632,10 +633,10 @@ TEST(ScenarioLoaderWaypointErrors, TheSameRulesHoldInValidateProblem) {
   };
   Problem bad = p;
   bad.waypoints[0].position = point(4, std::nan(""));
-  expect_invalid(bad, "waypoints[0].position", "finite coordinates");
+  expect_invalid(bad, "waypoints[0].position", "must be finite");
   bad = p;
   bad.waypoints[1].position = point(8, -1, 0);
-  expect_invalid(bad, "waypoints[1].position", "must have 2 finite coordinates");
+  expect_invalid(bad, "waypoints[1].position", "must have 2 coordinates");
   bad = p;
   bad.waypoints[1].position = bad.waypoints[0].position;
   expect_invalid(bad, "waypoints[1].position", "coincides with waypoints[0].position");
@@ -647,13 +648,13 @@ TEST(ScenarioLoaderWaypointErrors, TheSameRulesHoldInValidateProblem) {
   expect_invalid(bad, "waypoints[0].position", "coincides with start.position");
   bad = p;
   bad.waypoints[1].speed = 0.0;
-  expect_invalid(bad, "waypoints[1].speed", "must be finite and > 0");
+  expect_invalid(bad, "waypoints[1].speed", "must be > 0");
   bad = p;
   bad.waypoints[1].heading.reset();
   expect_invalid(bad, "waypoints[1].speed", "needs a heading");
   bad = p;
   bad.waypoints[1].heading->yaw_deg = std::numeric_limits<double>::infinity();
-  expect_invalid(bad, "waypoints[1].yaw_deg", "must be finite");
+  expect_invalid(bad, "waypoints[1].yaw_deg", "must be a finite number");
   bad = p;
   bad.control_points.assign(7, std::nullopt);
   expect_invalid(bad, "control_points", "cannot be combined with waypoints");

@@ -24,6 +24,8 @@ std::string_view statusName(SolveStatus status) {
       return "numerical_failure";
     case SolveStatus::kInternalError:
       return "internal_error";
+    case SolveStatus::kInfeasible:
+      return "infeasible";
   }
   return "internal_error";
 }

@@ -28,6 +28,7 @@ enum class SolveStatus {
   kUnsupported,       // the solver cannot handle this kind of problem (e.g. 3D, helix climbs)
   kNumericalFailure,  // NaN / Inf met, or an internal numerical breakdown
   kInternalError,     // a library threw, or the solver returned nothing
+  kInfeasible,        // no answer meets the problem's constraints (message: the closest reached)
 };
 
 /// Stable snake_case name used in CSV/JSON ("ok", "invalid_input", "singular", ...).

@@ -25,16 +25,25 @@
 // Two phases. Length: minimize the smoothed length L_ε = ∫ √(|P'|² + ε²) dt (L ≤ L_ε ≤ L + ε)
 // with ε the speed floor of the fixed-rule functionals (kSpeedFloorRelative · scale; a curve that
 // meets the bound has no point of zero speed, so L is smooth there and no continuation in ε is
-// needed, unlike exact-length), subject to h(t_j) ≤ 0. Feasibility, used when the current curve
-// is far above the bound (true κmax > kFarAbove · K: the start, or a length round that ran into
-// a cusp between the enforced parameters) or when Ipopt cannot regain feasibility in a length
-// round: minimize σ over (x, σ) subject to log(2 + h(t_j)) ≤ σ, σ ≥ σ_target, i.e. the largest
-// sampled κ²/K² + 1 in log scale (smooth also where κ = 0, and O(1) for κ from 0 to 1e4 K), down
-// to a margin below the bound (κ ≤ (1 − kFeasibilityMargin) K at the samples); always feasible,
-// so Ipopt needs no restoration phase. When it ends above the bound, the sampled relaxation's
+// needed, unlike exact-length), subject to h(t_j) ≤ 0. Feasibility, used when the start is far
+// above the bound (true κmax > kFarAbove · K), or a length round cannot reach the sampled bounds
+// from a curve above them: minimize σ over (x, σ) subject to log(2 + h(t_j)) ≤ σ, σ ≥ σ_target,
+// i.e. the largest sampled κ²/K² + 1 in log scale (smooth also where κ = 0, and O(1) for κ from
+// 0 to 1e4 K), down to a margin below the bound (κ ≤ (1 − kFeasibilityMargin) K at the
+// samples); always feasible, so Ipopt needs no restoration phase. When it converges above the
+// bound with the true κmax within kTightRelaxation of the sampled one, the sampled relaxation's
 // least max κ (a local minimum) exceeds K, so no nearby curve of the family meets the bound: the
-// status is infeasible. When its curve meets the bound by the true κmax, the length phase
-// resumes from it.
+// status is infeasible. When the true κmax is further above, the exchange goes on in this phase.
+// When its curve meets the bound by the true κmax, the length phase resumes from it.
+//
+// Trust box: every round moves each coordinate at most `radius` from the round's start. L is
+// nearly flat along reparametrizations of the curve, and without the box the length rounds of
+// higher degrees reparametrize wildly and hide sharp turns (near cusps) between the enforced
+// parameters. A round that ends on the box is not a solution yet: the next one continues from
+// its result in a box twice as large. A length round that fails (iteration limit, numerical
+// trouble) or ends far above the bound is retried from its start (if that was within
+// kFarAbove · K) in a box four times smaller, with the parameters of its violations enforced.
+// ok needs a last round that ends inside its box.
 //
 // Derivatives: exact first and second derivatives of the objectives and the constraints (Ipopt
 // hessian_approximation = exact; the length's from baselines/arc_length_hessian.hpp). The length
@@ -55,10 +64,11 @@
 // the bound: the fixed points alone decide κ at a parameter and it exceeds K (e.g. κ(0) when p0,
 // p1, p2 are fixed: a proof), or the feasibility phase converged with its sampled max κ above
 // K(1 + kBoundSlack) (a local statement); the message gives the smallest true κmax reached and K.
-// iteration_limit: max_iterations in one Ipopt solve, or max_exchange_rounds solves without
-// meeting the bound; time_limit: max_time_s (wall clock, over all rounds); not_converged: Ipopt
-// stopped otherwise, or no new parameter could be added (the measured maximum is already
-// enforced); numerical_failure: Ipopt's numerical failures, a non-finite length, or a rule
+// iteration_limit: max_iterations in a round that cannot be retried, or max_exchange_rounds
+// solves without meeting the bound; time_limit: max_time_s (wall clock, over all rounds);
+// not_converged: Ipopt stopped otherwise, no new parameter could be added (the measured maximum is
+// already enforced), or the feasibility phase ended above K after some curve had met it (no false
+// infeasible); numerical_failure: Ipopt's numerical failures, a non-finite length, or a rule
 // disagreement that re-adapting did not remove. On a status other than ok the path holds the
 // last iterate (the message says so).
 //
@@ -78,6 +88,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -103,21 +114,22 @@ constexpr double kBoundSlack = 1e-6;
 // Ipopt's constraint violation tolerance (on κ²/K² − 1 and on the log form): far below
 // kBoundSlack, so a converged round meets its sampled bounds.
 constexpr double kConstraintViolationTolerance = 1e-10;
-// A curve whose true κmax exceeds kFarAbove · K is brought back by the feasibility phase.
+// A start whose true κmax exceeds kFarAbove · K goes to the feasibility phase; a length round
+// from a start within kFarAbove · K that ends above it is retried in a smaller box.
 constexpr double kFarAbove = 2.0;
-// The feasibility phase aims at κ ≤ (1 − kFeasibilityMargin) K at the sampled parameters.
+// The feasibility phase aims at κ ≤ (1 − kFeasibilityMargin) K at the sampled parameters. It
+// reports infeasible only where its sampled maximum is within kTightRelaxation of the true κmax
+// (else the maximum hides between the enforced parameters, and the exchange goes on).
 constexpr double kFeasibilityMargin = 1e-2;
+constexpr double kTightRelaxation = 1e-2;
 // Warm start of rounds after the first: the previous curve and multipliers, pushed this far
 // off the bounds, and this barrier parameter (measured on the default corpus and random-2d:
 // fewer iterations than a cold start or than pushes of 1e-9 or 1e-4).
 constexpr double kWarmStartPush = 1e-6;
 constexpr double kWarmStartMu = 1e-6;
-// Trust box: each round moves every coordinate at most `radius` from the round's start, initially
-// kInitialRadiusRelative · scale; ×kRadiusGrowth after a round that ends on the box, ×kRadiusShrink
-// when a length round fails or ends far above the bound (it is then retried from its start).
-// Without it the length rounds of higher degrees reparametrize the curve wildly (L is nearly flat
-// along reparametrizations) and hide sharp turns between the enforced parameters: on 60
-// random-2d scenarios, 38 ok without the box, 57 with it (the other 3 infeasible).
+// Trust box (see the top of the file): initially kInitialRadiusRelative · scale, ×kRadiusGrowth
+// after a round that ends on it, ×kRadiusShrink for a retried length round. On 60 random-2d
+// scenarios (seed 1): 38 ok without the box, 57 with it (the other 3 infeasible).
 constexpr double kInitialRadiusRelative = 0.5;
 constexpr double kRadiusGrowth = 2.0;
 constexpr double kRadiusShrink = 0.25;
@@ -476,11 +488,20 @@ std::string perMetre(double kappa) {
   return formatNumber(kappa) + " 1/m";
 }
 
+// The template with its movable points at the start named by `init` (parameter init).
+Expected<BezierTemplate> startCurve(const Problem& problem, std::string_view init) {
+  CompositeWeights weights;
+  weights.w = init == kInitStretch ? std::array<double, 4>{1.0, 0.0, 0.0, 0.0}
+                                   : std::array<double, 4>{0.0, 1.0, 0.0, 0.0};
+  return startingTemplate(problem, init == kInitLinear ? kInitLinear : kInitComposite, weights);
+}
+
 // What ended the exchange.
 enum class Outcome {
   kMet,                // bound met, rule agrees
   kFixedPointsExceed,  // κ at a parameter decided by the fixed points alone exceeds K
   kSampledInfeasible,  // the feasibility phase's least sampled max κ exceeds K
+  kFeasibilityLost,    // the feasibility phase ended above K after a curve had met it
   kIterationLimit,     // max_iterations in one solve
   kRoundLimit,         // max_exchange_rounds
   kTimeLimit,          // max_time_s
@@ -542,13 +563,16 @@ class BoundedCurvatureSolver final : public Solver {
                                  ": must be finite and > 0 (curvature bound, 1/m)");
     }
     const std::string& init = params.choice("init");
-    CompositeWeights start_weights;
-    start_weights.w = init == kInitStretch ? std::array<double, 4>{1.0, 0.0, 0.0, 0.0}
-                                           : std::array<double, 4>{0.0, 1.0, 0.0, 0.0};
-    auto bezier_or = startingTemplate(problem, init == kInitLinear ? kInitLinear : kInitComposite,
-                                      start_weights);
+    auto bezier_or = startCurve(problem, init);
     if (!bezier_or) return Result::failure(SolveStatus::kInvalidInput, bezier_or.error());
     const BezierTemplate bezier = std::move(bezier_or).value();
+    // Before an infeasibility claim the feasibility phase also runs from the other starts.
+    std::vector<std::string> other_starts;
+    for (std::string_view name : {kInitBending, kInitLinear, kInitStretch}) {
+      if (name != init) other_starts.emplace_back(name);
+    }
+    int starts_tried = 1;
+    double least_sampled_kappa = std::numeric_limits<double>::infinity();
     const int degree = bezier.degree();
     const MovableCoordinates layout(degree, bezier.dim(), bezier.movable);
     const double scale = fixedPointScale(bezier);
@@ -688,6 +712,18 @@ class BoundedCurvatureSolver final : public Solver {
         round_rule = ruleFor(current);
         continue;
       }
+      if (phase == Phase::kFeasibility && !converged &&
+          status != Ipopt::Infeasible_Problem_Detected && std::isfinite(round_start_peak)) {
+        // The feasibility round failed (iteration limit, numerical trouble): retry from its
+        // start in a smaller box.
+        x = round_start;
+        current = curveAt(x);
+        peak = maxCurvature(BezierCurve(current));
+        radius *= kRadiusShrink;
+        warm = false;
+        round_rule = ruleFor(current);
+        continue;
+      }
       if (status == Ipopt::Maximum_Iterations_Exceeded) {
         outcome = Outcome::kIterationLimit;
         break;
@@ -716,16 +752,58 @@ class BoundedCurvatureSolver final : public Solver {
       if (phase == Phase::kFeasibility) {
         const double sigma = nlp->finalSigma();
         sampled_kappa = kappa * std::sqrt(std::max(std::exp(sigma) - 1.0, 0.0));
-        if (sampled_kappa > accepted) {
-          outcome = Outcome::kSampledInfeasible;
-          break;
-        }
         if (peak.value <= accepted) {  // the bound is met: shorten the curve from here
           phase = Phase::kLength;
           warm = false;
           round_rule = ruleFor(current);
           continue;
         }
+        if (sampled_kappa > accepted && peak.value <= sampled_kappa * (1.0 + kTightRelaxation)) {
+          // The least sampled max κ exceeds K and the true κmax is just above it: locally, no
+          // curve of the family meets the bound. Try the other starts before saying so; a curve
+          // seen earlier that met the bound contradicts the claim.
+          least_sampled_kappa = std::min(least_sampled_kappa, sampled_kappa);
+          if (smallest_peak <= accepted) {
+            outcome = Outcome::kFeasibilityLost;
+            break;
+          }
+          std::optional<std::vector<double>> next_start;
+          while (!next_start && !other_starts.empty()) {
+            if (auto other = startCurve(problem, other_starts.front())) {
+              next_start = layout.gather(other->points);
+            }
+            other_starts.erase(other_starts.begin());
+          }
+          if (!next_start) {
+            outcome = Outcome::kSampledInfeasible;
+            break;
+          }
+          ++starts_tried;
+          x = *next_start;
+          current = curveAt(x);
+          peak = maxCurvature(BezierCurve(current));
+          smallest_peak = std::min(smallest_peak, peak.value);
+          phase = peak.value > kFarAbove * kappa ? Phase::kFeasibility : Phase::kLength;
+          radius = kInitialRadiusRelative * scale;
+          warm = false;
+          round_rule = ruleFor(current);
+          continue;
+        }
+        // The sampled maximum misses the true one (a sharp turn between the enforced
+        // parameters): enforce it, and retry from the round's start if that was better.
+        if (!exchange()) break;
+        if (peak.value > kFarAbove * std::max(kappa, sampled_kappa) &&
+            round_start_peak < peak.value) {
+          x = round_start;
+          current = curveAt(x);
+          peak = maxCurvature(BezierCurve(current));
+          radius *= kRadiusShrink;
+          warm = false;
+        } else {
+          warm = true;
+        }
+        round_rule = ruleFor(current);
+        continue;
       }
       if (peak.value > accepted) {
         if (!exchange()) break;
@@ -772,6 +850,7 @@ class BoundedCurvatureSolver final : public Solver {
     result.diagnostics.set("final_kappa_max", peak.value);
     result.diagnostics.set("final_kappa_max_t", peak.t);
     result.diagnostics.set("smallest_kappa_max", smallest_peak);
+    result.diagnostics.set("starts_tried", static_cast<std::int64_t>(starts_tried));
     result.diagnostics.set("rule_nodes", static_cast<std::int64_t>(round_rule.rule->nodes.size()));
     result.diagnostics.set("round_summary", round_summary);
     result.path.dim = bezier.dim();
@@ -807,11 +886,19 @@ class BoundedCurvatureSolver final : public Solver {
         break;
       case Outcome::kSampledInfeasible:
         result.status = SolveStatus::kInfeasible;
-        result.message = "no curve of the family found with κmax ≤ K: the least largest κ at the " +
-                         std::to_string(bounds.size()) + " enforced parameters is " +
-                         perMetre(sampled_kappa) +
-                         " (a local minimum: no nearby curve does better there); " + reached +
-                         facts + holds_iterate;
+        result.message = "no curve of the family found with κmax ≤ K: from each of " +
+                         std::to_string(starts_tried) +
+                         " starts the least largest κ at the enforced parameters is above K (at "
+                         "least " +
+                         perMetre(least_sampled_kappa) +
+                         "; local minima: no nearby curve does better there); " + reached + facts +
+                         holds_iterate;
+        break;
+      case Outcome::kFeasibilityLost:
+        result.status = SolveStatus::kNotConverged;
+        result.message = "the feasibility phase ended above K (sampled max κ " +
+                         perMetre(sampled_kappa) + ") although a curve met the bound earlier; " +
+                         reached + facts + holds_iterate;
         break;
       case Outcome::kIterationLimit:
         result.status = SolveStatus::kIterationLimit;

@@ -7,13 +7,15 @@
 // Semi-infinite constraint, by exchange: Ipopt solves the problem with the constraints
 //   h(t_j) = (|P'×P''|² − K²|P'|⁶) / (K²|P'|⁶) = κ(t_j)²/K² − 1 ≤ 0
 // (baselines/curvature_bound_constraint.hpp) at a finite set of parameters t_j, initially the
-// ends and `constraint_samples` equally spaced interior points. After each solve the true maximum
-// of κ is measured with maxCurvature (solvers/curve_geometry.hpp, the harness's root-found
-// κmax); while it exceeds K(1 + kBoundSlack), its parameter joins the set, with every local
-// maximum of κ above the bound on a grid of 16(n + 1) parameters and the midpoints between each
-// of these and its enforced neighbours (a bulge between two enforced parameters shrinks ~16-fold
-// per round instead of ~4-fold), and Ipopt re-solves, warm-started from the previous curve and
-// multipliers. The final curve meets the bound to K(1 + kBoundSlack) by the root-found maximum.
+// ends and `constraint_samples` equally spaced interior points (default 48: on 60 random-2d
+// scenarios 56 ok with 16, 57 with 48 and with 100, and fewer rounds than with 16). After each
+// solve the true maximum of κ is measured with maxCurvature (solvers/curve_geometry.hpp, the
+// harness's root-found κmax); while it exceeds K(1 + kBoundSlack), its parameter joins the set,
+// with every local maximum of κ above the bound on a grid of 16(n + 1) parameters and the midpoints
+// between each of these and its enforced neighbours (a bulge between two enforced parameters
+// shrinks ~16-fold per round instead of ~4-fold), and Ipopt re-solves, warm-started from the
+// previous curve and multipliers. The final curve meets the bound to K(1 + kBoundSlack) by the
+// root-found maximum.
 //
 // Scaling: the polynomial form |P'×P''|² − K²|P'|⁶ ≤ 0 is divided by K²|P'(t_j)|⁶, so Ipopt sees
 // κ²/K² − 1, O(1) near the bound whatever the chord and the local speed. Dividing by a constant
@@ -75,11 +77,11 @@
 // Diagnostics: init, kappa_bound (K, 1/m), ipopt_status (of the last Ipopt run), iterations
 // (Ipopt iterations over all rounds), exchange_rounds (Ipopt solves, both phases),
 // feasibility_rounds (of them in the feasibility phase), constraint_count (parameters enforced in
-// the last round), objective (fixed-rule L of the final curve, metres), adaptive_objective (the
-// harness's arcLength of it), final_kappa_max (maxCurvature of the final curve, 1/m) and
-// final_kappa_max_t (where), smallest_kappa_max (least true κmax among the start and the rounds'
-// curves, 1/m), rule_nodes, round_summary ("phase:status:iterations:κmax" per round, phase L or
-// F).
+// the last round), starts_tried (see infeasible), bound_margin (see kRoundsBeforeMargin), objective
+// (fixed-rule L of the final curve, metres), adaptive_objective (the harness's arcLength of it),
+// final_kappa_max (maxCurvature of the final curve, 1/m) and final_kappa_max_t (where),
+// smallest_kappa_max (least true κmax among the start and the rounds' curves, 1/m), rule_nodes,
+// round_summary ("phase:status:iterations:κmax" per round, phase L or F).
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpTNLP.hpp>
 
@@ -128,13 +130,20 @@ constexpr double kTightRelaxation = 1e-2;
 constexpr double kWarmStartPush = 1e-6;
 constexpr double kWarmStartMu = 1e-6;
 // Trust box (see the top of the file): initially kInitialRadiusRelative · scale, ×kRadiusGrowth
-// after a round that ends on it, ×kRadiusShrink for a retried length round. On 60 random-2d
-// scenarios (seed 1): 38 ok without the box, 57 with it (the other 3 infeasible).
+// after a round that ends on it, ×kRadiusShrink for a retried round. On 60 random-2d scenarios
+// (seed 1): 38 ok without the box, 57 with it (the other 3 infeasible).
 constexpr double kInitialRadiusRelative = 0.5;
 constexpr double kRadiusGrowth = 2.0;
 constexpr double kRadiusShrink = 0.25;
 // A coordinate this close (relative to the radius) to the box counts as on it.
 constexpr double kBoxActiveRelative = 1e-3;
+// After kRoundsBeforeMargin length rounds that ended above the bound, one that ends at most
+// kLargestMargin (relative) above it tightens the sampled bound by its excess: on an arc where
+// κ ≈ K the bulges between enforced parameters otherwise shrink slowly and unevenly (seen: 43
+// rounds between 1e-5 and 1e-6 above K on random-2d-s1-0131). The answer then meets K, and its
+// length exceeds the frontier's by about the margin times K·|dL/dK| (diagnostic bound_margin).
+constexpr int kRoundsBeforeMargin = 10;
+constexpr double kLargestMargin = 1e-4;
 // Local maxima of κ are looked for on a grid of kGridPerControlPoint · (n + 1) parameters.
 constexpr int kGridPerControlPoint = 16;
 // A new parameter this close to an enforced one counts as that one.
@@ -635,6 +644,8 @@ class BoundedCurvatureSolver final : public Solver {
     Phase phase = peak.value > kFarAbove * kappa ? Phase::kFeasibility : Phase::kLength;
     bool warm = false;  // warm start from the last solve of the same phase
     double radius = kInitialRadiusRelative * scale;
+    double margin = 0.0;    // the length phase enforces κ ≤ K / (1 + margin) at the samples
+    int length_rounds = 0;  // converged length rounds that ended above the bound
     while (feasible_so_far && layout.size() > 0) {
       if (rounds >= max_rounds) {
         outcome = Outcome::kRoundLimit;
@@ -646,9 +657,10 @@ class BoundedCurvatureSolver final : public Solver {
       }
       const std::vector<double> round_start = x;
       const double round_start_peak = peak.value;
-      Ipopt::SmartPtr<BoundedCurvatureNlp> nlp =
-          new BoundedCurvatureNlp(phase, bezier.points, layout, *round_rule.length, epsilon,
-                                  kappa_squared, sigma_target, bounds, x, warm, deadline, radius);
+      Ipopt::SmartPtr<BoundedCurvatureNlp> nlp = new BoundedCurvatureNlp(
+          phase, bezier.points, layout, *round_rule.length, epsilon,
+          phase == Phase::kLength ? kappa_squared / ((1 + margin) * (1 + margin)) : kappa_squared,
+          sigma_target, bounds, x, warm, deadline, radius);
       status = runIpopt(nlp, tolerance, max_iterations, warm);
       status_text = ipoptStatusName(status);
       ++rounds;
@@ -807,6 +819,11 @@ class BoundedCurvatureSolver final : public Solver {
       }
       if (peak.value > accepted) {
         if (!exchange()) break;
+        const double excess = peak.value / kappa - 1.0;
+        if (phase == Phase::kLength && ++length_rounds >= kRoundsBeforeMargin &&
+            excess <= kLargestMargin) {
+          margin += excess;  // the exchange creeps: end it with a sampled bound below K
+        }
         const Phase next = far_above ? Phase::kFeasibility : phase;
         warm = next == phase;
         phase = next;
@@ -851,6 +868,7 @@ class BoundedCurvatureSolver final : public Solver {
     result.diagnostics.set("final_kappa_max_t", peak.t);
     result.diagnostics.set("smallest_kappa_max", smallest_peak);
     result.diagnostics.set("starts_tried", static_cast<std::int64_t>(starts_tried));
+    result.diagnostics.set("bound_margin", margin);
     result.diagnostics.set("rule_nodes", static_cast<std::int64_t>(round_rule.rule->nodes.size()));
     result.diagnostics.set("round_summary", round_summary);
     result.path.dim = bezier.dim();
@@ -873,7 +891,11 @@ class BoundedCurvatureSolver final : public Solver {
                 : std::string(status == Ipopt::Solved_To_Acceptable_Level
                                   ? "converged to Ipopt's acceptable level, not to 'tolerance'"
                                   : "converged") +
-                      "; κmax ≤ K(1 + 1e-6) by the root-found maximum" + facts;
+                      "; κmax ≤ K(1 + 1e-6) by the root-found maximum" +
+                      (margin > 0.0 ? " (sampled bound tightened by " + formatNumber(margin) +
+                                          " relative to end the exchange)"
+                                    : std::string()) +
+                      facts;
         break;
       case Outcome::kFixedPointsExceed:
         result.status = SolveStatus::kInfeasible;

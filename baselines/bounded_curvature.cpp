@@ -56,10 +56,12 @@
 //
 // Start (parameter init): composite-bending (default) is the composite minimizer with w1 = 0,
 // w2 = 1: its curvature is low and evenly spread, so for a bound near or above its κmax the
-// length phase starts feasible and shortens the curve until the bound binds (on the default
-// corpus it reaches more ok results, in fewer iterations, than the other two);
-// composite-stretch (w1 = 1, w2 = 0) is shorter but has its curvature peaks near the ends, far
-// above most bounds; linear spaces the movable points evenly between their fixed neighbours.
+// length phase starts feasible and shortens the curve until the bound binds. composite-stretch
+// (w1 = 1, w2 = 0) is shorter but has its curvature peaks near the ends, far above most bounds;
+// linear spaces the movable points evenly between their fixed neighbours. Measured (default
+// corpus, 16 scenarios / random-2d seed 1, 60 scenarios; ok and total Ipopt iterations):
+// composite-bending 16, 2200 / 58, 11097; linear 16, 3147 / 58, 12292; composite-stretch
+// 15, 3302 / 54, 27283 (4 time limits). The other 2 of the 60 are infeasible from every start.
 //
 // Statuses: ok when the true κmax ≤ K(1 + kBoundSlack), Ipopt converged on the last (length)
 // round, and the fixed-rule and adaptive lengths agree. infeasible when the family cannot meet

@@ -1,11 +1,14 @@
 // bounded-curvature (Ipopt + exchange): the constraint's derivatives against finite differences;
-// on a degree-4 curve with one free point, the answer against a brute-force grid search over
-// that point (its own curvature maximum by dense sampling and golden-section refinement, its own
-// Simpson arc length), with the bound active and inactive (then also against exact-length), and
-// the family's least κmax from the same grid deciding infeasibility; the bound met by the
-// harness's root-found κmax on 2D and 3D problems of degrees 5–8, never shorter than the Dubins
-// path of radius 1/K; the length monotone along a sweep of K; infeasible bounds reported as such;
-// no longer than the composite E1 curve when that curve meets the bound.
+// on a degree-4 curve with one free point p2, the answer against a brute-force search over p2
+// with the test's own curve evaluation (κmax by dense sampling and golden-section refinement,
+// arc length by Simpson's rule): grids for the unconstrained length minimum and for the family's
+// least κmax; for an active bound, the first feasible point on rays from the unconstrained
+// minimum (L is convex, so it increases along every ray) over a sweep of ray angles. The bound
+// active and inactive (then also against exact-length), and the least κmax deciding
+// infeasibility. Then: the bound met by the harness's root-found κmax on 2D and 3D problems of
+// degrees 5–8, never shorter than the Dubins path of radius 1/K; the length monotone along a
+// sweep of K; infeasible bounds reported as such; no longer than the composite E1 curve when that
+// curve meets the bound.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -92,6 +92,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
@@ -101,6 +102,7 @@
 #include "baselines/curvature_bound_constraint.hpp"
 #include "baselines/graded_rule.hpp"
 #include "baselines/initial_guess.hpp"
+#include "baselines/ipopt_mutex.hpp"
 #include "baselines/ipopt_status_name.hpp"
 #include "baselines/movable_coordinates.hpp"
 #include "solvers/bezier.hpp"
@@ -530,7 +532,7 @@ class BoundedCurvatureSolver final : public Solver {
            "≤ kappa_max everywhere (Ipopt, sampled bounds + exchange at the root-found maximum)";
   }
   // Ipopt 3.11's MUMPS linear solver keeps global state: two solves at once crash, so the
-  // runner must serialize this solver (as exact-length).
+  // runner must serialize this solver (as exact-length; ipoptMutex() keeps the two apart).
   bool allowsConcurrentSolves() const override { return false; }
   const std::vector<ParamSpec>& parameters() const override {
     static const std::vector<ParamSpec> specs{
@@ -969,6 +971,7 @@ class BoundedCurvatureSolver final : public Solver {
   static Ipopt::ApplicationReturnStatus runIpopt(const Ipopt::SmartPtr<BoundedCurvatureNlp>& nlp,
                                                  double tolerance, long max_iterations,
                                                  bool warm_start) {
+    const std::lock_guard<std::mutex> lock(ipoptMutex());  // MUMPS: one Ipopt solve at a time
     try {
       // Console output off (print_level 0, no banner): the CLI's stdout must stay pure JSON.
       Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);

@@ -36,6 +36,7 @@
 #include <ctime>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,6 +44,7 @@
 #include "baselines/arc_length_hessian.hpp"
 #include "baselines/graded_rule.hpp"
 #include "baselines/initial_guess.hpp"
+#include "baselines/ipopt_mutex.hpp"
 #include "baselines/ipopt_status_name.hpp"
 #include "baselines/movable_coordinates.hpp"
 #include "solvers/bezier.hpp"
@@ -436,6 +438,7 @@ class ExactLengthSolver final : public Solver {
                                                  const Ipopt::SmartPtr<SmoothedLengthNlp>& nlp,
                                                  double tolerance, long max_iterations,
                                                  double max_time) {
+    const std::lock_guard<std::mutex> lock(ipoptMutex());  // MUMPS: one Ipopt solve at a time
     try {
       // Console output off (print_level 0, no banner): the CLI's stdout must stay pure JSON.
       Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);

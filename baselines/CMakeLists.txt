@@ -3,6 +3,8 @@
 # smoothbench_baselines_internals).
 add_library(smoothbench_baselines STATIC
   arc_length_hessian.cpp
+  bounded_curvature.cpp
+  curvature_bound_constraint.cpp
   dubins.cpp
   dubins_airplane.cpp
   dubins_geometry.cpp
@@ -10,6 +12,8 @@ add_library(smoothbench_baselines STATIC
   exact_length.cpp
   graded_rule.cpp
   initial_guess.cpp
+  ipopt_mutex.cpp
+  ipopt_status_name.cpp
   movable_coordinates.cpp
   nlopt_result_name.cpp
   ph_hermite.cpp

@@ -13,10 +13,11 @@
 
 namespace smoothbench {
 
-std::unique_ptr<Solver> makeExactBendingSolver();  // baselines/exact_bending.cpp
-std::unique_ptr<Solver> makeExactLengthSolver();   // baselines/exact_length.cpp
-std::unique_ptr<Solver> makeDubinsSolver();        // baselines/dubins.cpp
-std::unique_ptr<Solver> makePhQuinticSolver();     // baselines/ph_quintic.cpp
+std::unique_ptr<Solver> makeExactBendingSolver();      // baselines/exact_bending.cpp
+std::unique_ptr<Solver> makeExactLengthSolver();       // baselines/exact_length.cpp
+std::unique_ptr<Solver> makeDubinsSolver();            // baselines/dubins.cpp
+std::unique_ptr<Solver> makePhQuinticSolver();         // baselines/ph_quintic.cpp
+std::unique_ptr<Solver> makeBoundedCurvatureSolver();  // baselines/bounded_curvature.cpp
 
 /// Every solver shipped with smoothbench, in registration order (composite first, then the
 /// baselines), built once on first use.

@@ -39,6 +39,7 @@
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,6 +47,8 @@
 #include "baselines/arc_length_hessian.hpp"
 #include "baselines/graded_rule.hpp"
 #include "baselines/initial_guess.hpp"
+#include "baselines/ipopt_mutex.hpp"
+#include "baselines/ipopt_status_name.hpp"
 #include "baselines/movable_coordinates.hpp"
 #include "solvers/bezier.hpp"
 #include "solvers/exact_functionals.hpp"
@@ -56,50 +59,6 @@ namespace {
 
 // A "search direction too small" stop counts as converged when the gradient norm is below this.
 constexpr double kStationaryRelativeGradient = 1e-6;
-
-std::string statusName(Ipopt::ApplicationReturnStatus status) {
-  switch (status) {
-    case Ipopt::Solve_Succeeded:
-      return "Solve_Succeeded";
-    case Ipopt::Solved_To_Acceptable_Level:
-      return "Solved_To_Acceptable_Level";
-    case Ipopt::Infeasible_Problem_Detected:
-      return "Infeasible_Problem_Detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small:
-      return "Search_Direction_Becomes_Too_Small";
-    case Ipopt::Diverging_Iterates:
-      return "Diverging_Iterates";
-    case Ipopt::User_Requested_Stop:
-      return "User_Requested_Stop";
-    case Ipopt::Feasible_Point_Found:
-      return "Feasible_Point_Found";
-    case Ipopt::Maximum_Iterations_Exceeded:
-      return "Maximum_Iterations_Exceeded";
-    case Ipopt::Restoration_Failed:
-      return "Restoration_Failed";
-    case Ipopt::Error_In_Step_Computation:
-      return "Error_In_Step_Computation";
-    case Ipopt::Maximum_CpuTime_Exceeded:
-      return "Maximum_CpuTime_Exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom:
-      return "Not_Enough_Degrees_Of_Freedom";
-    case Ipopt::Invalid_Problem_Definition:
-      return "Invalid_Problem_Definition";
-    case Ipopt::Invalid_Option:
-      return "Invalid_Option";
-    case Ipopt::Invalid_Number_Detected:
-      return "Invalid_Number_Detected";
-    case Ipopt::Unrecoverable_Exception:
-      return "Unrecoverable_Exception";
-    case Ipopt::NonIpopt_Exception_Thrown:
-      return "NonIpopt_Exception_Thrown";
-    case Ipopt::Insufficient_Memory:
-      return "Insufficient_Memory";
-    case Ipopt::Internal_Error:
-      return "Internal_Error";
-  }
-  return "Unknown(" + std::to_string(static_cast<int>(status)) + ")";
-}
 
 // Smoothing of the first and the last stage, relative to the fixed-point scale (one decade per
 // stage). The last one is the speed floor of the fixed-rule functionals.
@@ -360,7 +319,7 @@ class ExactLengthSolver final : public Solver {
       Ipopt::SmartPtr<SmoothedLengthNlp> nlp = new SmoothedLengthNlp(
           bezier.points, layout, *stage_rule.length, stage_epsilon, x, deadline);
       status = runIpopt(params, nlp, tolerance, std::max(max_iterations - iterations, 0L));
-      status_text = statusName(status);
+      status_text = ipoptStatusName(status);
       timed_out = nlp->timedOut();
       iterations += nlp->iterations();
       evaluations += nlp->evaluations();
@@ -511,6 +470,7 @@ class ExactLengthSolver final : public Solver {
   static Ipopt::ApplicationReturnStatus runIpopt(const ParamValues& params,
                                                  const Ipopt::SmartPtr<SmoothedLengthNlp>& nlp,
                                                  double tolerance, long max_iterations) {
+    const std::lock_guard<std::mutex> lock(ipoptMutex());  // MUMPS: one Ipopt solve at a time
     try {
       // Console output off (print_level 0, no banner): the CLI's stdout must stay pure JSON.
       Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);

@@ -10,7 +10,7 @@ namespace smoothbench {
 
 void registerBuiltinSolvers(SolverRegistry& registry) {
   for (auto* make : {&makeCompositeSolver, &makeExactBendingSolver, &makeExactLengthSolver,
-                     &makeDubinsSolver, &makePhQuinticSolver}) {
+                     &makeDubinsSolver, &makePhQuinticSolver, &makeBoundedCurvatureSolver}) {
     if (auto status = registry.add(make()); !status) {
       // Two built-in solvers with one name is a programming error caught by every test run.
       std::fprintf(stderr, "smoothbench: %s\n", status.error().c_str());

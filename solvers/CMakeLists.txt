@@ -7,6 +7,7 @@ smoothbench_library(smoothbench_solvers solvers
     bezier_chain.cpp
     bezier.cpp
     chain_composite.cpp
+    clearance.cpp
     composite_energy.cpp
     composite_solver.cpp
     curve_geometry.cpp

@@ -13,59 +13,18 @@
 #include <random>
 #include <vector>
 
+#include "support/brute_force_clearance.hpp"
 #include "support/points.hpp"
 
 namespace smoothbench {
 namespace {
 
+using testing::bruteForceClearance;
+using testing::bruteForceClosest;
 using testing::point;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Minimum of |P(s) − target| by sampling `samples` + 1 parameters, then refining every sampled
-// local minimum by golden-section search on its two neighbouring intervals (independent of the
-// code under test: only point evaluation is shared).
-SegmentClosestPoint bruteForceClosest(const Segment& segment, const Point& target,
-                                      int samples = 4000) {
-  const auto distance = [&](double s) { return (segmentPoint(segment, s) - target).norm(); };
-  std::vector<double> values(static_cast<size_t>(samples) + 1);
-  for (int i = 0; i <= samples; ++i) values[static_cast<size_t>(i)] = distance(double(i) / samples);
-  SegmentClosestPoint best{values[0], 0.0};
-  if (values.back() < best.distance) best = {values.back(), 1.0};
-  for (int i = 0; i <= samples; ++i) {
-    const double here = values[static_cast<size_t>(i)];
-    const bool left_ok = i == 0 || values[static_cast<size_t>(i - 1)] >= here;
-    const bool right_ok = i == samples || values[static_cast<size_t>(i + 1)] >= here;
-    if (!(left_ok && right_ok)) continue;
-    double a = std::max(0.0, double(i - 1) / samples);
-    double b = std::min(1.0, double(i + 1) / samples);
-    const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
-    double x1 = b - ratio * (b - a);
-    double x2 = a + ratio * (b - a);
-    double f1 = distance(x1);
-    double f2 = distance(x2);
-    for (int iteration = 0; iteration < 80; ++iteration) {
-      if (f1 < f2) {
-        b = x2;
-        x2 = x1;
-        f2 = f1;
-        x1 = b - ratio * (b - a);
-        f1 = distance(x1);
-      } else {
-        a = x1;
-        x1 = x2;
-        f1 = f2;
-        x2 = a + ratio * (b - a);
-        f2 = distance(x2);
-      }
-    }
-    const double s = 0.5 * (a + b);
-    const double value = distance(s);
-    if (value < best.distance) best = {value, s};
-  }
-  return best;
-}
 
 BezierSegment randomBezier(std::mt19937& rng, int degree, int dim) {
   std::uniform_real_distribution<double> coordinate(-5.0, 5.0);
@@ -104,7 +63,7 @@ TEST(Clearance, BezierClosestPointsMatchBruteForceInTwoAndThreeDimensions) {
                 ? Point(segmentPoint(segment, double(trial) / 12.0) + randomPoint(rng, dim, 0.5))
                 : randomPoint(rng, dim, 6.0);
         const SegmentClosestPoint got = closestPointOnSegment(segment, target);
-        const SegmentClosestPoint brute = bruteForceClosest(segment, target);
+        const auto brute = bruteForceClosest(segment, target);
         // Never above brute force (it is a true minimum), and brute force finds it too.
         EXPECT_LE(got.distance, brute.distance + 1e-12)
             << "dim " << dim << " degree " << degree << " trial " << trial;
@@ -236,14 +195,14 @@ TEST(Clearance, HelixArcsMatchBruteForceAndKnownCases) {
         ArcSegment{randomPoint(rng, 3, 2.0), radius, 2 * kPi * unit(rng), sweep, climb};
     const Point target = randomPoint(rng, 3, 4.0);
     const SegmentClosestPoint got = closestPointOnSegment(arc, target);
-    const SegmentClosestPoint brute = bruteForceClosest(arc, target, 20000);
+    const auto brute = bruteForceClosest(arc, target, 20000);
     EXPECT_LE(got.distance, brute.distance + 1e-12) << "trial " << trial;
     EXPECT_NEAR(got.distance, brute.distance, 1e-9 * (1.0 + brute.distance)) << "trial " << trial;
     expectConsistent(arc, target, got);
   }
 }
 
-TEST(Clearance, PathMinimumEqualsTheUnprunedMinimumOverEveryPair) {
+TEST(Clearance, PathMinimumMatchesBruteForceAndTheUnprunedMinimumOverEveryPair) {
   std::mt19937 rng(99);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int trial = 0; trial < 60; ++trial) {
@@ -266,16 +225,18 @@ TEST(Clearance, PathMinimumEqualsTheUnprunedMinimumOverEveryPair) {
     for (int k = 0; k < 8; ++k) {
       obstacles.push_back({randomPoint(rng, dim, 7.0), 0.1 + 1.5 * unit(rng)});
     }
-    double expected = kInf;
+    const double expected = bruteForceClearance(path, obstacles);
+    double unpruned = kInf;
     for (const Segment& segment : path.segments) {
       for (const Obstacle& obstacle : obstacles) {
-        expected = std::min(expected,
-                            bruteForceClosest(segment, obstacle.center).distance - obstacle.radius);
+        unpruned = std::min(
+            unpruned, closestPointOnSegment(segment, obstacle.center).distance - obstacle.radius);
       }
     }
     const PathClearance got = pathClearance(path, obstacles);
     EXPECT_LE(got.clearance, expected + 1e-12) << "trial " << trial;
     EXPECT_NEAR(got.clearance, expected, 1e-9 * (1.0 + std::abs(expected))) << "trial " << trial;
+    EXPECT_EQ(got.clearance, unpruned) << "pruning must not change the minimum, trial " << trial;
     // Where it occurs: that point is clearance + r from that obstacle's centre.
     ASSERT_GE(got.segment, 0);
     ASSERT_GE(got.obstacle, 0);

@@ -163,7 +163,9 @@ Expected<ChainParametrization> ChainParametrization::build(const Problem& proble
       fix(n, waypoint.position);
       if (waypoint.heading) {
         const Point u = headingVector(waypoint.heading->yaw_deg, waypoint.heading->pitch_deg, dim);
-        fix(n - 1, waypoint.position - (waypointSpeed(problem, s) / n) * u);
+        const Point before = waypoint.position - (waypointSpeed(problem, s) / n) * u;
+        fix(n - 1, before);
+        if (waypoint.zero_curvature) fix(n - 2, 2.0 * before - waypoint.position);
       }
     }
     for (int i = 0; i <= n; ++i) {

@@ -12,7 +12,8 @@
 //  - start: p0 = start.position, p1 = p0 + (v_s/n) u_s, with end_curvature_zero p2 = 2p1 − p0
 //    (as for one curve, problem.hpp's bezierTemplate); mirrored at the goal;
 //  - waypoint w ending segment s: p_n = w; with a heading u (and speed v, default waypointSpeed)
-//    p_{n−1} = w − (v/n) u is fixed; without one p_{n−1} is free. p_{n−2} is always free;
+//    p_{n−1} = w − (v/n) u is fixed; without one p_{n−1} is free. p_{n−2} is free unless the
+//    waypoint asks for zero curvature (Waypoint::zero_curvature): then p_{n−2} = 2 p_{n−1} − w;
 //  - the next segment's q0, q1, q2 follow by eq. 11 and are not unknowns.
 // The free points, in order: segment 0's, then segment 1's, ..., each segment's by index. C_s reads
 // only its own free points and the last one or two of segment s−1 (p_{n−2}, p_{n−1}), so every

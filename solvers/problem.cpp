@@ -13,6 +13,11 @@ namespace {
 constexpr const char* kSpeedNeedsHeadingRule =
     "needs a heading (yaw_deg, and pitch_deg in 3D): a speed fixes |P'| along a given tangent, "
     "and at a free-heading waypoint the solver chooses the tangent";
+constexpr const char* kZeroCurvatureNeedsHeadingRule =
+    "needs a heading (yaw_deg, and pitch_deg in 3D): zero curvature fixes p_{n-2} on the given "
+    "tangent line";
+constexpr const char* kOutsideObstaclesRule =
+    "start, goal and waypoints must lie strictly outside every obstacle";
 constexpr const char* kDistinctPointsRule =
     "consecutive points of the path (start, waypoints, goal) must differ";
 constexpr const char* kControlPointsWithWaypointsRule =
@@ -62,6 +67,36 @@ Status validateWaypoint(const Problem& problem, size_t index) {
     }
     if (!waypoint.heading)
       return Error{fieldError(problem, field("speed"), kSpeedNeedsHeadingRule)};
+  }
+  if (waypoint.zero_curvature && !waypoint.heading)
+    return Error{fieldError(problem, field("zero_curvature"), kZeroCurvatureNeedsHeadingRule)};
+  return okStatus();
+}
+
+std::string pointText(const Point& p) {
+  std::string text = "[";
+  for (Eigen::Index c = 0; c < p.size(); ++c) {
+    if (c > 0) text += ", ";
+    text += formatNumber(p[c]);
+  }
+  return text + "]";
+}
+
+// Start, goal and waypoints must lie strictly outside every obstacle: a path through a point on or
+// inside an obstacle collides whatever the solver does. Names are built only on failure.
+Status validateClearOfObstacles(const Problem& problem) {
+  for (int j = 0; j <= segmentCount(problem); ++j) {
+    const Point& p = junctionPosition(problem, j);
+    for (size_t k = 0; k < problem.obstacles.size(); ++k) {
+      const Obstacle& obstacle = problem.obstacles[k];
+      const double distance = (p - obstacle.center).norm();
+      if (distance > obstacle.radius) continue;
+      return Error{where(problem) + ": field '" + junctionName(problem, j) + ".position' = " +
+                   pointText(p) + ": lies " + (distance == obstacle.radius ? "on" : "inside") +
+                   " obstacles[" + std::to_string(k) + "] (centre " + pointText(obstacle.center) +
+                   "): distance " + "to its centre " + formatNumber(distance) + " <= radius " +
+                   formatNumber(obstacle.radius) + "; " + kOutsideObstaclesRule};
+    }
   }
   return okStatus();
 }
@@ -143,7 +178,7 @@ Status validateProblem(const Problem& problem) {
                               "= " + formatNumber(r) + ": must be finite and > 0")};
     }
   }
-  return okStatus();
+  return validateClearOfObstacles(problem);
 }
 
 Point headingVector(double yaw_deg, double pitch_deg, int dim) {

@@ -41,6 +41,11 @@ struct Waypoint {
   /// |P'| at the join (the same in both adjacent segments, C1 in their own parameters); needs a
   /// heading. Empty: the mean of the two adjacent chord lengths (waypointSpeed).
   std::optional<double> speed;
+  /// Zero curvature at the join (P'' ∥ P' there: p_{n−2} = 2 p_{n−1} − p_n, so with eq. 11 the
+  /// five points p_{n−2}, p_{n−1}, p_n = q0, q1, q2 are equally spaced on the tangent line); needs
+  /// a heading. Not a scenario field: set on the junctions the composite solver inserts to avoid
+  /// obstacles (obstacle_splitting.hpp). The sequential construction has it at every waypoint.
+  bool zero_curvature = false;
 };
 
 /// Circle (2D) or sphere (3D).
@@ -75,7 +80,9 @@ struct Problem {
 /// Checks what every solver relies on: every number finite, every point of size `dim` (2 or 3),
 /// speeds, turning radius and obstacle radii > 0, weights ≥ 0, max_climb_deg in (0, 90);
 /// waypoints: consecutive points of the path (start, waypoints, goal) distinct, a waypoint speed
-/// only with a heading, no explicit control_points together with waypoints.
+/// or zero curvature only with a heading, no explicit control_points together with waypoints;
+/// obstacles: start, goal and every waypoint strictly outside every obstacle (|p − c| > r; on the
+/// boundary counts as inside), the message naming the point, the obstacle and both distances.
 /// Solver::solve() calls it before any solver runs; the scenario loader reports the same rules
 /// with file names first.
 Status validateProblem(const Problem& problem);

@@ -13,6 +13,7 @@ smoothbench_library(smoothbench_solvers solvers
     curve_geometry.cpp
     energy_matrices.cpp
     exact_functionals.cpp
+    obstacle_splitting.cpp
     parameters.cpp
     path.cpp
     problem.cpp

@@ -7,6 +7,7 @@
 #include "solvers/chain_composite.hpp"
 #include "solvers/composite_energy.hpp"
 #include "solvers/energy_matrices.hpp"
+#include "solvers/obstacle_splitting.hpp"
 
 namespace smoothbench {
 namespace {
@@ -14,6 +15,8 @@ namespace {
 constexpr const char* kWeightNames[kMaxEnergyOrder] = {"w1", "w2", "w3", "w4"};
 constexpr const char* kJoiningJoint = "joint";
 constexpr const char* kJoiningSequential = "sequential";
+constexpr const char* kAvoidSplit = "split";
+constexpr const char* kAvoidOff = "off";
 
 SolveStatus chainStatus(ChainSolveInfo::Failure failure) {
   switch (failure) {
@@ -48,6 +51,16 @@ class CompositeSolver final : public Solver {
                           "segments at waypoints: joint (one minimizer of the total energy over "
                           "every free point, C2 joins) or sequential (the paper's Fig. 9: "
                           "bisector headings, zero curvature at joins); ignored without waypoints"),
+        ParamSpec::choice("avoid", {kAvoidSplit, kAvoidOff}, kAvoidSplit,
+                          "obstacles: split (insert C2 junctions beside the obstacles the path "
+                          "meets and solve again, section 6.2; ok only if the path keeps "
+                          "clearance_margin/2) or off (ignore them); no effect without obstacles"),
+        ParamSpec::real("clearance_margin", 0.1, 1e-9, 1e6,
+                        "metres: a split junction lies this far outside the obstacle, and the "
+                        "path must keep half of it from every obstacle"),
+        ParamSpec::integer("max_splits", 8, 0, 1000,
+                           "at most this many junctions are inserted to avoid obstacles (0: "
+                           "check only)"),
     };
     return specs;
   }
@@ -73,6 +86,19 @@ class CompositeSolver final : public Solver {
 
  protected:
   Result solveImpl(const Problem& problem, const ParamValues& params) const override {
+    if (problem.obstacles.empty() || params.choice("avoid") == kAvoidOff) {
+      return solvePlain(problem, params);
+    }
+    SplitSettings settings;
+    settings.clearance_margin = params.real("clearance_margin");
+    settings.max_splits = static_cast<int>(params.integer("max_splits"));
+    return solveAvoidingObstacles(
+        problem, settings, [&params](const Problem& split) { return solvePlain(split, params); });
+  }
+
+ private:
+  // The method without obstacle avoidance: one curve, or a chain through the waypoints.
+  static Result solvePlain(const Problem& problem, const ParamValues& params) {
     if (!problem.waypoints.empty()) return solveChain(problem, params);
     auto bezier = bezierTemplate(problem);
     if (!bezier) return Result::failure(SolveStatus::kInvalidInput, bezier.error());
@@ -100,7 +126,6 @@ class CompositeSolver final : public Solver {
     return result;
   }
 
- private:
   static CompositeWeights weightsOf(const ParamValues& params) {
     CompositeWeights weights;
     for (int k = 0; k < kMaxEnergyOrder; ++k) {

@@ -15,6 +15,17 @@
 // a free heading where the path reverses (kInvalidInput). Diagnostics: "degree", "segments",
 // "movable_points" (free points: joint, rows of z; sequential, summed over segments),
 // "movable_unknowns" (movable_points · dim: the dimension of z), "min_pivot_ratio".
+//
+// Obstacles (section 6.2, solvers/obstacle_splitting.hpp): with problem.obstacles and
+// avoid = split (default), a path that comes closer than clearance_margin/2 (ε/2, default ε =
+// 0.1 m) to an obstacle is split: a C2 junction is inserted r + ε from the obstacle's centre and
+// the chain is solved again with the same joining, at most max_splits (default 8) times. Status
+// kOk only if the final path keeps ε/2 from every obstacle; otherwise kCollision, the message
+// naming the obstacle, its clearance and the number of splits (also for degenerate cases: the
+// path through an obstacle's centre, a junction inside another obstacle, an undefined tangent, a
+// given point within ε/2 of an obstacle, explicit control_points, degree < 5). Extra diagnostics
+// with obstacles: "splits", "split_junctions", "split_obstacles", "clearance",
+// "clearance_obstacle". avoid = off, or no obstacles: the plain path, as above, bit for bit.
 #pragma once
 
 #include <memory>

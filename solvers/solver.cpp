@@ -25,6 +25,8 @@ std::string_view statusName(SolveStatus status) {
       return "numerical_failure";
     case SolveStatus::kInternalError:
       return "internal_error";
+    case SolveStatus::kCollision:
+      return "collision";
   }
   return "internal_error";
 }

@@ -29,6 +29,8 @@ enum class SolveStatus {
   kUnsupported,       // the solver cannot handle this kind of problem (e.g. 3D, helix climbs)
   kNumericalFailure,  // NaN / Inf met, or an internal numerical breakdown
   kInternalError,     // a library threw, or the solver returned nothing
+  kCollision,         // the path meets an obstacle (or keeps less than the clearance the solver was
+                      // asked for) and the solver's avoidance could not fix it (message says which)
 };
 
 /// Stable snake_case name used in CSV/JSON ("ok", "invalid_input", "singular", ...).

@@ -104,7 +104,7 @@ TEST(CompositeSolverTest, DeclaresItsNameAndWeightParameters) {
   EXPECT_EQ(solver->name(), "composite");
   EXPECT_FALSE(solver->description().empty());
   const auto& specs = solver->parameters();
-  ASSERT_EQ(specs.size(), 5u);
+  ASSERT_EQ(specs.size(), 8u);
   for (int k = 0; k < 4; ++k) {
     EXPECT_EQ(specs[k].name, "w" + std::to_string(k + 1));
     EXPECT_EQ(specs[k].type, ParamType::kReal);
@@ -117,6 +117,16 @@ TEST(CompositeSolverTest, DeclaresItsNameAndWeightParameters) {
   EXPECT_EQ(specs[4].type, ParamType::kChoice);
   EXPECT_EQ(specs[4].choices, (std::vector<std::string>{"joint", "sequential"}));
   EXPECT_EQ(specs[4].default_choice, "joint");
+  // Obstacle avoidance (obstacle_avoidance_test.cpp).
+  EXPECT_EQ(specs[5].name, "avoid");
+  EXPECT_EQ(specs[5].choices, (std::vector<std::string>{"split", "off"}));
+  EXPECT_EQ(specs[5].default_choice, "split");
+  EXPECT_EQ(specs[6].name, "clearance_margin");
+  EXPECT_EQ(specs[6].default_number, 0.1);
+  EXPECT_GT(specs[6].min, 0.0);
+  EXPECT_EQ(specs[7].name, "max_splits");
+  EXPECT_EQ(specs[7].type, ParamType::kInteger);
+  EXPECT_EQ(specs[7].default_number, 8.0);
   const Solver* registered = builtinSolvers().find("composite");
   ASSERT_NE(registered, nullptr);
   EXPECT_EQ(registered->name(), "composite");

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "solvers/clearance.hpp"
 #include "solvers/curve_geometry.hpp"
 #include "solvers/energy_matrices.hpp"
 #include "solvers/exact_functionals.hpp"
@@ -160,6 +161,9 @@ PathMetrics computeMetrics(const Path& path, const Problem& problem) {
              metrics.start_position_error, metrics.start_heading_error_deg);
   poseErrors(pathEndPoint(path), endDirection(path.segments.back(), true), problem.goal, dim,
              metrics.goal_position_error, metrics.goal_heading_error_deg);
+  // Obstacles: the very function the composite solver's avoidance uses.
+  metrics.clearance = pathClearance(path, problem.obstacles).clearance;
+  metrics.collision_free = isCollisionFree(metrics.clearance);
   return metrics;
 }
 

@@ -23,8 +23,17 @@
 //  max_join_gap      largest position gap between a segment's end and the next one's start.
 //  start/goal errors position error |P − pose| (metres) and heading error (degrees) at both ends;
 //                    NaN when the problem's pose has no position of the path's dimension.
+//  clearance         true minimum over the path of |P − c| − r over the problem's obstacles
+//                    (circles in 2D, spheres in 3D), metres: negative inside, 0 touching; +inf
+//                    without obstacles. Computed by solvers/clearance.hpp's pathClearance, the
+//                    function the composite solver's avoidance uses (roots of (P − c)·P' for
+//                    Bézier segments, closed forms for lines and arcs, a complete bracketing for
+//                    helix arcs).
+//  collision_free    clearance > 0: touching an obstacle counts as a collision; true without
+//                    obstacles.
 #pragma once
 
+#include <limits>
 #include <optional>
 
 #include "solvers/path.hpp"
@@ -51,6 +60,8 @@ struct PathMetrics {
   double goal_position_error = 0.0;
   double start_heading_error_deg = 0.0;
   double goal_heading_error_deg = 0.0;
+  double clearance = std::numeric_limits<double>::infinity();
+  bool collision_free = true;
 };
 
 /// Measures a non-empty path against the problem's poses.

@@ -3,9 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <random>
+#include <vector>
 
+#include "solvers/clearance.hpp"
 #include "solvers/quadrature.hpp"
+#include "support/brute_force_clearance.hpp"
 #include "support/points.hpp"
 
 namespace smoothbench {
@@ -224,6 +229,70 @@ TEST(Metrics, StoppedStartUsesFirstNonVanishingDerivative) {
   EXPECT_NEAR(m.goal_heading_error_deg, 0.0, 1e-12);
   EXPECT_NEAR(*m.min_speed, 0.0, 1e-15);
   EXPECT_TRUE(std::isinf(m.max_curvature));
+}
+
+// Clearance and collision_free (obstacles): closed forms on lines and arcs, touching counts as a
+// collision, +inf and collision-free without obstacles.
+TEST(Metrics, ClearanceOfLinesAndArcsHasClosedForms) {
+  Problem problem = problem2(point(0, 0), 0, point(3, 6), 0);
+  const Path path = arcLineArc();  // quarter turn about (0, 2), line x = 2 from y 2 to 5, ...
+  // Metrics without obstacles: nothing to hit.
+  const PathMetrics none = computeMetrics(path, problem);
+  EXPECT_EQ(none.clearance, std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(none.collision_free);
+  // A circle about (2.5, 3.5) of radius 0.25: 0.5 − 0.25 from the line x = 2.
+  problem.obstacles = {{point(2.5, 3.5), 0.25}};
+  const PathMetrics clear = computeMetrics(path, problem);
+  EXPECT_DOUBLE_EQ(clear.clearance, 0.25);
+  EXPECT_TRUE(clear.collision_free);
+  // Radius 0.5: it touches the line, which counts as a collision.
+  problem.obstacles = {{point(2.5, 3.5), 0.5}};
+  const PathMetrics touching = computeMetrics(path, problem);
+  EXPECT_DOUBLE_EQ(touching.clearance, 0.0);
+  EXPECT_FALSE(touching.collision_free);
+  // A circle about the first arc's centre (0, 2), radius 1.5: 2 − 1.5 = 0.5 from the arc; another
+  // about (3, 5.4), radius 0.8, overlapping the last arc (centre (3, 5), radius 1) by 0.2.
+  problem.obstacles = {{point(0, 2), 1.5}, {point(3, 5.4), 0.8}};
+  const PathMetrics inside = computeMetrics(path, problem);
+  EXPECT_NEAR(inside.clearance, -0.2, 1e-15);
+  EXPECT_FALSE(inside.collision_free);
+}
+
+// Solver-independent: on random Bézier chains among random obstacles collision_free is exactly
+// the sign of clearance, and clearance is the brute-force minimum.
+TEST(Metrics, CollisionFreeIsTheSignOfClearance) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int collisions = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int dim = trial % 2 == 0 ? 2 : 3;
+    Problem problem;
+    problem.dim = dim;
+    problem.start.position = Point::Zero(dim);
+    problem.goal.position = Point::Constant(dim, 6.0);
+    Path path;
+    path.dim = dim;
+    for (int s = 0; s < 3; ++s) {
+      ControlPoints points(7, dim);
+      for (int i = 0; i <= 6; ++i) {
+        for (int c = 0; c < dim; ++c) points(i, c) = 2.0 * s + (i / 3.0) + (unit(rng) - 0.5);
+      }
+      path.segments.push_back(BezierSegment{BezierCurve(points)});
+    }
+    for (int k = 0; k < 3; ++k) {
+      Point c(dim);
+      for (int j = 0; j < dim; ++j) c[j] = 7.0 * unit(rng) - 0.5;
+      problem.obstacles.push_back({c, 0.2 + 0.8 * unit(rng)});
+    }
+    const PathMetrics m = computeMetrics(path, problem);
+    EXPECT_EQ(m.collision_free, m.clearance > 0.0) << "trial " << trial;
+    EXPECT_EQ(m.clearance, pathClearance(path, problem.obstacles).clearance) << "trial " << trial;
+    EXPECT_NEAR(m.clearance, testing::bruteForceClearance(path, problem.obstacles), 1e-9)
+        << "trial " << trial;
+    collisions += m.collision_free ? 0 : 1;
+  }
+  EXPECT_GT(collisions, 5) << "the random scenes should include collisions";
+  EXPECT_LT(collisions, 35) << "and collision-free paths";
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
+#include <tuple>
 
 namespace smoothbench {
 namespace {
@@ -659,6 +660,39 @@ TEST(ScenarioLoaderWaypointErrors, TheSameRulesHoldInValidateProblem) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Points inside obstacles (validateProblem's rule, reported with the file name)
+
+TEST(ScenarioLoaderObstacleErrors, StartInsideAnObstacleNamesThePointTheObstacleAndTheDistances) {
+  Json j = minimal2d();
+  j["obstacles"] = Json::parse(R"([{"center": [5, 5], "radius": 1},
+                                   {"center": [0.3, 0.4], "radius": 1}])");
+  expectError(j, "start.position", "[0, 0]", "inside obstacles[1]");
+  expectError(j, "start.position", "[0, 0]", "distance to its centre 0.5 <= radius 1");
+  expectError(j, "start.position", "[0, 0]", "strictly outside every obstacle");
+}
+
+TEST(ScenarioLoaderObstacleErrors, GoalOnAnObstaclesBoundaryCountsAsInside) {
+  Json j = minimal2d();  // goal (3, 4)
+  j["obstacles"] = Json::parse(R"([{"center": [3, 6], "radius": 2}])");
+  expectError(j, "goal.position", "[3, 4]", "lies on obstacles[0]");
+  expectError(j, "goal.position", "[3, 4]", "distance to its centre 2 <= radius 2");
+}
+
+TEST(ScenarioLoaderObstacleErrors, AWaypointInsideAnObstacleIsNamed) {
+  Json j = withWaypoints2d();  // waypoints (4, 2) and (8, −1)
+  j["obstacles"] = Json::parse(R"([{"center": [8, -1.5], "radius": 0.75}])");
+  expectError(j, "waypoints[1].position", "[8, -1]", "inside obstacles[0]");
+  expectError(j, "waypoints[1].position", "[8, -1]", "distance to its centre 0.5 <= radius 0.75");
+  // 3D: a sphere about the first waypoint (3, 5, 4).
+  Json spatial = withWaypoints3d();
+  spatial["obstacles"] = Json::parse(R"([{"center": [3, 5, 4.5], "radius": 1}])");
+  expectError(spatial, "waypoints[0].position", "[3, 5, 4]", "inside obstacles[0]");
+  // Just outside is fine.
+  j["obstacles"] = Json::parse(R"([{"center": [8, -1.5], "radius": 0.4999}])");
+  EXPECT_TRUE(parseScenario(j.dump(), kSource).ok());
+}
+
+// ---------------------------------------------------------------------------------------------
 // Files
 
 using TempDir = testing::ScopedTempDir;
@@ -685,6 +719,27 @@ TEST(ScenarioFiles, LoadNamesTheFileInErrors) {
   auto missing = loadScenarioFile(dir.path() / "absent.json");
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().find("absent.json: cannot read"), std::string::npos);
+}
+
+TEST(ScenarioFiles, PointsInsideObstaclesAreReportedWithTheFileName) {
+  TempDir dir;
+  Json start = minimal2d();
+  start["obstacles"] = Json::parse(R"([{"center": [0, 0.5], "radius": 1}])");
+  Json goal = minimal2d();
+  goal["obstacles"] = Json::parse(R"([{"center": [3, 4], "radius": 0.1}])");
+  Json waypoint = withWaypoints2d();
+  waypoint["obstacles"] = Json::parse(R"([{"center": [4, 2.5], "radius": 1}])");
+  for (const auto& [name, json, field] :
+       {std::tuple{"start-inside.json", start, "start.position"},
+        std::tuple{"goal-inside.json", goal, "goal.position"},
+        std::tuple{"waypoint-inside.json", waypoint, "waypoints[0].position"}}) {
+    const auto file = dir.write(name, json.dump());
+    auto failed = loadScenarioFile(file);
+    ASSERT_FALSE(failed.ok()) << name;
+    EXPECT_EQ(failed.error().rfind(file.string() + ": field '" + field + "' = ", 0), 0u)
+        << failed.error();
+    EXPECT_NE(failed.error().find("obstacles[0]"), std::string::npos) << failed.error();
+  }
 }
 
 TEST(ScenarioFiles, ListsJsonFilesSortedByName) {

@@ -18,6 +18,19 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 /// zero by zero: no planner produces one, and a corrupted sweep must not hang the harness.
 constexpr double kMaxHelixTurns = 1e5;
 
+// C(m, k) for m ≤ 2·kMaxDegree − 1 (the degree of (P − c)·P'), exact in double (≤ C(39, 19)).
+struct BinomialTable {
+  static constexpr int kRows = 2 * kMaxDegree;
+  std::array<std::array<double, kRows>, kRows> value{};
+  constexpr BinomialTable() {
+    for (int m = 0; m < kRows; ++m) {
+      value[m][0] = value[m][m] = 1.0;
+      for (int k = 1; k < m; ++k) value[m][k] = value[m - 1][k - 1] + value[m - 1][k];
+    }
+  }
+};
+constexpr BinomialTable kBinomial;
+
 // Keeps the smaller of `best` and the distance from target to point_at(s).
 template <class PointAt>
 void consider(const PointAt& point_at, double s, const Point& target, SegmentClosestPoint& best) {
@@ -46,10 +59,10 @@ SegmentClosestPoint closestOnBezier(const BezierSegment& bezier, const Point& ta
   std::array<std::array<double, kMaxDim>, kMaxDegree + 1> a{};
   std::array<std::array<double, kMaxDim>, kMaxDegree> b{};
   for (int i = 0; i <= n; ++i) {
-    for (int c = 0; c < dim; ++c) a[i][c] = binomial(n, i) * (p(i, c) - target[c]);
+    for (int c = 0; c < dim; ++c) a[i][c] = kBinomial.value[n][i] * (p(i, c) - target[c]);
   }
   for (int j = 0; j < n; ++j) {
-    for (int c = 0; c < dim; ++c) b[j][c] = binomial(n - 1, j) * n * (p(j + 1, c) - p(j, c));
+    for (int c = 0; c < dim; ++c) b[j][c] = kBinomial.value[n - 1][j] * n * (p(j + 1, c) - p(j, c));
   }
   const int m = 2 * n - 1;
   std::vector<double> g(static_cast<size_t>(m) + 1, 0.0);
@@ -60,7 +73,7 @@ SegmentClosestPoint closestOnBezier(const BezierSegment& bezier, const Point& ta
       g[static_cast<size_t>(i + j)] += dot;
     }
   }
-  for (int k = 0; k <= m; ++k) g[static_cast<size_t>(k)] /= binomial(m, k);
+  for (int k = 0; k <= m; ++k) g[static_cast<size_t>(k)] /= kBinomial.value[m][k];
   for (double t : BernsteinPolynomial(std::move(g)).rootsInUnitInterval()) {
     consider(segment, t, target, best);
   }
@@ -180,15 +193,37 @@ bool finiteSegment(const Segment& segment) {
       segment);
 }
 
-// Distance from `p` to the axis-aligned box spanned by the control points: a lower bound of the
-// distance to the curve (convex hull property).
-double distanceToControlBox(const ControlPoints& points, const Point& p) {
+// The axis-aligned box spanned by a curve's control points, which contains the curve (convex
+// hull property): the distance from a point to it is a lower bound of the distance to the curve.
+struct ControlBox {
+  std::array<double, kMaxDim> lo{};
+  std::array<double, kMaxDim> hi{};
+  int dim = 0;
+
+  explicit ControlBox(const ControlPoints& points) : dim(static_cast<int>(points.cols())) {
+    for (int c = 0; c < dim; ++c) lo[c] = hi[c] = points(0, c);
+    for (int i = 1; i < points.rows(); ++i) {
+      for (int c = 0; c < dim; ++c) {
+        lo[c] = std::min(lo[c], points(i, c));
+        hi[c] = std::max(hi[c], points(i, c));
+      }
+    }
+  }
+  double distance(const Point& p) const {
+    double squared = 0.0;
+    for (int c = 0; c < dim; ++c) {
+      const double gap = p[c] < lo[c] ? lo[c] - p[c] : (p[c] > hi[c] ? p[c] - hi[c] : 0.0);
+      squared += gap * gap;
+    }
+    return std::sqrt(squared);
+  }
+};
+
+double distanceToRow(const ControlPoints& points, int row, const Point& p) {
   double squared = 0.0;
   for (int c = 0; c < points.cols(); ++c) {
-    const double lo = points.col(c).minCoeff();
-    const double hi = points.col(c).maxCoeff();
-    const double gap = p[c] < lo ? lo - p[c] : (p[c] > hi ? p[c] - hi : 0.0);
-    squared += gap * gap;
+    const double d = points(row, c) - p[c];
+    squared += d * d;
   }
   return std::sqrt(squared);
 }
@@ -209,10 +244,19 @@ SegmentClosestPoint closestPointOnSegment(const Segment& segment, const Point& t
 PathClearance pathClearance(const Path& path, std::span<const Obstacle> obstacles) {
   PathClearance best;
   if (obstacles.empty() || path.segments.empty()) return best;
+  const PathClearance undefined{kNaN, -1, 0.0, -1};
+  const auto dim = obstacles.front().center.size();
+  for (const Obstacle& obstacle : obstacles) {
+    if (obstacle.center.size() != dim || !obstacle.center.allFinite() ||
+        !std::isfinite(obstacle.radius)) {
+      return undefined;
+    }
+  }
   const auto update = [&](double clearance, int segment, double parameter, int obstacle) {
     if (clearance < best.clearance) best = {clearance, segment, parameter, obstacle};
   };
-  // Bézier pairs wait in `pending`, with the lower bound from the control-point box.
+  // Bézier pairs whose lower bound (the control box) may beat the best value so far wait here;
+  // the ends of each curve lie on it and give upper bounds meanwhile.
   struct Pending {
     double bound;
     int segment;
@@ -221,29 +265,27 @@ PathClearance pathClearance(const Path& path, std::span<const Obstacle> obstacle
   std::vector<Pending> pending;
   for (size_t s = 0; s < path.segments.size(); ++s) {
     const Segment& segment = path.segments[s];
-    const int dim = segmentDim(segment);
-    if (!finiteSegment(segment)) return PathClearance{kNaN, -1, 0.0, -1};
+    if (segmentDim(segment) != dim || !finiteSegment(segment)) return undefined;
+    const int si = static_cast<int>(s);
+    const auto* bezier = std::get_if<BezierSegment>(&segment);
+    if (!bezier) {
+      for (size_t k = 0; k < obstacles.size(); ++k) {
+        const SegmentClosestPoint closest = closestPointOnSegment(segment, obstacles[k].center);
+        if (std::isnan(closest.distance)) return undefined;
+        update(closest.distance - obstacles[k].radius, si, closest.parameter, static_cast<int>(k));
+      }
+      continue;
+    }
+    const ControlPoints& points = bezier->curve.controlPoints();
+    const int n = bezier->curve.degree();
+    const ControlBox box(points);
     for (size_t k = 0; k < obstacles.size(); ++k) {
       const Obstacle& obstacle = obstacles[k];
-      if (obstacle.center.size() != dim || !obstacle.center.allFinite() ||
-          !std::isfinite(obstacle.radius)) {
-        return PathClearance{kNaN, -1, 0.0, -1};
-      }
-      const int si = static_cast<int>(s);
       const int ki = static_cast<int>(k);
-      if (const auto* b = std::get_if<BezierSegment>(&segment)) {
-        const ControlPoints& points = b->curve.controlPoints();
-        const double bound = distanceToControlBox(points, obstacle.center) - obstacle.radius;
-        pending.push_back({bound, si, ki});
-        // The ends lie on the curve: an upper bound that lets the pass below skip more pairs.
-        const int n = b->curve.degree();
-        update((points.row(0).transpose() - obstacle.center).norm() - obstacle.radius, si, 0.0, ki);
-        update((points.row(n).transpose() - obstacle.center).norm() - obstacle.radius, si, 1.0, ki);
-      } else {
-        const SegmentClosestPoint closest = closestPointOnSegment(segment, obstacle.center);
-        if (std::isnan(closest.distance)) return PathClearance{kNaN, -1, 0.0, -1};
-        update(closest.distance - obstacle.radius, si, closest.parameter, ki);
-      }
+      update(distanceToRow(points, 0, obstacle.center) - obstacle.radius, si, 0.0, ki);
+      update(distanceToRow(points, n, obstacle.center) - obstacle.radius, si, 1.0, ki);
+      const double bound = box.distance(obstacle.center) - obstacle.radius;
+      if (bound < best.clearance) pending.push_back({bound, si, ki});
     }
   }
   std::sort(pending.begin(), pending.end(),

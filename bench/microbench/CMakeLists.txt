@@ -5,6 +5,7 @@ add_executable(smoothbench_microbench
   microbench_composite.cpp
   microbench_dubins.cpp
   microbench_metrics.cpp
+  microbench_obstacles.cpp
   microbench_optim.cpp
   microbench_ph.cpp)
 target_link_libraries(smoothbench_microbench PRIVATE

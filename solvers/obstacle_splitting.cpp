@@ -50,7 +50,8 @@ Heading headingOf(const Point& u) {
   return heading;
 }
 
-// "clearance −0.3 m (inside obstacles[2])" or "clearance 0.02 m from obstacles[2], below ε/2".
+// "obstacles[2] is hit: clearance -0.3 m (inside) on segment 1 at t = 0.4", or "... is too close:
+// clearance 0.02 m, below clearance_margin/2 = 0.05 m ...".
 std::string clearanceText(const PathClearance& clearance, double required) {
   std::string text = obstacleName(clearance.obstacle);
   if (clearance.clearance <= 0.0) {
@@ -64,34 +65,31 @@ std::string clearanceText(const PathClearance& clearance, double required) {
          " at t = " + formatNumber(clearance.parameter);
 }
 
-struct SplitRecord {
-  std::vector<SplitJunction> junctions;
-};
-
-void addDiagnostics(Result& result, const SplitRecord& record, const PathClearance& clearance) {
+void addDiagnostics(Result& result, const std::vector<SplitJunction>& junctions,
+                    const PathClearance& clearance) {
   std::string positions = "[";
   std::string obstacles = "[";
-  for (size_t i = 0; i < record.junctions.size(); ++i) {
+  for (size_t i = 0; i < junctions.size(); ++i) {
     if (i > 0) {
       positions += ", ";
       obstacles += ", ";
     }
-    positions += pointText(record.junctions[i].position);
-    obstacles += std::to_string(record.junctions[i].obstacle);
+    positions += pointText(junctions[i].position);
+    obstacles += std::to_string(junctions[i].obstacle);
   }
-  result.diagnostics.set("splits", static_cast<std::int64_t>(record.junctions.size()));
+  result.diagnostics.set("splits", static_cast<std::int64_t>(junctions.size()));
   result.diagnostics.set("split_junctions", positions + "]");
   result.diagnostics.set("split_obstacles", obstacles + "]");
   result.diagnostics.set("clearance", clearance.clearance);
   result.diagnostics.set("clearance_obstacle", static_cast<std::int64_t>(clearance.obstacle));
 }
 
-Result collision(Result last, std::string message, const SplitRecord& record,
+Result collision(Result last, std::string message, const std::vector<SplitJunction>& junctions,
                  const PathClearance& clearance) {
   last.status = SolveStatus::kCollision;
   last.message = kPrefix + std::move(message);
   last.summary.path_kind = PathKind::kLastIterate;
-  addDiagnostics(last, record, clearance);
+  addDiagnostics(last, junctions, clearance);
   return last;
 }
 
@@ -198,51 +196,53 @@ Result solveAvoidingObstacles(const Problem& problem, const SplitSettings& setti
   Result result = solve(problem);
   if (!result.ok() || problem.obstacles.empty()) return result;
   const double required = 0.5 * settings.clearance_margin;
-  SplitRecord record;
+  std::vector<SplitJunction> junctions;
   PathClearance clearance = pathClearance(result.path, problem.obstacles);
   Problem current;
   for (;;) {
     if (clearance.clearance >= required) {
-      addDiagnostics(result, record, clearance);
+      addDiagnostics(result, junctions, clearance);
       return result;
     }
-    const std::string after = " after " + std::to_string(record.junctions.size()) + " split(s)";
+    const std::string after = " after " + std::to_string(junctions.size()) + " split(s)";
     if (std::isnan(clearance.clearance)) {
-      Result failed = collision(
-          std::move(result), "the path's clearance is undefined (NaN)" + after, record, clearance);
+      Result failed =
+          collision(std::move(result), "the path's clearance is undefined (NaN)" + after, junctions,
+                    clearance);
       failed.status = SolveStatus::kNumericalFailure;
       return failed;
     }
     if (const std::string why = splitImpossible(problem, required); !why.empty()) {
       return collision(std::move(result), clearanceText(clearance, required) + after + "; " + why,
-                       record, clearance);
+                       junctions, clearance);
     }
-    if (static_cast<int>(record.junctions.size()) >= settings.max_splits) {
+    if (static_cast<int>(junctions.size()) >= settings.max_splits) {
       return collision(std::move(result),
                        clearanceText(clearance, required) + after +
                            " (max_splits = " + std::to_string(settings.max_splits) + ")",
-                       record, clearance);
+                       junctions, clearance);
     }
     auto junction = splitJunction(problem, result.path, clearance, settings.clearance_margin);
     if (!junction) {
       return collision(std::move(result),
-                       clearanceText(clearance, required) + after + "; " + junction.error(), record,
-                       clearance);
+                       clearanceText(clearance, required) + after + "; " + junction.error(),
+                       junctions, clearance);
     }
-    if (record.junctions.empty()) current = problem;
+    if (junctions.empty()) current = problem;
     Problem next = withSplitJunction(current, clearance.segment, *junction);
     if (auto valid = validateProblem(next); !valid) {
       return collision(std::move(result),
                        clearanceText(clearance, required) + after +
                            "; the new junction makes an invalid chain: " + valid.error(),
-                       record, clearance);
+                       junctions, clearance);
     }
     Result solved = solve(next);
-    record.junctions.push_back(*junction);
+    junctions.push_back(*junction);
     if (!solved.ok()) {
       solved.message = kPrefix + std::string("solve failed after ") +
-                       std::to_string(record.junctions.size()) + " split(s): " + solved.message;
-      addDiagnostics(solved, record, clearance);
+                       std::to_string(junctions.size()) + " split(s) (the last for " +
+                       obstacleName(junction->obstacle) + "): " + solved.message;
+      addDiagnostics(solved, junctions, clearance);
       return solved;
     }
     current = std::move(next);

@@ -76,7 +76,8 @@ using ChainSolver = std::function<Result(const Problem&)>;
 ///    degree below 5 (a chain needs 5), or a degenerate construction (see splitJunction). The
 ///    message names the obstacle, the clearance and the number of splits; `path` holds the last
 ///    path (summary.path_kind = kLastIterate, not measured);
-///  - a failure of `solve` (after k splits, the message says so), unchanged in status.
+///  - a failure of `solve` on a split problem, unchanged in status (singular, ...); the message
+///    says after how many splits and for which obstacle the last junction was.
 /// Diagnostics added to the solver's own: "splits" (junctions inserted), "split_junctions"
 /// (their positions, "[[x, y], ...]" in insertion order), "split_obstacles" ("[k, ...]", the
 /// obstacle each was for), "clearance" (the final path's, metres) and "clearance_obstacle".

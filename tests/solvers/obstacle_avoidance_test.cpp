@@ -241,7 +241,15 @@ TEST(ObstacleAvoidance, SphereIn3D) {
     expectPlainCollides(problem, {{"joining", joining}});
     const Result result = solve(problem, {{"joining", joining}});
     expectAvoided(problem, result, joining);
-    // 3D: the junction's tangent is parallel to the plain curve's tangent at the closest point.
+    ASSERT_EQ(integerDiagnostic(result, "splits"), 1) << joining;
+    // 3D: the junction's tangent is parallel to the plain curve's tangent at its point closest
+    // to the sphere's centre (found here by brute force).
+    const Result plain = plainPath(problem, {{"joining", joining}});
+    const Segment& hit = plain.path.segments.at(0);
+    const auto closest = testing::bruteForceClosest(hit, problem.obstacles[0].center);
+    const Point plain_tangent = segmentUnitTangent(hit, closest.parameter);
+    const Point junction_tangent = curveOf(result.path, 0).endDerivative(1).normalized();
+    EXPECT_LE((junction_tangent - plain_tangent).norm(), 1e-6) << joining;
   }
 }
 

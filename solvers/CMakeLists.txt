@@ -7,11 +7,15 @@ smoothbench_library(smoothbench_solvers solvers
     bezier_chain.cpp
     bezier.cpp
     chain_composite.cpp
+    clearance.cpp
+    clearance.cpp
     composite_energy.cpp
     composite_solver.cpp
     curve_geometry.cpp
     energy_matrices.cpp
     exact_functionals.cpp
+    obstacle_splitting.cpp
+    obstacle_splitting.cpp
     parameters.cpp
     path.cpp
     precise_derivatives.cpp

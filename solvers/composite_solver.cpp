@@ -10,6 +10,7 @@
 #include "solvers/chain_composite.hpp"
 #include "solvers/composite_energy.hpp"
 #include "solvers/energy_matrices.hpp"
+#include "solvers/obstacle_splitting.hpp"
 
 namespace smoothbench {
 namespace {
@@ -32,6 +33,8 @@ CompositeWeights weightsOf(const ParamValues& params) {
 
 constexpr const char* kJoiningJoint = "joint";
 constexpr const char* kJoiningSequential = "sequential";
+constexpr const char* kAvoidSplit = "split";
+constexpr const char* kAvoidOff = "off";
 
 SolveStatus chainStatus(ChainSolveInfo::Failure failure) {
   switch (failure) {
@@ -67,6 +70,16 @@ class CompositeSolver final : public Solver {
                           "segments at waypoints: joint (one minimizer of the total energy over "
                           "every free point, C2 joins) or sequential (the paper's Fig. 9: "
                           "bisector headings, zero curvature at joins); ignored without waypoints"),
+        ParamSpec::choice("avoid", {kAvoidSplit, kAvoidOff}, kAvoidSplit,
+                          "obstacles: split (insert C2 junctions beside the obstacles the path "
+                          "meets and solve again, section 6.2; ok only if the path keeps "
+                          "clearance_margin/2) or off (ignore them); no effect without obstacles"),
+        ParamSpec::real("clearance_margin", 0.1, ParamRange::openClosed(0.0, 1e6),
+                        "metres: a split junction lies this far outside the obstacle, and the "
+                        "path must keep half of it from every obstacle"),
+        ParamSpec::integer("max_splits", 8, 0, 1000,
+                           "at most this many junctions are inserted to avoid obstacles (0: "
+                           "check only)"),
     };
     return specs;
   }
@@ -84,6 +97,7 @@ class CompositeSolver final : public Solver {
     can.explicit_control_points = true;
     can.zero_curvature_ends = true;
     can.waypoints = true;  // a C2 chain, one segment per leg
+    can.obstacles = true;  // avoid=split (section 6.2)
     return can;
   }
 
@@ -106,6 +120,19 @@ class CompositeSolver final : public Solver {
 
  protected:
   Result solveImpl(const Problem& problem, const ParamValues& params) const override {
+    if (problem.obstacles.empty() || params.choice("avoid") == kAvoidOff) {
+      return solvePlain(problem, params);
+    }
+    SplitSettings settings;
+    settings.clearance_margin = params.real("clearance_margin");
+    settings.max_splits = static_cast<int>(params.integer("max_splits"));
+    return solveAvoidingObstacles(
+        problem, settings, [&params](const Problem& split) { return solvePlain(split, params); });
+  }
+
+ private:
+  // The method without obstacle avoidance: one curve, or a chain through the waypoints.
+  static Result solvePlain(const Problem& problem, const ParamValues& params) {
     if (!problem.waypoints.empty()) return solveChain(problem, params);
     auto bezier = bezierTemplate(problem);
     if (!bezier) return Result::failure(SolveStatus::kInvalidInput, bezier.error());

@@ -13,6 +13,11 @@ namespace {
 constexpr const char* kSpeedNeedsHeadingRule =
     "needs a heading (yaw_deg, and pitch_deg in 3D): a speed fixes |P'| along a given tangent, "
     "and at a free-heading waypoint the solver chooses the tangent";
+constexpr const char* kZeroCurvatureNeedsHeadingRule =
+    "needs a heading (yaw_deg, and pitch_deg in 3D): zero curvature fixes p_{n-2} on the given "
+    "tangent line";
+constexpr const char* kOutsideObstaclesRule =
+    "start, goal and waypoints must lie strictly outside every obstacle";
 constexpr const char* kDistinctPointsRule =
     "consecutive points of the path (start, waypoints, goal) must differ";
 constexpr const char* kControlPointsWithWaypointsRule =
@@ -243,6 +248,28 @@ bool checkObstacles(const Problem& problem, Error& error) {
   return true;
 }
 
+// Start, goal and waypoints must lie strictly outside every obstacle: a path through a point on or
+// inside an obstacle collides whatever the solver does.
+bool checkClearOfObstacles(const Problem& problem, Error& error) {
+  for (int j = 0; j <= segmentCount(problem); ++j) {
+    const Point& p = junctionPosition(problem, j);
+    for (std::size_t k = 0; k < problem.obstacles.size(); ++k) {
+      const Obstacle& obstacle = problem.obstacles[k];
+      const double distance = (p - obstacle.center).norm();
+      if (distance > obstacle.radius) continue;
+      return fail(error, problem, [&] {
+        return Breach{junctionName(problem, j) + ".position", pointText(p),
+                      std::string("lies ") + (distance == obstacle.radius ? "on" : "inside") +
+                          " obstacles[" + std::to_string(k) + "] (centre " +
+                          pointText(obstacle.center) + "): distance to its centre " +
+                          formatNumber(distance) + " <= radius " + formatNumber(obstacle.radius) +
+                          "; " + kOutsideObstaclesRule};
+      });
+    }
+  }
+  return true;
+}
+
 // Waypoints: each point and heading finite, a speed only with a heading; consecutive points of
 // the path (start, waypoints, goal) distinct; no explicit control points beside them. Names are
 // built only on failure: a chain of 1000 waypoints is validated before every solve.
@@ -278,6 +305,11 @@ bool checkWaypoints(const Problem& problem, Error& error) {
         });
       }
     }
+    if (waypoint.zero_curvature && !waypoint.heading) {
+      return fail(error, problem, [&] {
+        return Breach{field("zero_curvature"), "true", kZeroCurvatureNeedsHeadingRule};
+      });
+    }
   }
   // A segment between equal points has no chord (default speeds 0) and no direction.
   for (int j = 0; j < segmentCount(problem) && !problem.waypoints.empty(); ++j) {
@@ -308,7 +340,7 @@ Status validateProblem(const Problem& problem) {
       checkPose(problem, problem.goal, "goal", error) && checkCoincidentEnds(problem, error) &&
       checkWaypoints(problem, error) && checkControlPoints(problem, error) &&
       checkWeights(problem, error) && checkTurnAndClimb(problem, error) &&
-      checkObstacles(problem, error)) {
+      checkObstacles(problem, error) && checkClearOfObstacles(problem, error)) {
     return okStatus();
   }
   return error;

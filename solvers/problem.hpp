@@ -41,6 +41,11 @@ struct Waypoint {
   /// |P'| at the join (the same in both adjacent segments, C1 in their own parameters); needs a
   /// heading. Empty: the mean of the two adjacent chord lengths (waypointSpeed).
   std::optional<double> speed;
+  /// Zero curvature at the join (P'' ∥ P' there: p_{n−2} = 2 p_{n−1} − p_n, so with eq. 11 the
+  /// five points p_{n−2}, p_{n−1}, p_n = q0, q1, q2 are equally spaced on the tangent line); needs
+  /// a heading. Not a scenario field: set on the junctions the composite solver inserts to avoid
+  /// obstacles (obstacle_splitting.hpp). The sequential construction has it at every waypoint.
+  bool zero_curvature = false;
 };
 
 /// Circle (2D) or sphere (3D).
@@ -85,7 +90,10 @@ struct Problem {
 ///    the format's default);
 ///  - turning_radius and every obstacle radius are finite and > 0; max_climb_deg is in (0, 90);
 ///  - waypoints: consecutive points of the path (start, waypoints, goal) distinct, a waypoint
-///    speed only with a heading, no explicit control_points together with waypoints.
+///    speed or zero curvature only with a heading, no explicit control_points together with
+///    waypoints;
+///  - obstacles: start, goal and every waypoint strictly outside every obstacle (|p − c| > r; on
+///    the boundary counts as inside), the message naming the point, the obstacle and distances.
 /// Solver::solve() calls it before any solver runs. Allocates nothing unless a rule is broken.
 Status validateProblem(const Problem& problem);
 

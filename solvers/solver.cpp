@@ -27,6 +27,8 @@ std::string_view statusName(SolveStatus status) {
       return "internal_error";
     case SolveStatus::kInfeasible:
       return "infeasible";
+    case SolveStatus::kCollision:
+      return "collision";
   }
   return "internal_error";
 }

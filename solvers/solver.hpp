@@ -39,6 +39,8 @@ enum class SolveStatus {
   kNumericalFailure,  // NaN / Inf met, or an internal numerical breakdown
   kInternalError,     // a library threw, or the solver returned nothing
   kInfeasible,        // no answer meets the problem's constraints (message: the closest reached)
+  kCollision,         // the path meets an obstacle (or keeps less than the clearance the solver was
+                      // asked for) and the solver's avoidance could not fix it (message says which)
 };
 
 /// Stable snake_case name used in CSV/JSON ("ok", "invalid_input", "singular", ...).

@@ -46,8 +46,17 @@
 // and, for the integrals, an adaptive quadrature whose error estimate exceeds 1e−7 of the value
 // (flagged). Curvature below ~1e−13 of the curve's own scale (control points collinear to
 // rounding) is reported as 0.
+//  clearance         true minimum over the path of |P − c| − r over the problem's obstacles
+//                    (circles in 2D, spheres in 3D), metres: negative inside, 0 touching; +inf
+//                    without obstacles. Computed by solvers/clearance.hpp's pathClearance, the
+//                    function the composite solver's avoidance uses (roots of (P − c)·P' for
+//                    Bézier segments, closed forms for lines and arcs, a complete bracketing for
+//                    helix arcs).
+//  collision_free    clearance > 0: touching an obstacle counts as a collision; true without
+//                    obstacles.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -76,6 +85,9 @@ struct PathMetrics {
   double start_heading_error_deg = 0.0;
   double goal_heading_error_deg = 0.0;
   std::string inaccuracy;  // see above; empty when all metrics are accurate
+  double clearance = std::numeric_limits<double>::infinity();
+  /// Always set by computeMetrics; empty only when read from a file written before the column.
+  std::optional<bool> collision_free;
 };
 
 /// Measures a non-empty path against the problem's poses.

@@ -258,6 +258,12 @@ const std::vector<ResultColumn>& columns() {
       metricColumn<&M::inaccuracy>("inaccuracy", "",
                                    "empty when every metric meets its stated accuracy, else "
                                    "which metric is not and why (status inaccurate_metric)"),
+      metricColumn<&M::clearance>("clearance", "m",
+                                  "least distance from the path to an obstacle's surface "
+                                  "(negative inside; inf without obstacles)",
+                                  Nan::kIsFailure),
+      metricColumn<&M::collision_free>("collision_free", "",
+                                       "1 when clearance > 0 (touching is a collision), else 0"),
   };
   return table;
 }

@@ -24,7 +24,10 @@ struct CellError {
   std::string rule;
 };
 
-std::optional<CellError> rowFromCells(const std::vector<CellValue>& cells, ResultRow& row) {
+// `present[c]` is false for a column the file does not have at all (written before the column
+// was appended): the row keeps that field's default instead of reading it as absent.
+std::optional<CellError> rowFromCells(const std::vector<CellValue>& cells,
+                                      const std::vector<bool>& present, ResultRow& row) {
   const auto& columns = resultColumns();
   for (std::size_t c = 0; c < columns.size(); ++c) {
     if (columns[c].source == ColumnSource::kMetric && columns[c].type != ColumnType::kText &&
@@ -34,6 +37,9 @@ std::optional<CellError> rowFromCells(const std::vector<CellValue>& cells, Resul
     }
   }
   for (std::size_t c = 0; c < columns.size(); ++c) {
+    // An absent real reads as NaN (unknown) and an absent optional as empty; only a plain integer
+    // metric has no "unknown" value, so a file without that column leaves the default.
+    if (!present[c] && columns[c].type == ColumnType::kInteger) continue;
     if (auto status = columns[c].set(row, cells[c]); !status) return CellError{c, status.error()};
   }
   return std::nullopt;
@@ -93,13 +99,16 @@ Status rowFromJson(const JsonCursor& object, ResultRow& row) {
   if (!object.isObject()) return object.error("must be an object");
   const auto& columns = resultColumns();
   std::vector<CellValue> cells;
+  std::vector<bool> present;
   cells.reserve(columns.size());
   for (const auto& column : columns) {
-    auto cell = cellFromJson(column, object.member(column.name));
+    const JsonCursor member = object.member(column.name);
+    auto cell = cellFromJson(column, member);
     if (!cell) return Error{cell.error()};
     cells.push_back(std::move(*cell));
+    present.push_back(!member.missing());
   }
-  if (const auto bad = rowFromCells(cells, row)) {
+  if (const auto bad = rowFromCells(cells, present, row)) {
     return object.member(columns[bad->column].name).error(bad->rule);
   }
   auto diagnostics = readDiagnostics(object.member("diagnostics"));
@@ -146,9 +155,11 @@ Expected<ResultSet> parseResultsCsv(std::string_view text, const std::string& so
     mapping.push_back(column ? static_cast<std::size_t>(column - columns.data()) : columns.size());
   }
   ResultSet results;
-  for (const auto& column : columns) {
-    if (std::find(header.begin(), header.end(), column.name) == header.end()) {
-      results.missing_columns.emplace_back(column.name);
+  std::vector<bool> present(columns.size(), true);
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (std::find(header.begin(), header.end(), columns[c].name) == header.end()) {
+      results.missing_columns.emplace_back(columns[c].name);
+      present[c] = false;
     }
   }
   for (const char* required : {"scenario", "solver", "params", "status"}) {
@@ -171,7 +182,7 @@ Expected<ResultSet> parseResultsCsv(std::string_view text, const std::string& so
       cells[mapping[c]] = std::move(*cell);
     }
     ResultRow row;
-    if (const auto bad = rowFromCells(cells, row)) {
+    if (const auto bad = rowFromCells(cells, present, row)) {
       return Error{fmt::format("{}: column '{}': {}", where, columns[bad->column].name, bad->rule)};
     }
     results.rows.push_back(std::move(row));

@@ -100,6 +100,8 @@ const std::map<std::string, std::string> kDistinctCells = {
     {"objective", "0.5625"},
     {"length_error_estimate", "3.5e-15"},
     {"inaccuracy", ""},
+    {"clearance", "inf"},
+    {"collision_free", "1"},
 };
 
 TEST(ResultsCsv, HeaderHasTheContractColumnsFirstInOrderAndExtensionsAfter) {
@@ -112,7 +114,8 @@ TEST(ResultsCsv, HeaderHasTheContractColumnsFirstInOrderAndExtensionsAfter) {
       "setting", "max_curvature_t", "total_curvature", "min_speed", "max_curvature_jump",
       "max_tangent_jump_deg", "max_join_gap", "start_position_error", "goal_position_error",
       "start_heading_error_deg", "goal_heading_error_deg", "dim", "degree", "tags", "evaluations",
-      "objective", "length_error_estimate", "inaccuracy"};
+      "objective", "length_error_estimate", "inaccuracy",
+      "clearance", "collision_free"};
   EXPECT_EQ(resultCsvColumns(), expected);
   const std::string csv = formatResultsCsv({});
   EXPECT_EQ(csv.substr(0, csv.find('\n')).find("scenario,solver,params,status,message,length,"),
@@ -140,8 +143,10 @@ TEST(ResultsJson, EveryKeyOfARowHoldsTheKnownValue) {
                               : value.is_number_integer() ? std::to_string(value.get<long>())
                                                           : formatNumber(value.get<double>());
     EXPECT_EQ(shown, text) << "key " << name;
-    // Text columns are strings, numeric ones numbers.
-    EXPECT_EQ(value.is_string(), findResultColumn(name)->type == ColumnType::kText) << name;
+    // Text columns are strings, numeric ones numbers (non-finite reals: "nan", "inf", "-inf").
+    const bool non_finite = text == "nan" || text == "inf" || text == "-inf";
+    EXPECT_EQ(value.is_string(), findResultColumn(name)->type == ColumnType::kText || non_finite)
+        << name;
   }
   EXPECT_EQ(row["diagnostics"],
             json::parse(R"({"iterations":12,"objective":0.5,"library":"nlopt"})"));
@@ -159,7 +164,8 @@ TEST(ResultSchema, EveryPathMetricsFieldReachesTheCsvAndTheJson) {
   auto& [length, length_error_estimate, max_curvature, max_curvature_t, bending_energy,
          total_curvature, e1, e2, e3, min_speed, curvature_jumps, max_curvature_jump,
          max_tangent_jump_deg, max_join_gap, start_position_error, goal_position_error,
-         start_heading_error_deg, goal_heading_error_deg, inaccuracy] = metrics;
+         start_heading_error_deg, goal_heading_error_deg, inaccuracy, clearance, collision_free] =
+      metrics;
   // Distinct values, each exactly representable and written in full by formatNumber.
   double next = 1.0;
   const auto set = [&](auto& field) { field = (next += 0.125); };
@@ -168,6 +174,8 @@ TEST(ResultSchema, EveryPathMetricsFieldReachesTheCsvAndTheJson) {
   curvature_jumps = 17;
   set(max_curvature_jump), set(max_tangent_jump_deg), set(max_join_gap), set(start_position_error),
       set(goal_position_error), set(start_heading_error_deg), set(goal_heading_error_deg);
+  set(clearance);
+  collision_free = false;
   const std::vector<std::pair<std::string, double>> expected = {
       {"length", length},
       {"length_error_estimate", length_error_estimate},
@@ -186,7 +194,9 @@ TEST(ResultSchema, EveryPathMetricsFieldReachesTheCsvAndTheJson) {
       {"start_position_error", start_position_error},
       {"goal_position_error", goal_position_error},
       {"start_heading_error_deg", start_heading_error_deg},
-      {"goal_heading_error_deg", goal_heading_error_deg}};
+      {"goal_heading_error_deg", goal_heading_error_deg},
+      {"clearance", clearance},
+      {"collision_free", *collision_free ? 1.0 : 0.0}};
   inaccuracy = "max_curvature = 1e+20 on segment 0: near-cusp";
 
   ResultRow row = testing::okRow("s", "composite", "", 0.0, 0.0);
@@ -227,9 +237,9 @@ TEST(ResultsCsv, QuotesFieldsWithCommasQuotesAndLineBreaks) {
       "\"dubins threw: bad value, \"\"quoted\"\"\nsecond line\r\nthird\",,,,,,,,,,,,0,"
       "\"table3:Dubins, rho = 1/kappa\",";
   EXPECT_EQ(line.substr(0, expected_start.size()), expected_start);
-  // ..., dim, degree, tags (empty), evaluations, objective, length_error_estimate, inaccuracy
-  // (absent).
-  EXPECT_EQ(line.substr(line.size() - 10), ",3,7,,,,,\n");
+  // ..., dim, degree, tags (empty), evaluations, objective, length_error_estimate, inaccuracy,
+  // clearance, collision_free (absent).
+  EXPECT_EQ(line.substr(line.size() - 12), ",3,7,,,,,,,\n");
 }
 
 std::vector<ResultRow> roundTripRows() {
@@ -384,7 +394,7 @@ TEST(ResultsJson, ReadsTheCommittedReferenceWrittenBeforeTheNewColumns) {
   ASSERT_TRUE(reference.ok()) << reference.error();
   // A reference written before some columns were appended lacks only those (appended) columns.
   const std::vector<std::string> appended = {"evaluations", "objective", "length_error_estimate",
-                                             "inaccuracy"};
+                                             "inaccuracy",  "clearance", "collision_free"};
   for (const auto& missing : reference->missing_columns) {
     EXPECT_NE(std::find(appended.begin(), appended.end(), missing), appended.end()) << missing;
   }

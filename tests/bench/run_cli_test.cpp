@@ -185,8 +185,9 @@ TEST_F(RunCliTest, SolveAndRunMeasureTheSameAnswerAlike) {
       const auto& shown = solved["metrics"][std::string(column.name)];
       if (shown.is_null()) {
         EXPECT_FALSE(value.has_value()) << column.name;
-      } else if (shown.is_string()) {
-        EXPECT_TRUE(value && std::isnan(*value)) << column.name;
+      } else if (shown.is_string()) {  // "nan", "inf" or "-inf"
+        ASSERT_TRUE(value.has_value()) << column.name;
+        EXPECT_EQ(shown.get<std::string>(), formatNumber(*value)) << column.name;
       } else {
         EXPECT_EQ(shown.get<double>(), *value) << row.solver << " " << column.name;
       }

@@ -96,7 +96,10 @@ TEST(SolveAllocations, CompositeSolveAllocatesOnlyItsResult) {
   const auto params = resolveParams(solver->parameters(), {{"w1", 0.2}, {"w2", 0.8}});
   ASSERT_TRUE(params.ok());
   for (int dim : {2, 3}) {
-    const Problem problem = fullProblem(dim);
+    // Without obstacles: the avoidance (clearance check, possible splits into a chain) builds
+    // its own data and is measured by bench/microbench/microbench_obstacles.cpp.
+    Problem problem = fullProblem(dim);
+    problem.obstacles.clear();
     ASSERT_TRUE(solver->solve(problem, *params).ok());  // energy matrices cached
     long during = 0;
     {

@@ -63,6 +63,7 @@ inline ResultRow distinctValuesRow() {
   PathMetrics& m = row.metrics.emplace();
   m.length = 6.283185307179586;
   m.length_error_estimate = 3.5e-15;
+  m.collision_free = true;  // clearance stays +inf: no obstacles
   m.max_curvature = 0.1;  // not exactly representable: the text must still read back exactly
   m.max_curvature_t = 0.5;
   m.bending_energy = 1e-300;

@@ -388,21 +388,39 @@ TEST(ResultsJson, CarriesTheSchemaAndTheStatuses) {
   EXPECT_EQ(schema["json_only_fields"].size(), 3u);
 }
 
-TEST(ResultsJson, ReadsTheCommittedReferenceWrittenBeforeTheNewColumns) {
+// A results.json written before some columns were appended (they are simply absent from its
+// rows) reads back: those columns are listed as missing, a missing real metric is unknown (NaN), a
+// missing optional one empty, and everything else is as written.
+TEST(ResultsJson, ReadsAFileWrittenBeforeTheAppendedColumns) {
+  const std::vector<std::string> appended = {"evaluations", "objective", "length_error_estimate",
+                                             "inaccuracy",  "clearance", "collision_free"};
+  ResultSet set;
+  set.rows = {distinctValuesRow()};
+  json old = json::parse(formatResultsJson(set));
+  for (auto& row : old["rows"]) {
+    for (const auto& name : appended) row.erase(name);
+  }
+  const auto back = parseResultsJson(old.dump(), "old.json");
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back->missing_columns, appended);
+  ASSERT_EQ(back->rows.size(), 1u);
+  const ResultRow& row = back->rows[0];
+  ASSERT_TRUE(row.metrics.has_value());
+  EXPECT_TRUE(std::isnan(row.metrics->length_error_estimate));
+  EXPECT_TRUE(std::isnan(row.metrics->clearance));
+  EXPECT_FALSE(row.metrics->collision_free.has_value());
+  EXPECT_FALSE(row.summary.evaluations.has_value());
+  EXPECT_EQ(row.metrics->length, distinctValuesRow().metrics->length);
+}
+
+TEST(ResultsJson, ReadsTheCommittedReference) {
   const auto reference =
       readResultSet(std::filesystem::path(SMOOTHBENCH_SOURCE_DIR) / "reports/reference");
   ASSERT_TRUE(reference.ok()) << reference.error();
-  // A reference written before some columns were appended lacks only those (appended) columns.
-  const std::vector<std::string> appended = {"evaluations", "objective", "length_error_estimate",
-                                             "inaccuracy",  "clearance", "collision_free"};
-  for (const auto& missing : reference->missing_columns) {
-    EXPECT_NE(std::find(appended.begin(), appended.end(), missing), appended.end()) << missing;
-  }
   ASSERT_FALSE(reference->rows.empty());
   for (const auto& row : reference->rows) {
     EXPECT_EQ(row.metrics.has_value(), row.status == "ok") << row.scenario << " " << row.solver;
     if (!row.metrics) continue;
-    EXPECT_TRUE(std::isnan(row.metrics->length_error_estimate));  // not in the file: unknown
     EXPECT_GT(row.metrics->length, 0.0);
     EXPECT_FALSE(row.path.empty());
   }

@@ -17,13 +17,15 @@ namespace {
 
 constexpr std::string_view kWeightNames[kMaxEnergyOrder] = {"w1", "w2", "w3", "w4"};
 
-// The resolved weights. Resolved parameters are a name-sorted map ("joining", then w1..w4), so one
-// pass reads them: four name lookups would cost a quarter of a degree-6 solve.
+// The resolved weights. Resolved parameters are a name-sorted map in which w1..w4 are the last
+// four entries ("avoid", "clearance_margin", "joining", "max_splits" sort before them), so one
+// search and three steps read them: four name lookups would cost a quarter of a degree-6 solve.
 CompositeWeights weightsOf(const ParamValues& params) {
   CompositeWeights weights;
   std::size_t k = 0;
-  for (const auto& [name, value] : params.all()) {
-    if (k < weights.w.size() && name == kWeightNames[k]) weights.w[k++] = std::get<double>(value);
+  for (auto it = params.all().lower_bound(kWeightNames[0]);
+       it != params.all().end() && k < weights.w.size() && it->first == kWeightNames[k]; ++it) {
+    weights.w[k++] = std::get<double>(it->second);
   }
   if (k != weights.w.size()) {
     throw std::logic_error("composite: parameters not resolved with its parameters() (w1..w4)");

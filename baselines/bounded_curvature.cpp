@@ -558,7 +558,7 @@ class BoundedCurvatureSolver final : public Solver {
         ParamSpec::integer("constraint_samples", 48, 0, 10000,
                            "equally spaced interior parameters bounded from the start (the two "
                            "ends are always bounded)"),
-        ParamSpec::real("max_time_s", 10.0, ParamRange::openClosed(0.0, 86400.0),
+        ParamSpec::real("max_time_s", 60.0, ParamRange::openClosed(0.0, 86400.0),
                         "wall-clock limit in seconds, over all rounds"),
         ParamSpec::choice(
             "init",

@@ -231,7 +231,7 @@ class ExactBendingSolver final : public Solver {
                         "this (dimensionless; scale = largest distance between fixed points)"),
         ParamSpec::integer("max_evaluations", 20000, 1, 1000000000,
                            "maximum number of objective evaluations (over all restarts)"),
-        ParamSpec::real("max_time_s", 10.0, ParamRange::openClosed(0.0, 86400.0),
+        ParamSpec::real("max_time_s", 60.0, ParamRange::openClosed(0.0, 86400.0),
                         "time limit in seconds, wall clock, over all restarts"),
         initParamSpec("w1=0,w2=1"),
     };

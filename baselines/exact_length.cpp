@@ -272,7 +272,7 @@ class ExactLengthSolver final : public Solver {
                         "the (scaled) gradient norm"),
         ParamSpec::integer("max_iterations", 1000, 0, 1000000,
                            "Ipopt 'max_iter', over all continuation stages"),
-        ParamSpec::real("max_time_s", 10.0, ParamRange::openClosed(0.0, 86400.0),
+        ParamSpec::real("max_time_s", 60.0, ParamRange::openClosed(0.0, 86400.0),
                         "time limit in seconds, wall clock, over all continuation stages"),
         ParamSpec::choice("hessian", {"exact", "limited-memory"}, "exact",
                           "exact Hessian or Ipopt's limited-memory quasi-Newton approximation"),

@@ -174,7 +174,7 @@ class PhQuinticSolver final : public Solver {
                         "relative tolerance on objective and variables (NLopt ftol_rel, xtol_rel)"),
         ParamSpec::integer("max_evaluations", 2000, 1, 10000000,
                            "objective evaluations allowed (NLopt maxeval)"),
-        ParamSpec::real("max_time_s", 10.0, ParamRange::closed(0.0, 3600.0),
+        ParamSpec::real("max_time_s", 60.0, ParamRange::closed(0.0, 3600.0),
                         "time limit in seconds, wall clock (NLopt maxtime; 0 = unlimited)"),
         ParamSpec::integer("phi1_samples", 8, 1, 360,
                            "3D: number of equally spaced angles phi1 scanned (hermite, and the "

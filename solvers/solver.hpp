@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -42,6 +43,17 @@ enum class SolveStatus {
   kCollision,         // the path meets an obstacle (or keeps less than the clearance the solver was
                       // asked for) and the solver's avoidance could not fix it (message says which)
 };
+
+/// Every SolveStatus, in declaration order: the one list the results schema's status table and
+/// its tests are checked against (a status added to the enum is added here).
+inline constexpr SolveStatus kAllSolveStatuses[] = {
+    SolveStatus::kOk,           SolveStatus::kInvalidInput,     SolveStatus::kSingular,
+    SolveStatus::kNotConverged, SolveStatus::kIterationLimit,   SolveStatus::kTimeLimit,
+    SolveStatus::kUnsupported,  SolveStatus::kNumericalFailure, SolveStatus::kInternalError,
+    SolveStatus::kInfeasible,   SolveStatus::kCollision,
+};
+static_assert(static_cast<int>(SolveStatus::kCollision) + 1 == std::size(kAllSolveStatuses),
+              "kAllSolveStatuses must list every SolveStatus");
 
 /// Stable snake_case name used in CSV/JSON ("ok", "invalid_input", "singular", ...).
 std::string_view statusName(SolveStatus status);

@@ -9,6 +9,7 @@ add_executable(smoothbench
   command_solve.cpp
   commands.cpp
   main.cpp
+  progress_line.cpp
   run_output.cpp)
 smoothbench_expose(smoothbench PRIVATE bench/cli)
 target_link_libraries(smoothbench PRIVATE

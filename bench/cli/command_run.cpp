@@ -4,8 +4,8 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -14,6 +14,7 @@
 #include "baselines/builtin_solvers.hpp"
 #include "bench/cli/bench_commands.hpp"
 #include "bench/cli/commands.hpp"
+#include "bench/cli/progress_line.hpp"
 #include "bench/cli/run_output.hpp"
 #include "bench/run/run_header.hpp"
 #include "bench/run/runner.hpp"
@@ -37,33 +38,7 @@ struct RunCommandOptions {
   double min_time_ms = 2.0;
   int jobs = 1;
   std::string shard;
-};
-
-// A progress line on stderr, rewritten in place at most every 0.2 s; silent when stderr is not a
-// terminal (logs of batch jobs stay clean).
-class ProgressLine {
- public:
-  ProgressLine() : enabled_(::isatty(STDERR_FILENO) == 1) {}
-  ~ProgressLine() { finish(); }
-  void update(std::string_view phase, std::size_t done, std::size_t total) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (done != total && now - last_ < std::chrono::milliseconds(200)) return;
-    last_ = now;
-    std::fprintf(stderr, "\rsmoothbench run: %.*s %zu/%zu   ", static_cast<int>(phase.size()),
-                 phase.data(), done, total);
-    std::fflush(stderr);
-    shown_ = true;
-  }
-  void finish() {
-    if (shown_) std::fprintf(stderr, "\n");
-    shown_ = false;
-  }
-
- private:
-  bool enabled_;
-  bool shown_ = false;
-  std::chrono::steady_clock::time_point last_{};
+  std::string progress = "auto";
 };
 
 int runRun(const RunCommandOptions& options) {
@@ -96,7 +71,7 @@ int runRun(const RunCommandOptions& options) {
 
   Expected<RunOutput> output = Error{""};
   {
-    ProgressLine progress;
+    ProgressLine progress(*parseProgressMode(options.progress), ::isatty(STDERR_FILENO) == 1);
     output = runBench(builtinSolvers(), corpus.scenarios, run,
                       [&](std::string_view phase, std::size_t done, std::size_t total) {
                         progress.update(phase, done, total);
@@ -164,7 +139,23 @@ void addRunCommand(CLI::App& app, int& exit_code) {
                    "Minimum measured time per row, milliseconds (default 2)")
       ->check(CLI::NonNegativeNumber);
   command->add_option("--jobs", options->jobs, "Threads of the quality pass (timing is serial)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Validator(
+          [](const std::string& value) -> std::string {
+            // CLI11's PositiveNumber would print its bound (a 309-digit double) on 0.
+            try {
+              std::size_t used = 0;
+              const long jobs = std::stol(value, &used);
+              if (used == value.size() && jobs >= 1 && jobs <= 4096) return {};
+            } catch (const std::exception&) {
+            }
+            return value + " is not a whole number of threads from 1 to 4096";
+          },
+          "1..4096"));
+  command
+      ->add_option("--progress", options->progress,
+                   "Progress line on stderr: auto (in place on a terminal, a line every 10 s "
+                   "otherwise), always (lines), never")
+      ->check(CLI::IsMember({"auto", "always", "never"}));
   command->add_option("--shard", options->shard,
                       "K/N: run only scenarios whose index (in name order) is K-1 mod N");
   command->callback([options, &exit_code] { exit_code = runRun(*options); });

@@ -10,7 +10,9 @@
 //  - exit codes are the constants below.
 #pragma once
 
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -30,6 +32,10 @@ inline constexpr int kExitRegression = 4;
 
 /// Prints "smoothbench <command>: <message>" as one line on stderr (newlines become spaces).
 void reportError(std::string_view command, std::string_view message);
+
+/// "unknown command 'solvee'; did you mean 'solve'? (commands: solve, list, ...)": the suggestion
+/// is the command at the smallest edit distance, when that distance is at most 2.
+std::string unknownCommandMessage(std::string_view given, const std::vector<std::string>& commands);
 
 void addSolveCommand(CLI::App& app, int& exit_code);
 void addListCommand(CLI::App& app, int& exit_code);

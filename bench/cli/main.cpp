@@ -1,8 +1,10 @@
 // smoothbench: the command line. Each subcommand is one file (bench/cli/command_<name>.cpp,
 // declared in bench/cli/commands.hpp); adding one is one more add...Command line below.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "bench/build_info.hpp"
 #include "bench/cli/bench_commands.hpp"
@@ -25,6 +27,19 @@ int main(int argc, char** argv) {
   addCompareCommand(app, exit_code);
   addGenerateCommand(app, exit_code);
   addReportCommand(app, exit_code);
+
+  // CLI11 answers a mistyped command ("solvee") with "A subcommand is required": name it instead.
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string given = argv[1];
+    std::vector<std::string> names;
+    for (const CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) {
+      names.push_back(command->get_name());
+    }
+    if (std::find(names.begin(), names.end(), given) == names.end()) {
+      reportError("", unknownCommandMessage(given, names));
+      return kExitInputError;
+    }
+  }
 
   try {
     app.parse(argc, argv);

@@ -16,6 +16,8 @@
 #include "baselines/builtin_solvers.hpp"
 #include "bench/measure/metrics.hpp"
 #include "solvers/solver_registry.hpp"
+#include "support/conformance_checks.hpp"
+#include "support/optimizing_baselines.hpp"
 #include "support/points.hpp"
 
 namespace smoothbench {
@@ -54,32 +56,6 @@ std::vector<Problem> conformanceProblems() {
   return problems;
 }
 
-double angleBetweenRad(const Point& a, const Point& b) {
-  const double c = a.normalized().dot(b.normalized());
-  const double s = (a.normalized() - b.normalized()).norm();
-  // Accurate for small angles: chord length s = 2 sin(θ/2).
-  return c > 0.0 ? 2.0 * std::asin(std::min(1.0, s / 2.0)) : std::acos(std::max(-1.0, c));
-}
-
-// A solver may declare that its path's end pitch is not the pose's (the Dubins airplane with
-// end_pitch=path, what 3D scenarios run it with: its message says so): diagnostic
-// `key` = path pitch − pose pitch, degrees. The ends are then checked against the declared pitch.
-double declaredPitchError(const Result& result, std::string_view key) {
-  const DiagnosticValue* value = result.diagnostics.find(key);
-  return value != nullptr && std::holds_alternative<double>(*value) ? std::get<double>(*value)
-                                                                    : 0.0;
-}
-
-bool sameSegments(const Path& a, const Path& b) {
-  if (a.segments.size() != b.segments.size()) return false;
-  for (size_t i = 0; i < a.segments.size(); ++i) {
-    for (double s : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-      if (segmentPoint(a.segments[i], s) != segmentPoint(b.segments[i], s)) return false;
-    }
-  }
-  return true;
-}
-
 class SolverConformance : public ::testing::TestWithParam<std::string> {
  protected:
   const Solver& solver() const { return *builtinSolvers().find(GetParam()); }
@@ -87,7 +63,8 @@ class SolverConformance : public ::testing::TestWithParam<std::string> {
   Result solveDefault(const Problem& problem) const {
     const auto settings = solver().scenarioSettings(problem);
     if (settings.empty()) return Result::failure(SolveStatus::kInvalidInput, "no settings");
-    auto params = resolveParams(solver().parameters(), settings.front());
+    auto params =
+        resolveParams(solver().parameters(), testing::withoutTimeLimit(solver(), settings.front()));
     if (!params.ok()) return Result::failure(SolveStatus::kInvalidInput, params.error());
     return solver().solve(problem, *params);
   }
@@ -144,37 +121,44 @@ TEST_P(SolverConformance, SummaryAgreesWithStatusAndPath) {
   }
 }
 
+// Which conformance problems a built-in solver may leave unsolved, and with which status. Every
+// other problem of a dimension the solver declares (capabilities planar/spatial) must be ok: a
+// new baseline that fails one must say so here, with the reason.
+struct ExpectedFailure {
+  std::string_view solver;
+  std::string_view problem;
+  SolveStatus status;
+  std::string_view reason;
+};
+const std::vector<ExpectedFailure> kExpectedFailures = {
+    {"exact-bending", "planar-u-turn", SolveStatus::kNotConverged,
+     "∫κ² ds has no minimizer here: it keeps decreasing as the loop grows (README, findings)"},
+};
+
+const ExpectedFailure* expectedFailure(std::string_view solver, std::string_view problem) {
+  for (const auto& failure : kExpectedFailures) {
+    if (failure.solver == solver && failure.problem == problem) return &failure;
+  }
+  return nullptr;
+}
+
 TEST_P(SolverConformance, MeetsPosesAndGivesFiniteMetrics) {
-  int solved = 0;
+  const SolverCapabilities can = solver().capabilities();
   for (const Problem& problem : conformanceProblems()) {
-    SCOPED_TRACE(problem.name);
+    SCOPED_TRACE(GetParam() + " on " + problem.name);
     const Result result = solveDefault(problem);
-    if (!result.ok()) {
+    if (!(problem.dim == 2 ? can.planar : can.spatial)) {
+      EXPECT_EQ(result.status, SolveStatus::kUnsupported);
+      continue;
+    }
+    if (const ExpectedFailure* failure = expectedFailure(GetParam(), problem.name)) {
+      EXPECT_EQ(result.status, failure->status) << failure->reason << "; got: " << result.message;
       EXPECT_FALSE(result.message.empty()) << "a failure must say why";
       continue;
     }
-    ++solved;
-    ASSERT_FALSE(result.path.empty());
-    EXPECT_EQ(result.path.dim, problem.dim);
-    const double scale = 1.0 + (problem.goal.position - problem.start.position).norm();
-    EXPECT_LE((pathStartPoint(result.path) - problem.start.position).norm(), 1e-9 * scale);
-    EXPECT_LE((pathEndPoint(result.path) - problem.goal.position).norm(), 1e-9 * scale);
-    const Point u0 = headingVector(
-        problem.start.yaw_deg,
-        problem.start.pitch_deg + declaredPitchError(result, "start_pitch_error_deg"), problem.dim);
-    const Point u1 = headingVector(
-        problem.goal.yaw_deg,
-        problem.goal.pitch_deg + declaredPitchError(result, "goal_pitch_error_deg"), problem.dim);
-    EXPECT_LE(angleBetweenRad(pathStartTangent(result.path), u0), 1e-9);
-    EXPECT_LE(angleBetweenRad(pathEndTangent(result.path), u1), 1e-9);
-
-    const PathMetrics metrics = computeMetrics(result.path, problem);
-    EXPECT_TRUE(std::isfinite(metrics.length) && metrics.length > 0.0);
-    EXPECT_TRUE(std::isfinite(metrics.max_curvature) && metrics.max_curvature >= 0.0);
-    EXPECT_TRUE(std::isfinite(metrics.bending_energy) && metrics.bending_energy >= 0.0);
-    EXPECT_GE(metrics.length, (problem.goal.position - problem.start.position).norm() - 1e-9);
+    ASSERT_EQ(result.status, SolveStatus::kOk) << result.message;
+    testing::expectPosesMetAndFiniteMetrics(problem, result);
   }
-  EXPECT_GT(solved, 0) << GetParam() << " solved none of the conformance problems";
 }
 
 TEST_P(SolverConformance, SameInputGivesSameOutput) {
@@ -184,7 +168,7 @@ TEST_P(SolverConformance, SameInputGivesSameOutput) {
     const Result second = solveDefault(problem);
     EXPECT_EQ(first.status, second.status);
     EXPECT_EQ(first.message, second.message);
-    EXPECT_TRUE(sameSegments(first.path, second.path));
+    EXPECT_TRUE(testing::sameSegments(first.path, second.path));
   }
 }
 

@@ -96,7 +96,6 @@ void expectRunaway(const Problem& problem, const Result& result) {
 
 TEST(ExactBending, NoWorseThanCompositeAndStationaryOnCorpus) {
   const auto problems = testing::corpusProblems();
-  if (problems.empty()) GTEST_SKIP() << "data/scenarios has no single-Bézier scenario yet";
   for (const Problem& problem : problems) {
     const Result result = solveWith(solver(), problem, {{"init", std::string("composite")}});
     if (problem.name == "corpus-3d-descent-deg8") {

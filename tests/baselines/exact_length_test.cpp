@@ -221,7 +221,6 @@ TEST(ExactLength, NoLongerThanCompositeAndStationaryOnBuiltProblems) {
 
 TEST(ExactLength, NoLongerThanCompositeAndStationaryOnCorpus) {
   const auto problems = testing::corpusProblems();
-  if (problems.empty()) GTEST_SKIP() << "data/scenarios has no single-Bézier scenario yet";
   for (const Problem& problem : problems) expectOptimal(problem, solveWith(solver(), problem));
 }
 

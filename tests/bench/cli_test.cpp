@@ -102,6 +102,58 @@ TEST(Cli, NoSubcommandIsAnError) {
   EXPECT_EQ(r.err.rfind("smoothbench: ", 0), 0u) << r.err;
 }
 
+TEST(Cli, MistypedCommandIsNamedWithTheClosestCommand) {
+  const RunResult r = run("solvee --scenario " + scenario("ex-basic-2d-deg6"));
+  EXPECT_EQ(r.exit_code, 1);
+  expectOneLine(r.err);
+  EXPECT_NE(r.err.find("unknown command 'solvee'; did you mean 'solve'?"), std::string::npos)
+      << r.err;
+  const RunResult far = run("frobnicate");
+  EXPECT_EQ(far.exit_code, 1);
+  EXPECT_NE(far.err.find("unknown command 'frobnicate' (commands: solve, list, run"),
+            std::string::npos)
+      << far.err;
+  EXPECT_EQ(far.err.find("did you mean"), std::string::npos) << far.err;
+}
+
+TEST(Cli, RunJobsZeroIsAShortError) {
+  const RunResult r = run("run --jobs 0 --no-report --out /nonexistent-never-written");
+  EXPECT_EQ(r.exit_code, 1);
+  expectOneLine(r.err);
+  EXPECT_NE(r.err.find("0 is not a whole number of threads from 1 to 4096"), std::string::npos)
+      << r.err;
+  EXPECT_LT(r.err.size(), 200u) << r.err;
+}
+
+// Not a terminal (stderr is a file here): `auto` still prints whole progress lines, counting the
+// rows of the final summary; `never` prints none.
+TEST(Cli, RunProgressLinesInALogCountResultRows) {
+  const TempDir out("progress");
+  const std::string common = "run --corpus " + scenario("ex-basic-2d-deg6") +
+                             " --solvers composite,dubins --no-tables --repetitions 1 "
+                             "--min-time-ms 0 --no-report --out " +
+                             quoted(out.path().string());
+  const RunResult r = run(common);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::smatch summary;
+  ASSERT_TRUE(std::regex_search(r.out, summary, std::regex(R"(([0-9]+) rows \(([0-9]+) ok)")))
+      << r.out;
+  EXPECT_NE(r.err.find("smoothbench run: quality " + summary[1].str() + "/" + summary[1].str() +
+                       " rows\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("smoothbench run: timing " + summary[2].str() + "/" + summary[2].str() +
+                       " rows timed\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << "no in-place rewriting in a log";
+  const RunResult quiet = run(common + " --progress never");
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find("smoothbench run: quality"), std::string::npos) << quiet.err;
+  const RunResult bad = run(common + " --progress sometimes");
+  EXPECT_EQ(bad.exit_code, 1);
+}
+
 TEST(Cli, UnknownOptionIsOneLineError) {
   const RunResult r =
       run("solve --scenario " + scenario("ex-basic-2d-deg6") + " --solver composite --bogus 1");

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <string>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "solvers/clearance.hpp"
@@ -216,6 +216,34 @@ TEST(Metrics, C2JoinedBeziersHaveNoJumpsAndG1OnlyHasOne) {
   EXPECT_EQ(g1.curvature_jumps, 1);
   EXPECT_LT(g1.max_tangent_jump_deg, 1e-12);
   EXPECT_GT(g1.max_curvature_jump, 1e-3);
+}
+
+// Two Bézier segments on one tilted line, with uneven control-point spacing: κ = 0 on both sides
+// except for rounding (the points are not exactly collinear in binary), so the jump threshold's
+// absolute part, tol·(1 + κ), is what keeps a rounding-sized difference from counting as a jump;
+// a purely relative threshold tol·κ would count it. Lines (P'' = 0) cannot show this.
+TEST(Metrics, CollinearBeziersWithUnevenSpacingHaveNoCurvatureJump) {
+  const Point origin = point(0.1, 0.7);
+  const Point direction = point(std::cos(0.3), std::sin(0.3));
+  const auto along = [&](std::initializer_list<double> offsets) {
+    ControlPoints points(static_cast<Eigen::Index>(offsets.size()), 2);
+    Eigen::Index row = 0;
+    for (const double s : offsets) points.row(row++) = (origin + s * direction).transpose();
+    return BezierCurve(points);
+  };
+  Path path;
+  path.dim = 2;
+  path.segments.push_back(BezierSegment{along({0.0, 0.13, 0.71, 1.0})});
+  path.segments.push_back(BezierSegment{along({1.0, 1.37, 1.41, 2.9})});
+  const Problem problem =
+      problem2(origin, 0.3 * 180 / kPi, origin + 2.9 * direction, 0.3 * 180 / kPi);
+  const PathMetrics metrics = computeMetrics(path, problem);
+  // The construction is meaningful only if rounding leaves a nonzero curvature at the join.
+  ASSERT_GT(metrics.max_curvature_jump, 0.0) << "the points came out exactly collinear";
+  EXPECT_LT(metrics.max_curvature_jump, 1e-12);
+  EXPECT_EQ(metrics.curvature_jumps, 0);
+  EXPECT_LT(metrics.max_tangent_jump_deg, 1e-9);
+  EXPECT_LT(metrics.max_curvature, 1e-12);
 }
 
 TEST(Metrics, StoppedStartUsesFirstNonVanishingDerivative) {

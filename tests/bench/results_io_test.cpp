@@ -114,8 +114,7 @@ TEST(ResultsCsv, HeaderHasTheContractColumnsFirstInOrderAndExtensionsAfter) {
       "setting", "max_curvature_t", "total_curvature", "min_speed", "max_curvature_jump",
       "max_tangent_jump_deg", "max_join_gap", "start_position_error", "goal_position_error",
       "start_heading_error_deg", "goal_heading_error_deg", "dim", "degree", "tags", "evaluations",
-      "objective", "length_error_estimate", "inaccuracy",
-      "clearance", "collision_free"};
+      "objective", "length_error_estimate", "inaccuracy", "clearance", "collision_free"};
   EXPECT_EQ(resultCsvColumns(), expected);
   const std::string csv = formatResultsCsv({});
   EXPECT_EQ(csv.substr(0, csv.find('\n')).find("scenario,solver,params,status,message,length,"),
@@ -377,14 +376,13 @@ TEST(ResultsJson, CarriesTheSchemaAndTheStatuses) {
   EXPECT_EQ(schema["columns"][13]["source"], "timing");
   std::vector<std::string> statuses;
   for (const auto& status : schema["statuses"]) statuses.push_back(status["name"]);
-  for (const SolveStatus status :
-       {SolveStatus::kOk, SolveStatus::kInvalidInput, SolveStatus::kSingular,
-        SolveStatus::kNotConverged, SolveStatus::kIterationLimit, SolveStatus::kTimeLimit,
-        SolveStatus::kUnsupported, SolveStatus::kNumericalFailure, SolveStatus::kInternalError}) {
+  for (const SolveStatus status : kAllSolveStatuses) {
     EXPECT_NE(std::find(statuses.begin(), statuses.end(), statusName(status)), statuses.end())
         << statusName(status);
   }
   EXPECT_NE(std::find(statuses.begin(), statuses.end(), "error"), statuses.end());
+  EXPECT_NE(std::find(statuses.begin(), statuses.end(), "inaccurate_metric"), statuses.end());
+  EXPECT_EQ(statuses.size(), std::size(kAllSolveStatuses) + 2) << "a status without a solver enum";
   EXPECT_EQ(schema["json_only_fields"].size(), 3u);
 }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -57,18 +58,27 @@ inline std::vector<Problem> testProblems() {
   return problems;
 }
 
-/// Scenarios of the corpus (data/scenarios), those that load; empty while the corpus is empty.
+/// The single-Bézier scenarios of the corpus (data/scenarios). Fails loudly (throws, so the test
+/// using it fails with the reason) when the corpus is missing, a file does not load, or no
+/// single-Bézier scenario is left: a test over the corpus must never pass by testing nothing.
 inline std::vector<Problem> corpusProblems() {
   std::vector<Problem> problems;
   const std::filesystem::path directory =
       std::filesystem::path(SMOOTHBENCH_SOURCE_DIR) / "data" / "scenarios";
-  if (!std::filesystem::is_directory(directory)) return problems;
+  if (!std::filesystem::is_directory(directory)) {
+    throw std::runtime_error("corpusProblems: no corpus directory " + directory.string());
+  }
   std::vector<std::string> unreadable;
-  for (const auto& file : collectCorpusFiles({directory}, unreadable)) {
+  const auto files = collectCorpusFiles({directory}, unreadable);
+  if (!unreadable.empty()) throw std::runtime_error("corpusProblems: " + unreadable.front());
+  for (const auto& file : files) {
     auto problem = loadScenarioFile(file.file);
-    if (!problem) continue;
+    if (!problem) throw std::runtime_error("corpusProblems: " + problem.error());
     if (!bezierTemplate(*problem)) continue;  // not a single-Bézier problem for these solvers
     problems.push_back(std::move(problem).value());
+  }
+  if (problems.empty()) {
+    throw std::runtime_error("corpusProblems: no single-Bézier scenario in " + directory.string());
   }
   return problems;
 }
@@ -79,9 +89,24 @@ inline const Solver& builtinSolver(std::string_view name) {
   return *solver;
 }
 
+/// `settings` with the solver's wall-clock limit (`max_time_s`) lifted to its largest allowed
+/// value unless `settings` sets it: a test's verdict must not depend on the machine's speed or
+/// load (sanitizers, ctest -j), so tests bound work by iteration and evaluation limits.
+inline ParamSettings withoutTimeLimit(const Solver& solver, ParamSettings settings) {
+  for (const ParamSpec& spec : solver.parameters()) {
+    if (spec.name == "max_time_s" && !settings.contains("max_time_s") &&
+        spec.range.upper_end == ParamRange::End::kClosed) {
+      settings["max_time_s"] = spec.range.upper;
+    }
+  }
+  return settings;
+}
+
+/// Solves with `settings` over the declared defaults, without a time limit (withoutTimeLimit).
 inline Result solveWith(const Solver& solver, const Problem& problem,
                         const ParamSettings& settings = {}) {
-  auto params = resolveParams(solver.parameters(), settings);
+  const ParamSettings effective = withoutTimeLimit(solver, settings);
+  auto params = resolveParams(solver.parameters(), effective);
   if (!params) throw std::runtime_error(params.error());
   return solver.solve(problem, *params);
 }

@@ -14,6 +14,7 @@ add_library(smoothbench_baselines STATIC
   initial_guess.cpp
   ipopt_mutex.cpp
   ipopt_status_name.cpp
+  leg_chain.cpp
   movable_coordinates.cpp
   nlopt_result_name.cpp
   ph_hermite.cpp

@@ -38,6 +38,7 @@
 
 #include "baselines/dubins_airplane.hpp"
 #include "baselines/dubins_geometry.hpp"
+#include "baselines/leg_chain.hpp"
 #include "solvers/solver.hpp"
 
 namespace smoothbench {
@@ -235,12 +236,16 @@ class DubinsSolver final : public Solver {
     can.thread_safe = true;
     can.planar = true;
     can.spatial = true;
+    can.waypoints = true;  // leg by leg, G1 at the waypoints (leg_chain.hpp)
     return can;
   }
 
  protected:
   Result solveImpl(const Problem& problem, const ParamValues& params) const override {
     // Ranges checked by resolveParams, the problem by validateProblem (Solver::solve).
+    if (!problem.waypoints.empty()) {
+      return solveLegByLeg(problem, [&](const Problem& leg) { return solveImpl(leg, params); });
+    }
     const double radius = params.real("radius");
     const double max_climb_deg = params.real("max_climb_deg");
     const int dim = problem.dim;
@@ -277,6 +282,8 @@ class DubinsSolver final : public Solver {
     result.status = SolveStatus::kOk;
     result.message = "ok";
     result.path = buildPath(pieces, problem, 0.0);
+    result.summary.objective = planar.length;  // a closed form: no iterations
+    result.summary.path_kind = PathKind::kAnswer;
     result.diagnostics.set("word", std::string(dubinsWordName(planar.word)));
     result.diagnostics.set("segment_lengths", text(planar.pieceLength(0)) + "," +
                                                   text(planar.pieceLength(1)) + "," +

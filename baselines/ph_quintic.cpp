@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "baselines/leg_chain.hpp"
 #include "baselines/nlopt_result_name.hpp"
 #include "baselines/ph_hermite.hpp"
 #include "solvers/solver.hpp"
@@ -194,11 +195,15 @@ class PhQuinticSolver final : public Solver {
     can.thread_safe = true;
     can.planar = true;
     can.spatial = true;
+    can.waypoints = true;  // leg by leg, G1 at the waypoints (leg_chain.hpp)
     return can;
   }
 
  protected:
   Result solveImpl(const Problem& problem, const ParamValues& params) const override {
+    if (!problem.waypoints.empty()) {
+      return solveLegByLeg(problem, [&](const Problem& leg) { return solveImpl(leg, params); });
+    }
     HermiteData data;
     data.dim = problem.dim;
     data.p0 = problem.start.position;

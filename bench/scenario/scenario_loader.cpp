@@ -1,8 +1,10 @@
 #include "bench/scenario/scenario_loader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <fstream>
+#include <numbers>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -186,8 +188,45 @@ class ScenarioReader {
       if (entry.value().is_null()) continue;  // movable
       Point p;
       if (auto status = readPoint(entry, problem.dim, p); !status) return status;
+      if (problem.dim == 0) problem.dim = static_cast<int>(p.size());  // no poses: first point
       problem.control_points[i] = p;
     }
+    return okStatus();
+  }
+
+  // The start (or goal) pose of a file that omits it, from the control points: position p0
+  // (p_n), heading along p1 − p0 (p_n − p_{n−1}), speed n·|p1 − p0| — the pose that fixes exactly
+  // these two control points. Both must be given and distinct.
+  static Status derivePose(const JsonCursor& points, Problem& problem, bool at_goal) {
+    const char* pose_name = at_goal ? "goal" : "start";
+    const std::size_t count = problem.control_points.size();
+    if (count < 2) return points.error("must have degree + 1 >= 2 entries to derive the poses");
+    const std::size_t end = at_goal ? count - 1 : 0;
+    const std::size_t neighbour = at_goal ? count - 2 : 1;
+    for (const std::size_t index : {end, neighbour}) {
+      if (!problem.control_points[index]) {
+        return points.element(index).error(
+            std::string("must be a point (not null): '") + pose_name +
+            "' is omitted, so its pose is derived from this control point and its neighbour");
+      }
+    }
+    const Point& a = *problem.control_points[at_goal ? neighbour : end];
+    const Point& b = *problem.control_points[at_goal ? end : neighbour];
+    const Point d = b - a;
+    const double norm = d.norm();
+    if (!(norm > 0.0) || !std::isfinite(norm)) {
+      return points.element(neighbour).error(
+          std::string("must differ from control point ") + std::to_string(end) + ": '" + pose_name +
+          "' is omitted and its heading is derived from these two points");
+    }
+    Pose pose;
+    pose.position = *problem.control_points[end];
+    pose.yaw_deg = std::atan2(d(1), d(0)) * 180.0 / std::numbers::pi;
+    if (problem.dim == 3) {
+      pose.pitch_deg = std::atan2(d(2), std::hypot(d(0), d(1))) * 180.0 / std::numbers::pi;
+    }
+    pose.speed = static_cast<double>(count - 1) * norm;
+    (at_goal ? problem.goal : problem.start) = std::move(pose);
     return okStatus();
   }
 
@@ -269,9 +308,28 @@ class ScenarioReader {
     if (auto status = readDegree(root.member("degree"), problem); !status) return status;
 
     int dim = 0;  // set by start.position; every other point must agree
-    if (auto status = readPose(root.member("start"), dim, problem.start); !status) return status;
-    if (auto status = readPose(root.member("goal"), dim, problem.goal); !status) return status;
+    const JsonCursor start = root.member("start");
+    const JsonCursor goal = root.member("goal");
+    const JsonCursor points = root.member("control_points");
+    // A pure Bézier problem may omit the poses: they are derived from the control points.
+    const bool derive_start = start.missing() && !points.missing();
+    const bool derive_goal = goal.missing() && !points.missing();
+    if (!derive_start) {
+      if (auto status = readPose(start, dim, problem.start); !status) return status;
+    }
+    if (!derive_goal) {
+      if (auto status = readPose(goal, dim, problem.goal); !status) return status;
+    }
     problem.dim = dim;
+    if (!points.missing()) {
+      if (auto status = readControlPoints(points, problem); !status) return status;
+    }
+    if (derive_start) {
+      if (auto status = derivePose(points, problem, /*at_goal=*/false); !status) return status;
+    }
+    if (derive_goal) {
+      if (auto status = derivePose(points, problem, /*at_goal=*/true); !status) return status;
+    }
     if (const JsonCursor waypoints = root.member("waypoints"); !waypoints.missing()) {
       if (auto status = readWaypoints(waypoints, problem); !status) {
         return status;
@@ -295,9 +353,6 @@ class ScenarioReader {
       }
     }
 
-    if (const JsonCursor points = root.member("control_points"); !points.missing()) {
-      if (auto status = readControlPoints(points, problem); !status) return status;
-    }
     if (const JsonCursor weights = root.member("weights"); !weights.missing()) {
       if (auto status = readWeights(weights, problem); !status) return status;
     }

@@ -188,6 +188,54 @@ TEST(ScenarioLoader, ExplicitControlPointsWithNullsAreMovable) {
   expectRowNear(tmpl->points, 3, point(2, 2));
 }
 
+// A pure Bézier problem may omit start and goal: the poses are those that fix exactly the given
+// end points and their neighbours (position, heading along the first leg, speed n·|p1 − p0|), so
+// the template is the same as with the control points alone.
+TEST(ScenarioLoader, PosesAreDerivedFromControlPointsWhenOmitted) {
+  Json j = Json::parse(R"({
+    "name": "t-points", "degree": 5,
+    "control_points": [[1, 1], [2, 2], null, null, [6, 1], [6, -1]]
+  })");
+  const Problem p = load(j);
+  EXPECT_EQ(p.dim, 2);
+  EXPECT_EQ(p.start.position, point(1, 1));
+  EXPECT_NEAR(p.start.yaw_deg, 45.0, 1e-12);
+  EXPECT_NEAR(*p.start.speed, 5 * std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(p.goal.position, point(6, -1));
+  EXPECT_NEAR(p.goal.yaw_deg, -90.0, 1e-12);
+  EXPECT_NEAR(*p.goal.speed, 10.0, 1e-12);
+  // The derived poses alone (no control points) fix the same four points.
+  Problem from_poses = p;
+  from_poses.control_points.clear();
+  const auto a = bezierTemplate(p).value();
+  const auto b = bezierTemplate(from_poses).value();
+  for (int row : {0, 1, 4, 5}) {
+    EXPECT_LT((a.points.row(row) - b.points.row(row)).norm(), 1e-12) << row;
+  }
+
+  Json spatial = Json::parse(R"({
+    "name": "t-points-3d", "degree": 4,
+    "start": {"position": [0, 0, 0], "yaw_deg": 0},
+    "control_points": [[0, 0, 0], [1, 0, 0], null, [3, 3, 3], [3, 3, 4]]
+  })");
+  const Problem q = load(spatial);
+  EXPECT_EQ(q.dim, 3);
+  EXPECT_NEAR(q.goal.pitch_deg, 90.0, 1e-12);
+  EXPECT_NEAR(*q.goal.speed, 4.0, 1e-12);
+  EXPECT_FALSE(q.start.speed.has_value()) << "a given pose is kept as given";
+}
+
+TEST(ScenarioLoaderErrors, DerivedPosesNeedTheEndPointsAndTheirNeighbours) {
+  Json j = Json::parse(R"({"name": "t", "degree": 3,
+    "control_points": [[0, 0], null, [2, 2], [3, 3]]})");
+  expectError(j, "control_points[1]", "null", "'start' is omitted");
+  j["control_points"] = Json::parse("[[0, 0], [1, 1], [3, 3], [3, 3]]");
+  expectError(j, "control_points[2]", "[3,3]", "must differ from control point 3");
+  Json no_points = Json::parse(R"({"name": "t", "degree": 3,
+    "goal": {"position": [1, 1]}})");
+  expectError(no_points, "start", "", "an object with 'position'");
+}
+
 TEST(ScenarioLoader, ExtensionKeysAreAcceptedEverywhere) {
   Json j = minimal2d();
   j["x-generator"] = {{"seed", 3}};
@@ -573,8 +621,7 @@ TEST(ScenarioLoaderWaypointErrors, CoincidentConsecutivePoints) {
   expectError(j, "waypoints[0].position", "[0,0]", "coincides with start.position");
   j = withWaypoints2d();
   j["waypoints"][1]["position"] = Json::parse("[4, 2]");
-  expectError(j, "waypoints[1].position", "[4,2]",
-              "coincides with waypoints[0].position");
+  expectError(j, "waypoints[1].position", "[4,2]", "coincides with waypoints[0].position");
   j = withWaypoints2d();
   j["waypoints"][1]["position"] = Json::parse("[12, 0]");
   expectError(j, "waypoints[1].position", "[12,0]", "coincides with goal.position");

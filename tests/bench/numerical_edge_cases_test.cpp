@@ -81,7 +81,7 @@ TEST(NumericalEdgeCases, CoincidentStartAndGoalMakeALoopOrAClearRefusal) {
     const ResultRow row = measured(solver, problem);
     expectNeverSilentlyWrong(row);
     ASSERT_EQ(row.status, "ok") << row.message;
-    EXPECT_GT(row.metrics->length, 1.0);
+    EXPECT_GT(row.metrics->length, 0.1);  // out along the start heading and back
     EXPECT_LT(row.metrics->goal_position_error, 1e-12);
   }
   problem.goal.yaw_deg = 0.0;

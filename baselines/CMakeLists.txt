@@ -4,6 +4,7 @@
 add_library(smoothbench_baselines STATIC
   arc_length_hessian.cpp
   bounded_curvature.cpp
+  cubic_spline.cpp
   curvature_bound_constraint.cpp
   dubins.cpp
   dubins_airplane.cpp
@@ -16,6 +17,7 @@ add_library(smoothbench_baselines STATIC
   ipopt_status_name.cpp
   movable_coordinates.cpp
   nlopt_result_name.cpp
+  ompl_smoothing.cpp
   ph_hermite.cpp
   ph_quintic.cpp
   solver_list.cpp)

@@ -18,6 +18,8 @@ std::unique_ptr<Solver> makeExactLengthSolver();       // baselines/exact_length
 std::unique_ptr<Solver> makeDubinsSolver();            // baselines/dubins.cpp
 std::unique_ptr<Solver> makePhQuinticSolver();         // baselines/ph_quintic.cpp
 std::unique_ptr<Solver> makeBoundedCurvatureSolver();  // baselines/bounded_curvature.cpp
+std::unique_ptr<Solver> makeCubicSplineSolver();       // baselines/cubic_spline.cpp
+std::unique_ptr<Solver> makeOmplSmoothingSolver();     // baselines/ompl_smoothing.cpp
 
 /// Every solver shipped with smoothbench, in registration order (composite first, then the
 /// baselines), built once on first use.

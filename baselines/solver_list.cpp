@@ -10,7 +10,8 @@ namespace smoothbench {
 
 void registerBuiltinSolvers(SolverRegistry& registry) {
   for (auto* make : {&makeCompositeSolver, &makeExactBendingSolver, &makeExactLengthSolver,
-                     &makeDubinsSolver, &makePhQuinticSolver, &makeBoundedCurvatureSolver}) {
+                     &makeDubinsSolver, &makePhQuinticSolver, &makeBoundedCurvatureSolver,
+                     &makeCubicSplineSolver, &makeOmplSmoothingSolver}) {
     if (auto status = registry.add(make()); !status) {
       // Two built-in solvers with one name is a programming error caught by every test run.
       std::fprintf(stderr, "smoothbench: %s\n", status.error().c_str());

@@ -6,9 +6,10 @@
 #                      conventions, the JSON form of paths and solver values, CSV, the median
 #   measure            the harness's metrics of a path (PathMetrics)
 #   scenario  -> io    scenario files, the corpus, generated families
+#   plan               a scenario's `plan` block turned into waypoints (OMPL's RRTstar)
 #   results   -> io, measure     rows, the results schema, results.csv/json, compare, merge
 #   tables    -> results         table definitions (data/tables)
-#   run       -> tables          work list, measuring a solve into a row, quality and timing passes
+#   run       -> tables, plan    work list, measuring a solve into a row, quality and timing passes
 #   report    -> tables          report.md, table CSVs, figures, comparing two reports
 #   cli, microbench  (executables) -> run, report, scenario, and baselines/
 #
@@ -18,6 +19,7 @@
 add_subdirectory(io)
 add_subdirectory(measure)
 add_subdirectory(scenario)
+add_subdirectory(plan)
 add_subdirectory(results)
 add_subdirectory(tables)
 add_subdirectory(run)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <string_view>
 #include <utility>
 
 namespace smoothbench {
@@ -296,8 +297,7 @@ bool checkWaypoints(const Problem& problem, Error& error) {
     }
     if (waypoint.speed) {
       if (!checkPositive(
-              problem, *waypoint.speed, [&] { return field("speed"); }, "|P'| at the join",
-              error))
+              problem, *waypoint.speed, [&] { return field("speed"); }, "|P'| at the join", error))
         return false;
       if (!waypoint.heading) {
         return fail(error, problem, [&] {
@@ -332,6 +332,84 @@ bool checkWaypoints(const Problem& problem, Error& error) {
   return true;
 }
 
+// The plan block: a known planner, a non-empty box holding start and goal, a positive budget
+// and step, start and goal clear of the obstacles inflated by the margin.
+bool checkPlan(const Problem& problem, Error& error) {
+  if (!problem.plan) return true;
+  const PlanRequest& plan = *problem.plan;
+  if (plan.planner != "rrtstar") {
+    return fail(error, problem, [&] {
+      return Breach{"plan.planner", "\"" + plan.planner + "\"",
+                    "unknown planner (known planners: rrtstar)"};
+    });
+  }
+  if (!checkPoint(
+          problem, plan.bounds_min, [] { return std::string("plan.bounds.min"); }, error) ||
+      !checkPoint(
+          problem, plan.bounds_max, [] { return std::string("plan.bounds.max"); }, error)) {
+    return false;
+  }
+  for (int c = 0; c < problem.dim; ++c) {
+    if (!(plan.bounds_min[c] < plan.bounds_max[c])) {
+      return fail(error, problem, [&] {
+        return Breach{
+            "plan.bounds",
+            "{min " + pointText(plan.bounds_min) + ", max " + pointText(plan.bounds_max) + "}",
+            "is empty: coordinate " + std::to_string(c) + " of min must be < that of max"};
+      });
+    }
+  }
+  for (const char* end : {"start", "goal"}) {
+    const Point& p =
+        std::string_view(end) == "start" ? problem.start.position : problem.goal.position;
+    if (p.size() != problem.dim) continue;  // checkPose's rule
+    for (int c = 0; c < problem.dim; ++c) {
+      if (p[c] < plan.bounds_min[c] || p[c] > plan.bounds_max[c]) {
+        return fail(error, problem, [&] {
+          return Breach{std::string(end) + ".position", pointText(p),
+                        "lies outside plan.bounds (min " + pointText(plan.bounds_min) + ", max " +
+                            pointText(plan.bounds_max) + "): the planner samples only inside"};
+        });
+      }
+    }
+  }
+  if (plan.iterations <= 0) {
+    return fail(error, problem, [&] {
+      return Breach{"plan.iterations", std::to_string(plan.iterations),
+                    "must be an integer > 0 (the planner's iteration budget)"};
+    });
+  }
+  if (!checkPositive(
+          problem, plan.range, [] { return std::string("plan.range"); },
+          "metres, the longest edge added in one step", error)) {
+    return false;
+  }
+  if (!std::isfinite(plan.margin) || plan.margin < 0.0) {
+    return fail(error, problem, [&] {
+      return Breach{"plan.margin", formatNumber(plan.margin),
+                    "must be a finite number >= 0 (metres)"};
+    });
+  }
+  for (const char* end : {"start", "goal"}) {
+    const Point& p =
+        std::string_view(end) == "start" ? problem.start.position : problem.goal.position;
+    for (std::size_t k = 0; k < problem.obstacles.size(); ++k) {
+      const Obstacle& obstacle = problem.obstacles[k];
+      const double distance = (p - obstacle.center).norm();
+      if (distance > obstacle.radius + plan.margin) continue;
+      return fail(error, problem, [&] {
+        return Breach{std::string(end) + ".position", pointText(p),
+                      "lies within plan.margin " + formatNumber(plan.margin) + " of obstacles[" +
+                          std::to_string(k) + "] (distance to its centre " +
+                          formatNumber(distance) + " <= radius + margin " +
+                          formatNumber(obstacle.radius + plan.margin) +
+                          "): the planner starts and ends clear of the inflated obstacles"};
+      });
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 Status validateProblem(const Problem& problem) {
@@ -340,7 +418,8 @@ Status validateProblem(const Problem& problem) {
       checkPose(problem, problem.goal, "goal", error) && checkCoincidentEnds(problem, error) &&
       checkWaypoints(problem, error) && checkControlPoints(problem, error) &&
       checkWeights(problem, error) && checkTurnAndClimb(problem, error) &&
-      checkObstacles(problem, error) && checkClearOfObstacles(problem, error)) {
+      checkObstacles(problem, error) && checkClearOfObstacles(problem, error) &&
+      checkPlan(problem, error)) {
     return okStatus();
   }
   return error;

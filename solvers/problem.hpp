@@ -5,6 +5,7 @@
 // in 2D (cos φ, sin φ); yaw is measured from +x towards +y, pitch upwards from the xy plane.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,6 +55,22 @@ struct Obstacle {
   double radius = 0.0;
 };
 
+/// A request to plan the waypoints (scenario field `plan`, data/README.md): a sampling planner
+/// finds a collision-free polyline from start to goal inside a box, among the obstacles, and its
+/// interior vertices become the problem's waypoints (free headings). Planning is the harness's job
+/// (bench/plan), done once per scenario before any solver runs; solvers only see the waypoints.
+struct PlanRequest {
+  std::string planner = "rrtstar";  // the only planner: OMPL's RRTstar
+  Point bounds_min;                 // the box the planner samples in, metres, `dim` coordinates
+  Point bounds_max;                 // each coordinate > the same one of bounds_min
+  std::uint32_t seed = 0;           // the planner's random seed: the same seed, the same polyline
+  int iterations = 0;               // iteration budget (not a time limit: reproducible), > 0
+  double range = 0.0;               // longest edge the planner adds in one step, metres, > 0
+  /// Obstacles are inflated by this much for planning (metres, ≥ 0), so the polyline keeps that
+  /// clearance and a smooth path near it has room.
+  double margin = 0.0;
+};
+
 struct Problem {
   std::string name;
   std::string description;
@@ -75,6 +92,8 @@ struct Problem {
   double max_climb_deg = 15.0;  // climb-angle bound, for 3D Dubins (Dubins airplane)
   std::vector<Obstacle> obstacles;
   std::vector<std::string> tags;
+  /// Waypoints to be planned (empty: none). Kept after planning, beside the planned waypoints.
+  std::optional<PlanRequest> plan;
 };
 
 /// The rules every solver relies on, in one place (the scenario loader adds only the file format's
@@ -94,6 +113,9 @@ struct Problem {
 ///    waypoints;
 ///  - obstacles: start, goal and every waypoint strictly outside every obstacle (|p − c| > r; on
 ///    the boundary counts as inside), the message naming the point, the obstacle and distances.
+///  - plan: planner "rrtstar"; bounds of dim finite coordinates, min < max in each (a non-empty
+///    box); start and goal inside the box (the planner cannot leave it); iterations > 0; range
+///    finite and > 0; margin finite and >= 0; start and goal clear of the inflated obstacles.
 /// Solver::solve() calls it before any solver runs. Allocates nothing unless a rule is broken.
 Status validateProblem(const Problem& problem);
 

@@ -15,6 +15,7 @@
 #include "bench/io/json_output.hpp"
 #include "bench/io/path_json.hpp"
 #include "bench/io/solver_json.hpp"
+#include "bench/plan/plan_scenario.hpp"
 #include "bench/results/result_schema.hpp"
 #include "bench/run/measure_result.hpp"
 #include "bench/scenario/scenario_loader.hpp"
@@ -79,6 +80,10 @@ void printJson(const ResultRow& row, const ParamSettings& setting, double time_u
   out["diagnostics"] = diagnosticsToJson(row.diagnostics);
   out["time_us"] = numberToJson(time_us);
   out["summary"] = summaryToJson(row);
+  if (row.planning_time_us) {
+    out["planning_time_us"] = numberToJson(*row.planning_time_us);
+    out["planned_path"] = pathToJson(row.planned_path);
+  }
   std::printf("%s\n", dumpOneMemberPerLine(out).c_str());
 }
 
@@ -134,6 +139,12 @@ int runSolve(const SolveOptions& options) {
     reportError(kCommand, problem.error());
     return kExitInputError;
   }
+  // The planning stage, as in `run`: the plan's polyline gives the waypoints.
+  const std::optional<PlanOutcome> plan = planScenario(*problem);
+  if (plan && !plan->ok()) {
+    reportError(kCommand, plan->error);
+    return kExitSolveFailed;
+  }
   const Solver* solver = builtinSolvers().find(options.solver_name);
   if (!solver) {
     reportError(kCommand, "--solver '" + options.solver_name +
@@ -162,8 +173,12 @@ int runSolve(const SolveOptions& options) {
   const double time_us = std::chrono::duration<double, std::micro>(stop - start).count();
 
   // Measured exactly as `run` measures a row (path checks, NaN checks, metrics).
-  const ResultRow row = measureResult(*problem, std::move(result),
-                                      identityRow(*solver, *problem, formatParams(setting), ""));
+  ResultRow row = measureResult(*problem, std::move(result),
+                                identityRow(*solver, *problem, formatParams(setting), ""));
+  if (plan) {
+    row.planning_time_us = plan->planning_time_us;
+    row.planned_path = plan->polyline;
+  }
 
   if (options.format == "json") {
     printJson(row, setting, time_us);

@@ -144,6 +144,33 @@ Expected<Path> readPath(const JsonCursor& segments) {
   return path;
 }
 
+OutputJson obstaclesToJson(const std::vector<Obstacle>& obstacles) {
+  OutputJson array = OutputJson::array();
+  for (const Obstacle& obstacle : obstacles) {
+    OutputJson item = OutputJson::object();
+    item["center"] = pointToJson(obstacle.center);
+    item["radius"] = obstacle.radius;
+    array.push_back(std::move(item));
+  }
+  return array;
+}
+
+Expected<std::vector<Obstacle>> readObstacles(const JsonCursor& obstacles) {
+  std::vector<Obstacle> out;
+  if (obstacles.absent()) return out;
+  if (!obstacles.isArray()) return obstacles.error("must be an array of obstacles");
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const JsonCursor item = obstacles.element(i);
+    if (!item.isObject()) return item.error("must be an object {\"center\", \"radius\"}");
+    auto center = item.member("center").point(0, kAllowNonFinite);
+    if (!center) return Error{center.error()};
+    auto radius = readValue(item.member("radius"), true);
+    if (!radius) return Error{radius.error()};
+    out.push_back(Obstacle{*center, *radius});
+  }
+  return out;
+}
+
 Expected<Path> parsePathJson(std::string_view json_text) {
   auto root = parseJsonDocument(json_text, "path");
   if (!root) return Error{root.error()};

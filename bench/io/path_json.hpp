@@ -9,11 +9,13 @@
 #pragma once
 
 #include <string_view>
+#include <vector>
 
 #include "bench/io/json_output.hpp"
 #include "bench/io/json_reader.hpp"
 #include "solvers/expected.hpp"
 #include "solvers/path.hpp"
+#include "solvers/problem.hpp"
 #include "solvers/types.hpp"
 
 namespace smoothbench {
@@ -28,6 +30,11 @@ OutputJson segmentToJson(const Segment& segment);
 OutputJson pathToJson(const Path& path);
 /// The Bézier control points when the path is exactly one Bézier segment, else null.
 OutputJson singleCurveControlPointsToJson(const Path& path);
+
+/// Obstacles as [{"center": [..], "radius": r}, ...].
+OutputJson obstaclesToJson(const std::vector<Obstacle>& obstacles);
+/// Reads that form (null or missing: none). Values are read as written; no rule is checked.
+Expected<std::vector<Obstacle>> readObstacles(const JsonCursor& obstacles);
 
 /// Reads an array of segments (null or missing: an empty path). Coordinates and values may be
 /// non-finite ("nan", "inf", "-inf", or null as older files wrote NaN): a path is recorded as the

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 
+#include "bench/measure/discrete_curvature.hpp"
 #include "solvers/clearance.hpp"
 #include "solvers/curve_geometry.hpp"
 #include "solvers/energy_matrices.hpp"
@@ -183,6 +184,7 @@ PathMetrics computeMetrics(const Path& path, const Problem& problem) {
   // Obstacles: the very function the composite solver's avoidance uses.
   metrics.clearance = pathClearance(path, problem.obstacles).clearance;
   metrics.collision_free = isCollisionFree(metrics.clearance);
+  metrics.discrete_max_curvature = discreteMaxCurvature(path);
   return metrics;
 }
 

@@ -54,6 +54,11 @@
 //                    helix arcs).
 //  collision_free    clearance > 0: touching an obstacle counts as a collision; true without
 //                    obstacles.
+//  discrete_max_curvature  for a path made only of line segments (a polyline, where κ is 0 on
+//                    every segment and undefined at the vertices): the largest curvature of the
+//                    circle through three consecutive vertices (bench/measure/discrete_curvature.hpp),
+//                    1/m; empty for any other path. A different quantity from max_curvature,
+//                    labelled as such: never compared with a curve's κmax as if it were one.
 #pragma once
 
 #include <limits>
@@ -88,6 +93,7 @@ struct PathMetrics {
   double clearance = std::numeric_limits<double>::infinity();
   /// Always set by computeMetrics; empty only when read from a file written before the column.
   std::optional<bool> collision_free;
+  std::optional<double> discrete_max_curvature;
 };
 
 /// Measures a non-empty path against the problem's poses.

@@ -9,9 +9,10 @@ add_executable(smoothbench_microbench
   microbench_obstacles.cpp
   microbench_obstacles.cpp
   microbench_optim.cpp
-  microbench_ph.cpp)
+  microbench_ph.cpp
+  microbench_rrt.cpp)
 target_link_libraries(smoothbench_microbench PRIVATE
-  smoothbench_measure smoothbench_scenario smoothbench_baselines benchmark::benchmark_main
+  smoothbench_measure smoothbench_scenario smoothbench_plan smoothbench_baselines benchmark::benchmark_main
   smoothbench_warnings)
 set_target_properties(smoothbench_microbench PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

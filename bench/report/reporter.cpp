@@ -10,6 +10,7 @@
 #include "bench/io/atomic_write.hpp"
 #include "bench/io/csv.hpp"
 #include "bench/io/median.hpp"
+#include "bench/report/section6_report.hpp"
 #include "bench/report/svg_figure.hpp"
 #include "bench/results/result_schema.hpp"
 
@@ -540,6 +541,7 @@ Status writeReport(const ResultSet& results, const std::vector<TableDefinition>&
     }
   }
   if (!any_sweep) md += "No sweep table was defined.\n\n";
+  writeSection6Report(results.rows, output.files, md);
   writeFailures(results, output, md);
 
   for (const auto& [relative, content] : output.files) {

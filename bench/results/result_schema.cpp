@@ -264,6 +264,13 @@ const std::vector<ResultColumn>& columns() {
                                   Nan::kIsFailure),
       metricColumn<&M::collision_free>("collision_free", "",
                                        "1 when clearance > 0 (touching is a collision), else 0"),
+      metricColumn<&M::discrete_max_curvature>(
+          "discrete_max_curvature", "1/m",
+          "polylines only (paths made only of line segments): largest curvature of the circle "
+          "through three consecutive vertices; empty for other paths (not max_curvature)"),
+      rowColumn<&R::planning_time_us>("planning_time_us", "us", kTiming,
+                                      "time to plan the scenario's waypoints (RRT*), once per "
+                                      "scenario, apart from the solve; empty without a plan"),
   };
   return table;
 }
@@ -325,6 +332,9 @@ const std::vector<JsonOnlyField>& jsonOnlyRowFields() {
       {"path_kind",
        "what the path is: \"answer\", \"last_iterate\" (a failed iterative run's "
        "last iterate, not measured) or \"none\""},
+      {"planned_path",
+       "the scenario's planned polyline (plan block, RRT*) as line segments; [] without a plan"},
+      {"obstacles", "the scenario's obstacles: an array of {\"center\": [..], \"radius\": r}"},
   };
   return fields;
 }
@@ -350,6 +360,9 @@ const std::vector<StatusMeaning>& resultStatuses() {
        "the harness could not use the answer: the solver said ok but the path is malformed or "
        "non-finite, a metric is NaN, measuring threw, or a derived parameter could not be "
        "computed"},
+      {"planning_failed",
+       "the scenario's plan block could not be planned (RRT* found no path within its budget; "
+       "the message says why), so no solver ran on it"},
   };
   return statuses;
 }

@@ -12,7 +12,8 @@
 // Then the extensions: setting, max_curvature_t, total_curvature, min_speed,
 //   max_curvature_jump, max_tangent_jump_deg, max_join_gap, start_position_error,
 //   goal_position_error, start_heading_error_deg, goal_heading_error_deg, dim, degree, tags,
-//   evaluations, objective, length_error_estimate, inaccuracy, clearance, collision_free.
+//   evaluations, objective, length_error_estimate, inaccuracy, clearance, collision_free,
+//   discrete_max_curvature, planning_time_us.
 // New columns go at the end; a column is never renamed or moved.
 //
 // Adding a metric: a PathMetrics field and its computation (bench/measure/metrics.hpp), then one

@@ -41,6 +41,14 @@ struct ResultRow {
   // Timing of solve() alone, microseconds per solve; absent when the row was not timed.
   std::optional<double> time_median_us, time_min_us, time_max_us;
   int repetitions = 0;  // timing samples
+
+  // The scenario's planning stage (bench/plan), the same on every row of the scenario.
+  /// Wall-clock time of planning the scenario's waypoints, microseconds; absent without a plan.
+  std::optional<double> planning_time_us;
+  /// The planned polyline start → goal as line segments (results.json only; empty without a plan).
+  Path planned_path;
+  /// The scenario's obstacles (results.json only, for figures).
+  std::vector<Obstacle> obstacles;
 };
 
 struct RunHeader {

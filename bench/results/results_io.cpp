@@ -70,6 +70,8 @@ OutputJson rowToJson(const ResultRow& row) {
   object["diagnostics"] = diagnosticsToJson(row.diagnostics);
   object["path"] = pathToJson(row.path);
   object["path_kind"] = pathKindName(row.summary.path_kind);
+  object["planned_path"] = pathToJson(row.planned_path);
+  object["obstacles"] = obstaclesToJson(row.obstacles);
   return object;
 }
 
@@ -120,6 +122,13 @@ Status rowFromJson(const JsonCursor& object, ResultRow& row) {
   auto kind = readPathKind(object.member("path_kind"));
   if (!kind) return Error{kind.error()};
   row.summary.path_kind = *kind;
+  // Absent in files written before they were added.
+  auto planned = readPath(object.member("planned_path"));
+  if (!planned) return Error{planned.error()};
+  row.planned_path = std::move(*planned);
+  auto obstacles = readObstacles(object.member("obstacles"));
+  if (!obstacles) return Error{obstacles.error()};
+  row.obstacles = std::move(*obstacles);
   return okStatus();
 }
 

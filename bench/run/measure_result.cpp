@@ -21,6 +21,7 @@ ResultRow identityRow(const Solver& solver, const Problem& problem, std::string 
   row.dim = problem.dim;
   row.degree = problem.degree;
   row.tags = fmt::format("{}", fmt::join(problem.tags, " "));
+  row.obstacles = problem.obstacles;
   return row;
 }
 

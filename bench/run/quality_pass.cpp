@@ -67,6 +67,12 @@ void solveItem(WorkItem& item, const WorkList& work) {
   const Solver& solver = *work.solvers[item.solver];
   const Problem& problem = *work.scenarios[item.scenario];
   ResultRow row = identityRow(solver, problem, formatParams(item.setting), item.label);
+  if (!work.scenario_errors.empty() && !work.scenario_errors[item.scenario].empty()) {
+    row.status = "planning_failed";
+    row.message = work.scenario_errors[item.scenario];
+    item.row = std::move(row);
+    return;
+  }
   auto values = resolveParams(solver.parameters(), item.setting);
   if (!values) {
     row.status = std::string(statusName(SolveStatus::kInvalidInput));

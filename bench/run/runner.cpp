@@ -1,5 +1,8 @@
 #include "bench/run/runner.hpp"
 
+#include <optional>
+
+#include "bench/plan/plan_scenario.hpp"
 #include "bench/run/quality_pass.hpp"
 #include "bench/run/work_list.hpp"
 
@@ -24,8 +27,20 @@ Status checkOptions(const RunOptions& options) {
 Expected<RunOutput> runBench(const SolverRegistry& registry, const std::vector<Problem>& scenarios,
                              const RunOptions& options, const RunProgress& progress) {
   if (auto status = checkOptions(options); !status) return Error{status.error()};
-  auto work = buildWorkList(registry, scenarios, options);
+  // The planning stage: once per scenario, before any solver runs, so that every solver gets the
+  // same waypoints.
+  std::vector<Problem> planned = scenarios;
+  std::vector<std::optional<PlanOutcome>> plans(planned.size());
+  for (std::size_t i = 0; i < planned.size(); ++i) plans[i] = planScenario(planned[i]);
+  auto work = buildWorkList(registry, planned, options);
   if (!work) return Error{work.error()};
+  const auto planOf = [&](std::size_t scenario) -> const std::optional<PlanOutcome>& {
+    return plans[static_cast<std::size_t>(work->scenarios[scenario] - planned.data())];
+  };
+  work->scenario_errors.resize(work->scenarios.size());
+  for (std::size_t s = 0; s < work->scenarios.size(); ++s) {
+    if (const auto& plan = planOf(s); plan && !plan->ok()) work->scenario_errors[s] = plan->error;
+  }
   runQualityPass(*work, options.jobs, progress);
   if (options.repetitions > 0) {
     runTimingPass(*work, options.repetitions, options.min_time_ms, progress);
@@ -33,7 +48,12 @@ Expected<RunOutput> runBench(const SolverRegistry& registry, const std::vector<P
   RunOutput output;
   output.notes = std::move(work->notes);
   for (auto& item : work->items) {
-    if (item.row && !item.dropped) output.rows.push_back(std::move(*item.row));
+    if (!item.row || item.dropped) continue;
+    if (const auto& plan = planOf(item.scenario)) {
+      item.row->planning_time_us = plan->planning_time_us;
+      item.row->planned_path = plan->polyline;
+    }
+    output.rows.push_back(std::move(*item.row));
   }
   return output;
 }

@@ -44,6 +44,9 @@ struct WorkList {
   std::vector<const Solver*> solvers;     // the registry's, in registration order
   std::vector<const Problem*> scenarios;  // in name order (the shard is taken on this order)
   std::vector<WorkItem> items;            // in work-list order
+  /// Parallel to `scenarios` (or empty: none): why no solver may run on a scenario, e.g. its plan
+  /// failed; "" where it may. Its items become rows with status "planning_failed".
+  std::vector<std::string> scenario_errors;
   int max_level = 0;
   /// Things the user should know that are not errors (a table's scenario absent from the corpus,
   /// a table row not run because its solver is not selected).

@@ -234,6 +234,78 @@ class ScenarioReader {
     return okStatus();
   }
 
+  // The plan block (data/README.md, "Planned waypoints"); its value rules (known planner, a
+  // non-empty box holding start and goal, budget, step) are validateProblem's.
+  static Status readPlan(const JsonCursor& value, Problem& problem) {
+    if (!value.isObject()) {
+      return value.error(
+          "must be an object {\"planner\": \"rrtstar\", \"bounds\": {\"min\": [...], \"max\": "
+          "[...]}, \"seed\", \"iterations\", \"range\"}");
+    }
+    if (auto status =
+            value.checkKeys({"planner", "bounds", "seed", "iterations", "range", "margin"});
+        !status) {
+      return status;
+    }
+    PlanRequest plan;
+    const JsonCursor planner = value.member("planner");
+    if (planner.missing()) return planner.missingError("the planner's name: \"rrtstar\"");
+    auto name = planner.string("must be a string: the planner's name, \"rrtstar\"");
+    if (!name) return Error{name.error()};
+    plan.planner = *name;
+
+    const JsonCursor bounds = value.member("bounds");
+    if (bounds.missing()) {
+      return bounds.missingError(
+          "the box the planner samples in: {\"min\": [...], \"max\": [...]}");
+    }
+    if (!bounds.isObject()) {
+      return bounds.error("must be an object {\"min\": [...], \"max\": [...]} (metres)");
+    }
+    if (auto status = bounds.checkKeys({"min", "max"}); !status) return status;
+    for (const auto& [key, point] :
+         {std::pair{"min", &plan.bounds_min}, std::pair{"max", &plan.bounds_max}}) {
+      const JsonCursor corner = bounds.member(key);
+      if (corner.missing()) return corner.missingError("a corner point of the box in metres");
+      if (auto status = readPoint(corner, problem.dim, *point); !status) return status;
+    }
+
+    constexpr const char* kSeedRule = "must be an integer in [0, 4294967295] (the planner's seed)";
+    const JsonCursor seed = value.member("seed");
+    if (seed.missing()) return seed.missingError(kSeedRule);
+    auto seed_value = seed.integer(kSeedRule);
+    if (!seed_value) return Error{seed_value.error()};
+    if (*seed_value < 0 || *seed_value > 4294967295LL) return seed.error(kSeedRule);
+    plan.seed = static_cast<std::uint32_t>(*seed_value);
+
+    constexpr const char* kIterationsRule =
+        "must be an integer in [1, 10000000] (the planner's iteration budget)";
+    const JsonCursor iterations = value.member("iterations");
+    if (iterations.missing()) return iterations.missingError(kIterationsRule);
+    auto count = iterations.integer(kIterationsRule);
+    if (!count) return Error{count.error()};
+    if (*count < 1 || *count > 10000000) return iterations.error(kIterationsRule);
+    plan.iterations = static_cast<int>(*count);
+
+    const JsonCursor range = value.member("range");
+    if (range.missing())
+      return range.missingError("the longest edge added in one step, metres, > 0");
+    if (auto status = readNumber(range, plan.range); !status) return status;
+    if (const JsonCursor margin = value.member("margin"); !margin.missing()) {
+      if (auto status = readNumber(margin, plan.margin); !status) return status;
+    }
+    if (!problem.waypoints.empty()) {
+      return value.error("cannot be combined with waypoints (the plan's polyline gives them)");
+    }
+    if (!problem.control_points.empty()) {
+      return value.error(
+          "cannot be combined with control_points (the plan gives waypoints, control points "
+          "describe one curve)");
+    }
+    problem.plan = std::move(plan);
+    return okStatus();
+  }
+
   static Status readTags(const JsonCursor& value, Problem& problem) {
     if (!value.isArray()) return value.error("must be an array of strings");
     for (std::size_t i = 0; i < value.size(); ++i) {
@@ -245,9 +317,10 @@ class ScenarioReader {
   }
 
   static Status readAll(const JsonCursor& root, Problem& problem) {
-    if (auto status = root.checkKeys({"name", "description", "degree", "start", "waypoints", "goal",
-                                      "end_curvature_zero", "control_points", "weights",
-                                      "turning_radius", "max_climb_deg", "obstacles", "tags"});
+    if (auto status =
+            root.checkKeys({"name", "description", "degree", "start", "waypoints", "goal",
+                            "end_curvature_zero", "control_points", "weights", "turning_radius",
+                            "max_climb_deg", "obstacles", "tags", "plan"});
         !status) {
       return status;
     }
@@ -310,6 +383,9 @@ class ScenarioReader {
     }
     if (const JsonCursor obstacles = root.member("obstacles"); !obstacles.missing()) {
       if (auto status = readObstacles(obstacles, problem); !status) return status;
+    }
+    if (const JsonCursor plan = root.member("plan"); !plan.missing()) {
+      if (auto status = readPlan(plan, problem); !status) return status;
     }
     if (const JsonCursor tags = root.member("tags"); !tags.missing()) {
       if (auto status = readTags(tags, problem); !status) return status;

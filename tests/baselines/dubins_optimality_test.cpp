@@ -58,6 +58,9 @@ TEST(DubinsOptimality, EveryCurveIsAtLeastAsLongAsDubinsAtItsPeakCurvature) {
         const Result curve = solveWith(*solver, problem, settings);
         if (!curve.ok()) continue;
         const PathMetrics metrics = computeMetrics(curve.path, problem);
+        // The bound holds for G1 curves; a polyline's kinks have unbounded curvature (its
+        // max_curvature, 0 on the segments, does not bound it).
+        if (metrics.max_tangent_jump_deg > 1e-6) continue;
         ASSERT_GT(metrics.max_curvature, 0.0);
         ParamSettings dubins_settings = dubins->scenarioSettings(problem).front();
         dubins_settings["radius"] = 1.0 / metrics.max_curvature;

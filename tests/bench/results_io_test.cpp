@@ -102,6 +102,8 @@ const std::map<std::string, std::string> kDistinctCells = {
     {"inaccuracy", ""},
     {"clearance", "inf"},
     {"collision_free", "1"},
+    {"discrete_max_curvature", "0.375"},
+    {"planning_time_us", "1234.5"},
 };
 
 TEST(ResultsCsv, HeaderHasTheContractColumnsFirstInOrderAndExtensionsAfter) {
@@ -114,8 +116,8 @@ TEST(ResultsCsv, HeaderHasTheContractColumnsFirstInOrderAndExtensionsAfter) {
       "setting", "max_curvature_t", "total_curvature", "min_speed", "max_curvature_jump",
       "max_tangent_jump_deg", "max_join_gap", "start_position_error", "goal_position_error",
       "start_heading_error_deg", "goal_heading_error_deg", "dim", "degree", "tags", "evaluations",
-      "objective", "length_error_estimate", "inaccuracy",
-      "clearance", "collision_free"};
+      "objective", "length_error_estimate", "inaccuracy", "clearance", "collision_free",
+      "discrete_max_curvature", "planning_time_us"};
   EXPECT_EQ(resultCsvColumns(), expected);
   const std::string csv = formatResultsCsv({});
   EXPECT_EQ(csv.substr(0, csv.find('\n')).find("scenario,solver,params,status,message,length,"),
@@ -152,7 +154,9 @@ TEST(ResultsJson, EveryKeyOfARowHoldsTheKnownValue) {
             json::parse(R"({"iterations":12,"objective":0.5,"library":"nlopt"})"));
   EXPECT_EQ(row["path"], json::parse(R"([{"type":"bezier","control_points":[[0,0],[1,2]]}])"));
   EXPECT_EQ(row["path_kind"], "answer");
-  EXPECT_EQ(row.size(), kDistinctCells.size() + 3);
+  EXPECT_EQ(row["planned_path"], json::array());
+  EXPECT_EQ(row["obstacles"], json::array());
+  EXPECT_EQ(row.size(), kDistinctCells.size() + 5);
 }
 
 // Every PathMetrics field must reach the row, results.csv, results.json and `solve`'s metrics
@@ -164,8 +168,8 @@ TEST(ResultSchema, EveryPathMetricsFieldReachesTheCsvAndTheJson) {
   auto& [length, length_error_estimate, max_curvature, max_curvature_t, bending_energy,
          total_curvature, e1, e2, e3, min_speed, curvature_jumps, max_curvature_jump,
          max_tangent_jump_deg, max_join_gap, start_position_error, goal_position_error,
-         start_heading_error_deg, goal_heading_error_deg, inaccuracy, clearance, collision_free] =
-      metrics;
+         start_heading_error_deg, goal_heading_error_deg, inaccuracy, clearance, collision_free,
+         discrete_max_curvature] = metrics;
   // Distinct values, each exactly representable and written in full by formatNumber.
   double next = 1.0;
   const auto set = [&](auto& field) { field = (next += 0.125); };
@@ -176,6 +180,7 @@ TEST(ResultSchema, EveryPathMetricsFieldReachesTheCsvAndTheJson) {
       set(goal_position_error), set(start_heading_error_deg), set(goal_heading_error_deg);
   set(clearance);
   collision_free = false;
+  set(discrete_max_curvature);
   const std::vector<std::pair<std::string, double>> expected = {
       {"length", length},
       {"length_error_estimate", length_error_estimate},
@@ -196,7 +201,8 @@ TEST(ResultSchema, EveryPathMetricsFieldReachesTheCsvAndTheJson) {
       {"start_heading_error_deg", start_heading_error_deg},
       {"goal_heading_error_deg", goal_heading_error_deg},
       {"clearance", clearance},
-      {"collision_free", *collision_free ? 1.0 : 0.0}};
+      {"collision_free", *collision_free ? 1.0 : 0.0},
+      {"discrete_max_curvature", *discrete_max_curvature}};
   inaccuracy = "max_curvature = 1e+20 on segment 0: near-cusp";
 
   ResultRow row = testing::okRow("s", "composite", "", 0.0, 0.0);
@@ -238,8 +244,8 @@ TEST(ResultsCsv, QuotesFieldsWithCommasQuotesAndLineBreaks) {
       "\"table3:Dubins, rho = 1/kappa\",";
   EXPECT_EQ(line.substr(0, expected_start.size()), expected_start);
   // ..., dim, degree, tags (empty), evaluations, objective, length_error_estimate, inaccuracy,
-  // clearance, collision_free (absent).
-  EXPECT_EQ(line.substr(line.size() - 12), ",3,7,,,,,,,\n");
+  // clearance, collision_free, discrete_max_curvature, planning_time_us (absent).
+  EXPECT_EQ(line.substr(line.size() - 14), ",3,7,,,,,,,,,\n");
 }
 
 std::vector<ResultRow> roundTripRows() {
@@ -385,20 +391,23 @@ TEST(ResultsJson, CarriesTheSchemaAndTheStatuses) {
         << statusName(status);
   }
   EXPECT_NE(std::find(statuses.begin(), statuses.end(), "error"), statuses.end());
-  EXPECT_EQ(schema["json_only_fields"].size(), 3u);
+  EXPECT_EQ(schema["json_only_fields"].size(), 5u);
 }
 
 // A results.json written before some columns were appended (they are simply absent from its
 // rows) reads back: those columns are listed as missing, a missing real metric is unknown (NaN), a
 // missing optional one empty, and everything else is as written.
 TEST(ResultsJson, ReadsAFileWrittenBeforeTheAppendedColumns) {
-  const std::vector<std::string> appended = {"evaluations", "objective", "length_error_estimate",
-                                             "inaccuracy",  "clearance", "collision_free"};
+  const std::vector<std::string> appended = {
+      "evaluations", "objective",      "length_error_estimate",  "inaccuracy",
+      "clearance",   "collision_free", "discrete_max_curvature", "planning_time_us"};
   ResultSet set;
   set.rows = {distinctValuesRow()};
   json old = json::parse(formatResultsJson(set));
   for (auto& row : old["rows"]) {
     for (const auto& name : appended) row.erase(name);
+    row.erase("planned_path");  // JSON-only fields added with planning_time_us
+    row.erase("obstacles");
   }
   const auto back = parseResultsJson(old.dump(), "old.json");
   ASSERT_TRUE(back.ok()) << back.error();
@@ -409,8 +418,33 @@ TEST(ResultsJson, ReadsAFileWrittenBeforeTheAppendedColumns) {
   EXPECT_TRUE(std::isnan(row.metrics->length_error_estimate));
   EXPECT_TRUE(std::isnan(row.metrics->clearance));
   EXPECT_FALSE(row.metrics->collision_free.has_value());
+  EXPECT_FALSE(row.metrics->discrete_max_curvature.has_value());
+  EXPECT_FALSE(row.planning_time_us.has_value());
   EXPECT_FALSE(row.summary.evaluations.has_value());
   EXPECT_EQ(row.metrics->length, distinctValuesRow().metrics->length);
+}
+
+TEST(ResultsJson, PlannedPathAndObstaclesRoundTrip) {
+  ResultSet set;
+  set.rows = {distinctValuesRow()};
+  Path polyline;
+  polyline.dim = 2;
+  Point a(2), b(2), c(2);
+  a << 0, 0;
+  b << 1.5, 0.25;
+  c << 3, 1;
+  polyline.segments = {LineSegment{a, b}, LineSegment{b, c}};
+  set.rows[0].planned_path = polyline;
+  set.rows[0].obstacles = {Obstacle{b, 0.125}, Obstacle{c, 2.5}};
+  const auto back = parseResultsJson(formatResultsJson(set), "plan.json");
+  ASSERT_TRUE(back.ok()) << back.error();
+  const ResultRow& row = back->rows.at(0);
+  ASSERT_EQ(row.planned_path.segments.size(), 2u);
+  EXPECT_EQ(std::get<LineSegment>(row.planned_path.segments[1]).end, c);
+  ASSERT_EQ(row.obstacles.size(), 2u);
+  EXPECT_EQ(row.obstacles[0].center, b);
+  EXPECT_EQ(row.obstacles[1].radius, 2.5);
+  EXPECT_EQ(row.planning_time_us, 1234.5);
 }
 
 TEST(ResultsJson, ReadsTheCommittedReference) {

@@ -64,6 +64,7 @@ inline ResultRow distinctValuesRow() {
   m.length = 6.283185307179586;
   m.length_error_estimate = 3.5e-15;
   m.collision_free = true;  // clearance stays +inf: no obstacles
+  m.discrete_max_curvature = 0.375;
   m.max_curvature = 0.1;  // not exactly representable: the text must still read back exactly
   m.max_curvature_t = 0.5;
   m.bending_energy = 1e-300;
@@ -88,6 +89,7 @@ inline ResultRow distinctValuesRow() {
   row.time_min_us = 1.0625;
   row.time_max_us = 3.5;
   row.repetitions = 101;
+  row.planning_time_us = 1234.5;
   row.diagnostics.set("iterations", std::int64_t{12});
   row.diagnostics.set("objective", 0.5);
   row.diagnostics.set("library", std::string("nlopt"));

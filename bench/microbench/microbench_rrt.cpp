@@ -47,7 +47,7 @@ Problem sceneProblem(std::uint32_t seed) {
   plan.bounds_max = planar(20, 20);
   plan.seed = seed;
   plan.iterations = 2000;
-  plan.range = 1.2;
+  plan.range = 1.6;
   plan.margin = 0.4;
   problem.plan = plan;
   return problem;
@@ -62,7 +62,7 @@ ParamValues compositeParams(const Solver& solver) {
 const std::optional<Problem>& plannedScene() {
   static const std::optional<Problem> scene = []() -> std::optional<Problem> {
     const Solver& composite = *builtinSolvers().find("composite");
-    for (std::uint32_t seed = 1; seed <= 200; ++seed) {
+    for (std::uint32_t seed = 1; seed <= 50; ++seed) {
       Problem problem = sceneProblem(seed);
       const auto outcome = planScenario(problem);
       if (!outcome || !outcome->ok() || problem.waypoints.size() != kWaypoints) continue;

@@ -3,6 +3,8 @@
 // naming the field, the value and the rule; an unplannable scenario fails with a message.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -190,6 +192,30 @@ TEST(RrtStarPlan, BadPlanBlocksNameFieldValueAndRule) {
       scenarioText(plan(box, ok_rest), R"(, "waypoints": [{"position": [5, 1]}])");
   EXPECT_NE(loadError(both).find("cannot be combined with waypoints"), std::string::npos)
       << loadError(both);
+}
+
+// Two processes plan the committed Fig. 13 scene: the same polyline, bit for bit (shortest
+// round-trip numbers in the JSON).
+std::string plannedPathFromCli() {
+  const std::string command = std::string("'") + SMOOTHBENCH_CLI + "' solve --scenario '" +
+                              SMOOTHBENCH_SOURCE_DIR +
+                              "/data/scenarios/paper-fig13.json' --solver cubic-spline 2>/dev/null";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return "";
+  std::string out;
+  char buffer[4096];
+  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+  pclose(pipe);
+  const auto document = nlohmann::json::parse(out, nullptr, false);
+  if (document.is_discarded() || !document.contains("planned_path")) return "";
+  return document["planned_path"].dump();
+}
+
+TEST(RrtStarPlan, SameWaypointsAcrossProcesses) {
+  const std::string first = plannedPathFromCli();
+  ASSERT_FALSE(first.empty());
+  EXPECT_GT(first.size(), 100u);
+  EXPECT_EQ(plannedPathFromCli(), first);
 }
 
 // The runner plans once per scenario before any solver runs: every row of the scenario has the

@@ -99,6 +99,11 @@ void printText(const ResultRow& row, const ParamSettings& setting, const ParamVa
   text += fmt::format("status          {}{}\n", row.status,
                       row.status == "ok" ? std::string() : ": " + row.message);
   text += fmt::format("time            {} us\n", formatNumber(time_us));
+  if (row.planning_time_us) {
+    text += fmt::format(
+        "planning time   {} us (RRT*, {} waypoints)\n", formatNumber(*row.planning_time_us),
+        row.planned_path.segments.empty() ? 0 : row.planned_path.segments.size() - 1);
+  }
   if (metrics) {
     text += fmt::format("length          {} m\n", formatNumber(metrics->length));
     text += fmt::format("max curvature   {} 1/m at t = {}\n", formatNumber(metrics->max_curvature),
@@ -107,6 +112,10 @@ void printText(const ResultRow& row, const ParamSettings& setting, const ParamVa
     text += fmt::format("E1, E2, E3      {}, {}, {}\n", optionalText(metrics->e1),
                         optionalText(metrics->e2), optionalText(metrics->e3));
     text += fmt::format("min speed       {} m\n", optionalText(metrics->min_speed));
+    if (metrics->discrete_max_curvature) {
+      text += fmt::format("discrete κmax   {} 1/m (polyline: three-point circle at the vertices)\n",
+                          formatNumber(*metrics->discrete_max_curvature));
+    }
     if (!metrics->inaccuracy.empty()) {
       text += fmt::format("inaccuracy      {}\n", metrics->inaccuracy);
     }

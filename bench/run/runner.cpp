@@ -27,15 +27,23 @@ Status checkOptions(const RunOptions& options) {
 Expected<RunOutput> runBench(const SolverRegistry& registry, const std::vector<Problem>& scenarios,
                              const RunOptions& options, const RunProgress& progress) {
   if (auto status = checkOptions(options); !status) return Error{status.error()};
-  // The planning stage: once per scenario, before any solver runs, so that every solver gets the
-  // same waypoints.
   std::vector<Problem> planned = scenarios;
-  std::vector<std::optional<PlanOutcome>> plans(planned.size());
-  for (std::size_t i = 0; i < planned.size(); ++i) plans[i] = planScenario(planned[i]);
   auto work = buildWorkList(registry, planned, options);
   if (!work) return Error{work.error()};
+  const auto indexOf = [&](std::size_t scenario) {
+    return static_cast<std::size_t>(work->scenarios[scenario] - planned.data());
+  };
+  // The planning stage: once per scenario of this shard, before any solver runs, so that every
+  // solver gets the same waypoints. (The work list does not depend on the waypoints: settings
+  // come from weights, dimension and tables.)
+  std::vector<std::optional<PlanOutcome>> plans(planned.size());
+  std::vector<bool> in_shard(planned.size(), false);
+  for (const auto& item : work->items) in_shard[indexOf(item.scenario)] = true;
+  for (std::size_t i = 0; i < planned.size(); ++i) {
+    if (in_shard[i]) plans[i] = planScenario(planned[i]);
+  }
   const auto planOf = [&](std::size_t scenario) -> const std::optional<PlanOutcome>& {
-    return plans[static_cast<std::size_t>(work->scenarios[scenario] - planned.data())];
+    return plans[indexOf(scenario)];
   };
   work->scenario_errors.resize(work->scenarios.size());
   for (std::size_t s = 0; s < work->scenarios.size(); ++s) {

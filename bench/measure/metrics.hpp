@@ -56,8 +56,8 @@
 //                    obstacles.
 //  discrete_max_curvature  for a path made only of line segments (a polyline, where κ is 0 on
 //                    every segment and undefined at the vertices): the largest curvature of the
-//                    circle through three consecutive vertices (bench/measure/discrete_curvature.hpp),
-//                    1/m; empty for any other path. A different quantity from max_curvature,
+//                    circle through three consecutive vertices (discrete_curvature.hpp), 1/m;
+//                    empty for any other path. A different quantity from max_curvature,
 //                    labelled as such: never compared with a curve's κmax as if it were one.
 #pragma once
 

@@ -10,6 +10,7 @@ project(smoothbench VERSION 0.1.0 LANGUAGES CXX)
 #   smoothbench_scenario   bench/scenario  scenario files, corpus, generated families
 #   smoothbench_results    bench/results   result rows, their schema, CSV/JSON, compare, merge
 #   smoothbench_tables     bench/tables    table definitions (data/tables)
+#   smoothbench_claims     bench/claims    the paper's claims as data (data/claims.json)
 #   smoothbench_run        bench/run       the runner: work list, quality pass, timing pass
 #   smoothbench_report     bench/report    report.md, table CSVs, SVG figures
 # Executables: smoothbench (bench/cli), smoothbench_microbench (bench/microbench), tests.

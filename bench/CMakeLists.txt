@@ -8,8 +8,10 @@
 #   scenario  -> io    scenario files, the corpus, generated families
 #   results   -> io, measure     rows, the results schema, results.csv/json, compare, merge
 #   tables    -> results         table definitions (data/tables)
+#   claims    -> results         the paper's claims as data (data/claims.json), evaluated per
+#                                scenario and summarized per family with Wilson intervals
 #   run       -> tables          work list, measuring a solve into a row, quality and timing passes
-#   report    -> tables          report.md, table CSVs, figures, comparing two reports
+#   report    -> tables, claims  report.md, table CSVs, figures, comparing two reports
 #   cli, microbench  (executables) -> run, report, scenario, and baselines/
 #
 # Every library stands on solvers/ only below it. No library here links baselines/: the
@@ -20,6 +22,7 @@ add_subdirectory(measure)
 add_subdirectory(scenario)
 add_subdirectory(results)
 add_subdirectory(tables)
+add_subdirectory(claims)
 add_subdirectory(run)
 add_subdirectory(report)
 add_subdirectory(cli)

@@ -22,6 +22,7 @@ struct ReportOptions {
   std::string in;
   std::string out;     // empty: write into `in`
   std::string tables;  // empty: the default tables directory
+  std::string claims;  // empty: the default claims file (none when it does not exist)
 };
 
 int runReport(const ReportOptions& options) {
@@ -37,13 +38,19 @@ int runReport(const ReportOptions& options) {
     reportError(kCommand, tables.error());
     return kExitInputError;
   }
+  auto claims = loadClaimsOrNone(options.claims.empty() ? defaultClaimsFile()
+                                                        : std::filesystem::path(options.claims));
+  if (!claims) {
+    reportError(kCommand, claims.error());
+    return kExitInputError;
+  }
   std::filesystem::path out_dir = options.out;
   if (out_dir.empty()) {
     const std::filesystem::path in = options.in;
     std::error_code ec;
     out_dir = std::filesystem::is_regular_file(in, ec) ? in.parent_path() : in;
   }
-  if (auto status = writeReport(*results, *tables, out_dir); !status) {
+  if (auto status = writeReport(*results, *tables, out_dir, *claims); !status) {
     reportError(kCommand, status.error());
     return kExitInternalError;
   }
@@ -63,6 +70,8 @@ void addReportCommand(CLI::App& app, int& exit_code) {
   command->add_option("--out", options->out, "Output directory (default: the --in directory)");
   command->add_option("--tables", options->tables,
                       "Directory of table definitions (default: data/tables)");
+  command->add_option("--claims", options->claims,
+                      "Claims file for the claims section (default: data/claims.json)");
   command->callback([options, &exit_code] {
     try {
       exit_code = runReport(*options);

@@ -14,6 +14,9 @@ std::filesystem::path defaultCorpusDirectory() {
 std::filesystem::path defaultTablesDirectory() {
   return inSourceTree("data/tables");
 }
+std::filesystem::path defaultClaimsFile() {
+  return inSourceTree("data") / "claims.json";
+}
 std::filesystem::path defaultOutputDirectory() {
   return "reports/latest";
 }
@@ -21,6 +24,14 @@ std::filesystem::path defaultOutputDirectory() {
 Expected<std::vector<TableDefinition>> loadTablesOrNone(const std::filesystem::path& directory) {
   if (directory.empty()) return std::vector<TableDefinition>{};
   return loadTableDefinitions(directory);
+}
+
+Expected<std::vector<ClaimDefinition>> loadClaimsOrNone(const std::filesystem::path& file) {
+  std::error_code error;
+  if (file.empty() || (file == defaultClaimsFile() && !std::filesystem::exists(file, error))) {
+    return std::vector<ClaimDefinition>{};
+  }
+  return loadClaimDefinitions(file);
 }
 
 Expected<std::string> writeRunOutputs(const ResultSet& results,
@@ -33,7 +44,9 @@ Expected<std::string> writeRunOutputs(const ResultSet& results,
                         " ok, " + std::to_string(results.rows.size() - ok) + " not ok) in " +
                         (out_dir / "results.csv").string() + " and results.json";
   if (with_report) {
-    if (auto status = writeReport(results, tables, out_dir); !status) {
+    auto claims = loadClaimsOrNone(defaultClaimsFile());
+    if (!claims) return Error{"results written, but the claims cannot be read: " + claims.error()};
+    if (auto status = writeReport(results, tables, out_dir, *claims); !status) {
       return Error{"results written, but the report failed: " + status.error()};
     }
     summary += ", report in " + (out_dir / "report.md").string();

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/claims/claim_definition.hpp"
 #include "bench/results/results.hpp"
 #include "bench/tables/table_definition.hpp"
 #include "solvers/expected.hpp"
@@ -16,14 +17,19 @@ namespace smoothbench {
 /// falling back to ./data/... when the source tree is not there.
 std::filesystem::path defaultCorpusDirectory();
 std::filesystem::path defaultTablesDirectory();
+/// <source dir>/data/claims.json (or ./data/claims.json).
+std::filesystem::path defaultClaimsFile();
 /// reports/latest, relative to the working directory.
 std::filesystem::path defaultOutputDirectory();
 
 /// Table definitions of `directory`; an empty path means none.
 Expected<std::vector<TableDefinition>> loadTablesOrNone(const std::filesystem::path& directory);
 
+/// The claims of `file`; an empty path, or the default file when it does not exist, means none.
+Expected<std::vector<ClaimDefinition>> loadClaimsOrNone(const std::filesystem::path& file);
+
 /// Writes results.csv and results.json into `out_dir`, then (with `with_report`) report.md and its
-/// files. Returns a one-line summary of what was written.
+/// files (with the claims of defaultClaimsFile()). Returns a one-line summary of what was written.
 Expected<std::string> writeRunOutputs(const ResultSet& results,
                                       const std::vector<TableDefinition>& tables,
                                       const std::filesystem::path& out_dir, bool with_report);

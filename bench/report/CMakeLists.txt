@@ -1,5 +1,5 @@
 # report.md, the table CSVs and the SVG figures of a result set; comparing two runs' reports.
 smoothbench_library(smoothbench_report bench/report
-  SOURCES report_compare.cpp reporter.cpp svg_figure.cpp
-  PUBLIC_DEPS smoothbench_tables
+  SOURCES claims_section.cpp report_compare.cpp reporter.cpp svg_figure.cpp
+  PUBLIC_DEPS smoothbench_tables smoothbench_claims
   PRIVATE_DEPS fmt::fmt)

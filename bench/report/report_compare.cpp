@@ -154,9 +154,13 @@ Status compareCsv(const std::string& name, const std::string& old_text, const st
                                  "different number of rows"));
   }
   std::size_t found = 0;
+  // Claims CSVs: a row whose verdicts rest on timing (depends_on_timing = yes) is timing too.
+  const auto timing_flag = std::find(header.begin(), header.end(), "depends_on_timing");
+  const std::size_t flag = static_cast<std::size_t>(timing_flag - header.begin());
   for (std::size_t r = 1; r < std::min(a->size(), b->size()); ++r) {
     const auto& old_row = (*a)[r];
     const auto& new_row = (*b)[r];
+    if (flag < old_row.size() && old_row[flag] == "yes") continue;
     for (std::size_t c = 0; c < header.size() && found < kMaxChangesPerFile; ++c) {
       if (isTimingCsvColumn(header[c])) continue;
       const std::string old_cell = c < old_row.size() ? old_row[c] : "";

@@ -7,7 +7,8 @@
 //    relative tolerance given their 4 printed significant digits (NumberText);
 //  - CSV files: the same header (timing columns left out: time_median_us, time_min_us,
 //    time_max_us, repetitions, with or without a composite_/baseline_ prefix, and time_ratio) and
-//    the same rows, cells the same text with numbers within the tolerance.
+//    the same rows, cells the same text with numbers within the tolerance; rows whose
+//    depends_on_timing cell is "yes" (claims on solve times, claims.csv) are left out.
 // A file of OLD that NEW lacks is a regression; every difference is a regression.
 #pragma once
 

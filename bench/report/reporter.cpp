@@ -10,6 +10,7 @@
 #include "bench/io/atomic_write.hpp"
 #include "bench/io/csv.hpp"
 #include "bench/io/median.hpp"
+#include "bench/report/claims_section.hpp"
 #include "bench/report/svg_figure.hpp"
 #include "bench/results/result_schema.hpp"
 
@@ -516,7 +517,8 @@ std::string formatReportNumber(const std::optional<double>& value) {
 }
 
 Status writeReport(const ResultSet& results, const std::vector<TableDefinition>& tables,
-                   const std::filesystem::path& out_dir) {
+                   const std::filesystem::path& out_dir,
+                   const std::vector<ClaimDefinition>& claims) {
   Output output;
   std::string md;
   writeHeader(results.header, md);
@@ -540,6 +542,9 @@ Status writeReport(const ResultSet& results, const std::vector<TableDefinition>&
     }
   }
   if (!any_sweep) md += "No sweep table was defined.\n\n";
+  const ClaimsSection claims_section = claimsSection(claims, results.rows);
+  md += claims_section.markdown;
+  for (const auto& [name, content] : claims_section.files) output.add(name, content);
   writeFailures(results, output, md);
 
   for (const auto& [relative, content] : output.files) {

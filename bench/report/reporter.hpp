@@ -23,14 +23,17 @@
 #include <string>
 #include <vector>
 
+#include "bench/claims/claim_definition.hpp"
 #include "bench/results/results.hpp"
 #include "bench/tables/table_definition.hpp"
 #include "solvers/expected.hpp"
 
 namespace smoothbench {
 
+/// `claims` (data/claims.json) give the claims section (bench/report/claims_section.hpp).
 Status writeReport(const ResultSet& results, const std::vector<TableDefinition>& tables,
-                   const std::filesystem::path& out_dir);
+                   const std::filesystem::path& out_dir,
+                   const std::vector<ClaimDefinition>& claims = {});
 
 /// Number as shown in report.md: 4 significant digits ("6.303", "0.1797", "1.2e+05"), "—" when
 /// absent or not finite.

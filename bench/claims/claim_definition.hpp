@@ -1,0 +1,80 @@
+// Claims of the paper as data (data/claims.json, format in data/README.md, "Claims"): each claim
+// is a named conjunction of predicates over the result rows of one scenario, with the paper's
+// words and section beside it. The predicates are a fixed set of kinds parametrized by the file,
+// not an expression language:
+//
+//   compare           metric M of every row matching `a` against every row matching `b`:
+//                     relation "less" (a < b) or "greater" (a > b), by more than `tolerance`
+//                     relative to max(|a|, |b|) (a tie does not hold);
+//   ratio             metric M of `a` divided by metric M of `b`: relation "at_least" (≥ bound),
+//                     "at_most" (≤ bound) or "within" (|a/b − 1| ≤ bound);
+//   maximum_near_end  max_curvature_t of every row matching `a` lies within `within` of an end of
+//                     the parameter range [0, segments] (one curve: t ≤ within or t ≥ 1 − within).
+//
+// A row selector names a solver (or several) and conditions on the row's params: a number (equal),
+// {"above": x} (> x) or {"below": x} (< x); params it does not name are free. It can also name the
+// table row label the result came from ("setting").
+//
+// A claim with "needs" is not evaluated (its data does not exist yet): the report shows "not
+// evaluated: needs ..." and never counts it as holding.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "solvers/expected.hpp"
+
+namespace smoothbench {
+
+struct ParamCondition {
+  std::optional<double> equals;
+  std::optional<double> above;  // strictly greater than
+  std::optional<double> below;  // strictly less than
+};
+
+struct RowSelector {
+  std::vector<std::string> solvers;  // one or more solver names
+  std::map<std::string, ParamCondition> params;
+  std::string setting;  // "" = any; else the row's setting (table row label) must equal it
+};
+
+enum class PredicateKind { kCompare, kRatio, kMaximumNearEnd };
+
+struct ClaimPredicate {
+  PredicateKind kind = PredicateKind::kCompare;
+  std::string metric;    // compare, ratio: a numeric result column
+  RowSelector a, b;      // maximum_near_end uses `a` only
+  std::string relation;  // compare: less, greater; ratio: at_least, at_most, within
+  double tolerance = 0;  // compare: relative tolerance, >= 0
+  double bound = 0;      // ratio: the bound, > 0 (within: >= 0)
+  double within = 0;     // maximum_near_end: distance to an end in parameter units, in [0, 0.5]
+};
+
+struct ClaimDefinition {
+  std::string id;           // unique, [a-z0-9-]
+  std::string paper_words;  // the paper's sentence (or our paraphrase, marked as such)
+  std::string section;      // where in the paper, e.g. "7 (1)"
+  std::string notes;        // how the claim is read here
+  std::string needs;        // non-empty: not evaluated, this says what data is missing
+  std::vector<ClaimPredicate> predicates;  // all must hold; empty only with `needs`
+  /// True when a predicate reads a timing column: its verdicts depend on the machine and load,
+  /// and a run without timing has none.
+  bool depends_on_timing = false;
+};
+
+/// Parses a claims document {"claims": [...]}; messages name the source, the field, the value
+/// and the rule (unknown keys, unknown kinds and relations, non-numeric metrics, duplicate ids).
+Expected<std::vector<ClaimDefinition>> parseClaimDefinitions(std::string_view json_text,
+                                                             const std::string& source);
+/// Reads and parses `file`.
+Expected<std::vector<ClaimDefinition>> loadClaimDefinitions(const std::filesystem::path& file);
+
+std::string_view predicateKindName(PredicateKind kind);  // "compare", "ratio", "maximum_near_end"
+/// A selector as text, e.g. "composite w1=0;w2=1" or "exact-bending|exact-length".
+std::string selectorText(const RowSelector& selector);
+
+}  // namespace smoothbench

@@ -1,0 +1,225 @@
+#include "bench/claims/claim_evaluation.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <regex>
+
+#include "bench/results/result_schema.hpp"
+#include "solvers/parameters.hpp"
+
+namespace smoothbench {
+namespace {
+
+constexpr std::size_t kMaxClausesShown = 4;
+
+std::string rowText(const ResultRow& row) {
+  return row.params.empty() ? row.solver : row.solver + " " + row.params;
+}
+
+std::string number(double value) {
+  return fmt::format("{:.6g}", value);
+}
+
+struct PredicateResult {
+  ClaimVerdict verdict = ClaimVerdict::kNotApplicable;
+  std::string detail;
+};
+
+struct PairOutcome {
+  bool holds = false;
+  std::string text;
+};
+
+// The counted pairs' clauses, failing ones first, at most kMaxClausesShown, plus what was skipped.
+PredicateResult conclude(std::vector<PairOutcome> outcomes, int skipped, const std::string& what) {
+  PredicateResult result;
+  if (outcomes.empty()) {
+    result.detail = what + ": no pair with both rows ok and the metric a number";
+    if (skipped > 0) result.detail += fmt::format(" ({} skipped)", skipped);
+    return result;
+  }
+  std::stable_partition(outcomes.begin(), outcomes.end(),
+                        [](const PairOutcome& outcome) { return !outcome.holds; });
+  const bool holds = outcomes.front().holds;
+  result.verdict = holds ? ClaimVerdict::kHolds : ClaimVerdict::kFails;
+  std::vector<std::string> clauses;
+  for (std::size_t i = 0; i < outcomes.size() && i < kMaxClausesShown; ++i) {
+    clauses.push_back(outcomes[i].text);
+  }
+  result.detail = fmt::format("{}", fmt::join(clauses, ", "));
+  if (outcomes.size() > kMaxClausesShown) {
+    result.detail += fmt::format(" (+{} more pairs)", outcomes.size() - kMaxClausesShown);
+  }
+  if (skipped > 0) result.detail += fmt::format(" ({} pairs skipped: a row not ok)", skipped);
+  return result;
+}
+
+std::optional<double> okValue(const ResultRow& row, const std::string& metric) {
+  if (row.status != "ok") return std::nullopt;
+  const auto value = resultNumber(row, metric);
+  if (!value || std::isnan(*value)) return std::nullopt;
+  return value;
+}
+
+std::vector<const ResultRow*> matching(const RowSelector& selector,
+                                       const std::vector<const ResultRow*>& rows) {
+  std::vector<const ResultRow*> out;
+  for (const ResultRow* row : rows) {
+    if (row && selectorMatches(selector, *row)) out.push_back(row);
+  }
+  return out;
+}
+
+bool compareHolds(const std::string& relation, double a, double b, double tolerance) {
+  if (std::isinf(a) || std::isinf(b)) return relation == "less" ? a < b : a > b;
+  const double margin = tolerance * std::max(std::abs(a), std::abs(b));
+  return relation == "less" ? a < b - margin : a > b + margin;
+}
+
+PredicateResult evaluatePairs(const ClaimPredicate& predicate,
+                              const std::vector<const ResultRow*>& rows) {
+  const auto as = matching(predicate.a, rows);
+  const auto bs = matching(predicate.b, rows);
+  if (as.empty()) return {ClaimVerdict::kNotApplicable, "no row " + selectorText(predicate.a)};
+  if (bs.empty()) return {ClaimVerdict::kNotApplicable, "no row " + selectorText(predicate.b)};
+  std::vector<PairOutcome> outcomes;
+  int skipped = 0;
+  for (const ResultRow* a : as) {
+    for (const ResultRow* b : bs) {
+      if (a == b) continue;
+      const auto va = okValue(*a, predicate.metric);
+      const auto vb = okValue(*b, predicate.metric);
+      const bool ratio = predicate.kind == PredicateKind::kRatio;
+      if (!va || !vb || (ratio && (!std::isfinite(*va) || !std::isfinite(*vb) || !(*vb > 0)))) {
+        ++skipped;
+        continue;
+      }
+      PairOutcome outcome;
+      if (!ratio) {
+        outcome.holds = compareHolds(predicate.relation, *va, *vb, predicate.tolerance);
+        outcome.text =
+            fmt::format("{}: {} {} {} {} {}", predicate.metric, rowText(*a), number(*va),
+                        predicate.relation == "less" ? "<" : ">", rowText(*b), number(*vb));
+      } else {
+        const double r = *va / *vb;
+        std::string op;
+        if (predicate.relation == "at_least") {
+          outcome.holds = r >= predicate.bound;
+          op = ">= " + number(predicate.bound);
+        } else if (predicate.relation == "at_most") {
+          outcome.holds = r <= predicate.bound;
+          op = "<= " + number(predicate.bound);
+        } else {
+          outcome.holds = std::abs(r - 1.0) <= predicate.bound;
+          op = "within 1 ± " + number(predicate.bound);
+        }
+        outcome.text = fmt::format("{} ratio {} {} / {} {} = {} {}", predicate.metric, rowText(*a),
+                                   number(*va), rowText(*b), number(*vb), number(r), op);
+      }
+      outcome.text += outcome.holds ? " (holds)" : " (fails)";
+      outcomes.push_back(std::move(outcome));
+    }
+  }
+  return conclude(std::move(outcomes), skipped, predicate.metric);
+}
+
+PredicateResult evaluateNearEnd(const ClaimPredicate& predicate,
+                                const std::vector<const ResultRow*>& rows) {
+  const auto as = matching(predicate.a, rows);
+  if (as.empty()) return {ClaimVerdict::kNotApplicable, "no row " + selectorText(predicate.a)};
+  std::vector<PairOutcome> outcomes;
+  int skipped = 0;
+  for (const ResultRow* a : as) {
+    const auto t = okValue(*a, "max_curvature_t");
+    // A path of k segments has t in [0, k]: k is known from the path (results.json), or is 1
+    // when t <= 1 and the path was not read (results.csv) — then only one-curve rows count.
+    const double segments = a->path.empty() ? 1.0 : static_cast<double>(a->path.segments.size());
+    if (!t || !std::isfinite(*t) || *t < 0 || *t > segments) {
+      ++skipped;
+      continue;
+    }
+    const double end = segments;
+    const double distance = std::min(*t, end - *t);
+    PairOutcome outcome;
+    outcome.holds = distance <= predicate.within;
+    outcome.text = fmt::format("max_curvature_t: {} at t = {} of [0, {}], {} from an end {} {}",
+                               rowText(*a), number(*t), number(end), number(distance),
+                               outcome.holds ? "<=" : ">", number(predicate.within));
+    outcome.text += outcome.holds ? " (holds)" : " (fails)";
+    outcomes.push_back(std::move(outcome));
+  }
+  return conclude(std::move(outcomes), skipped, "max_curvature_t");
+}
+
+}  // namespace
+
+std::string_view claimVerdictName(ClaimVerdict verdict) {
+  switch (verdict) {
+    case ClaimVerdict::kHolds:
+      return "holds";
+    case ClaimVerdict::kFails:
+      return "fails";
+    case ClaimVerdict::kNotApplicable:
+      return "not_applicable";
+  }
+  return "";
+}
+
+bool selectorMatches(const RowSelector& selector, const ResultRow& row) {
+  if (std::find(selector.solvers.begin(), selector.solvers.end(), row.solver) ==
+      selector.solvers.end()) {
+    return false;
+  }
+  if (!selector.setting.empty() && row.setting != selector.setting) return false;
+  if (selector.params.empty()) return true;
+  const auto params = parseParams(row.params);
+  if (!params) return false;
+  for (const auto& [name, condition] : selector.params) {
+    const auto it = params->find(name);
+    if (it == params->end()) return false;
+    const double* value = std::get_if<double>(&it->second);
+    if (!value) return false;
+    if (condition.equals && !(*value == *condition.equals)) return false;
+    if (condition.above && !(*value > *condition.above)) return false;
+    if (condition.below && !(*value < *condition.below)) return false;
+  }
+  return true;
+}
+
+ClaimEvaluation evaluateClaim(const ClaimDefinition& claim,
+                              const std::vector<const ResultRow*>& rows) {
+  ClaimEvaluation evaluation;
+  if (!claim.needs.empty()) {
+    evaluation.detail = "not evaluated: needs " + claim.needs;
+    return evaluation;
+  }
+  bool any_not_applicable = false, any_fails = false;
+  std::vector<std::string> clauses;
+  for (const auto& predicate : claim.predicates) {
+    const PredicateResult result = predicate.kind == PredicateKind::kMaximumNearEnd
+                                       ? evaluateNearEnd(predicate, rows)
+                                       : evaluatePairs(predicate, rows);
+    any_not_applicable |= result.verdict == ClaimVerdict::kNotApplicable;
+    any_fails |= result.verdict == ClaimVerdict::kFails;
+    clauses.push_back(result.detail);
+  }
+  evaluation.verdict = any_not_applicable ? ClaimVerdict::kNotApplicable
+                       : any_fails        ? ClaimVerdict::kFails
+                                          : ClaimVerdict::kHolds;
+  evaluation.detail = fmt::format("{}", fmt::join(clauses, "; "));
+  return evaluation;
+}
+
+std::string scenarioFamily(std::string_view scenario) {
+  static const std::regex kGenerated("(.+)-s[0-9]+-[0-9]+");
+  std::match_results<std::string_view::const_iterator> match;
+  if (std::regex_match(scenario.begin(), scenario.end(), match, kGenerated)) {
+    return match[1].str();
+  }
+  return "corpus";
+}
+
+}  // namespace smoothbench

@@ -13,8 +13,11 @@ std::optional<ProportionInterval> wilsonInterval(long successes, long trials, do
   const double denominator = 1.0 + z2 / n;
   const double centre = (p + z2 / (2.0 * n)) / denominator;
   const double half = z / denominator * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
-  // Rounding can put an end a few ulps outside [0, 1] at 0 or n successes.
-  return ProportionInterval{std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // At 0 (n) successes the lower (upper) end is exactly 0 (1); rounding would leave it a few ulps
+  // off, possibly outside [0, 1].
+  const double low = successes == 0 ? 0.0 : std::max(0.0, centre - half);
+  const double high = successes == trials ? 1.0 : std::min(1.0, centre + half);
+  return ProportionInterval{low, high};
 }
 
 }  // namespace smoothbench

@@ -71,12 +71,9 @@ void summaryTable(const ClaimsEvaluation& evaluated, bool timing, std::string& m
 ClaimsSection claimsSection(const std::vector<ClaimDefinition>& claims,
                             const std::vector<ResultRow>& rows) {
   ClaimsSection section;
+  if (claims.empty()) return section;  // no claims file: no section, no files
   std::string& md = section.markdown;
   md += "## The paper's claims\n\n";
-  if (claims.empty()) {
-    md += "No claims were given (data/claims.json).\n\n";
-    return section;
-  }
   const ClaimsEvaluation evaluated = evaluateClaims(claims, rows);
   md +=
       "Each claim of data/claims.json is checked on every scenario with the rows it needs. "

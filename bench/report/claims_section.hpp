@@ -20,7 +20,8 @@
 namespace smoothbench {
 
 struct ClaimsSection {
-  std::string markdown;                                    // starts with "## The paper's claims"
+  /// Starts with "## The paper's claims"; empty (and no files) when there are no claims.
+  std::string markdown;
   std::vector<std::pair<std::string, std::string>> files;  // file name, content
 };
 

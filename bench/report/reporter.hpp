@@ -4,7 +4,9 @@
 // CSV files of every table; SVG figures (bench/report/svg_figure.hpp) under figures/.
 //
 // Files written into out_dir: report.md, <table id>.csv for every table definition (the sweep
-// too), paired.csv, failures.csv, figures/*.svg. Every file is written atomically (temporary file
+// too), paired.csv, failures.csv, figures/*.svg; with claims, claims.csv and
+// claim_evaluations.csv (bench/report/claims_section.hpp). Every file is written atomically
+// (temporary file
 // + rename), report.md last, so an interrupted report never replaces a good one half-written.
 //
 // Output is deterministic: the same ResultSet and tables give byte-identical files. The only date

@@ -1,5 +1,6 @@
 #include "bench/scenario/scenario_generator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -51,24 +52,116 @@ struct Box {
   double x_max, y_max, z_max;  // lower corner is the origin
 };
 
-std::string poseJson(const std::vector<double>& position, double yaw, double pitch, bool spatial) {
+// `speed` is written only when given (NaN: the chord default), so random-2d/3d files keep their
+// exact text.
+std::string poseJson(const std::vector<double>& position, double yaw, double pitch, bool spatial,
+                     double speed) {
   std::string out =
       "{\"position\": " + numberList(position) + ", \"yaw_deg\": " + formatNumber(yaw);
   if (spatial) out += ", \"pitch_deg\": " + formatNumber(pitch);
+  if (!std::isnan(speed)) out += ", \"speed\": " + formatNumber(speed);
   return out + "}";
+}
+
+// What one generated scenario draws.
+struct Draw {
+  std::vector<double> start, goal;
+  double start_yaw = 0, goal_yaw = 0, start_pitch = 0, goal_pitch = 0;
+  double start_speed = std::nan(""), goal_speed = std::nan("");  // NaN: the chord default
+  int degree = 0;
+};
+
+// random-2d / random-3d: the original sequence of draws (do not reorder: their files must stay
+// byte-identical).
+Draw drawRandom(PortableRandom& random, bool spatial) {
+  const Box box{10.0, 10.0, spatial ? 3.0 : 0.0};
+  const int dim = spatial ? 3 : 2;
+  const double min_distance = 2.0;
+  Draw draw;
+  draw.start.resize(dim);
+  draw.goal.resize(dim);
+  for (int attempt = 0;; ++attempt) {
+    const double limits[3] = {box.x_max, box.y_max, box.z_max};
+    double distance_squared = 0.0;
+    for (int k = 0; k < dim; ++k) {
+      draw.start[k] = roundTo(random.uniform(0.0, limits[k]), 0.001);
+      draw.goal[k] = roundTo(random.uniform(0.0, limits[k]), 0.001);
+      distance_squared += (draw.goal[k] - draw.start[k]) * (draw.goal[k] - draw.start[k]);
+    }
+    // Rejection keeps the poses apart; with these boxes it accepts ~85% of draws.
+    if (distance_squared >= min_distance * min_distance || attempt > 1000) break;
+  }
+  draw.start_yaw = roundTo(random.uniform(-180.0, 180.0), 0.01);
+  draw.goal_yaw = roundTo(random.uniform(-180.0, 180.0), 0.01);
+  draw.start_pitch = spatial ? roundTo(random.uniform(-20.0, 20.0), 0.01) : 0.0;
+  draw.goal_pitch = spatial ? roundTo(random.uniform(-20.0, 20.0), 0.01) : 0.0;
+  draw.degree = random.integer(5, 10);
+  return draw;
+}
+
+// An angle in degrees wrapped into [-180, 180).
+double wrapDegrees(double angle) {
+  return angle - 360.0 * std::floor((angle + 180.0) / 360.0);
+}
+
+// The planar families that make the claims bite (scenario_generator.hpp). The start is uniform in
+// the 10 m box with a uniform yaw; the goal is placed in the start's frame (forward f, left l).
+Draw drawShaped(const std::string& family, PortableRandom& random) {
+  constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180.0;
+  Draw draw;
+  draw.start = {roundTo(random.uniform(0.0, 10.0), 0.001),
+                roundTo(random.uniform(0.0, 10.0), 0.001)};
+  draw.start_yaw = roundTo(random.uniform(-180.0, 180.0), 0.01);
+  double forward = 0, left = 0, turn = 0;  // goal offset (m) and heading change (°)
+  if (family == "sharp-turn-2d") {
+    const double distance = random.uniform(2.0, 6.0);
+    const double bearing = random.uniform(-60.0, 60.0) * kRadiansPerDegree;
+    forward = distance * std::cos(bearing);
+    left = distance * std::sin(bearing);
+    turn = (random.unit() < 0.5 ? -1.0 : 1.0) * random.uniform(90.0, 150.0);
+  } else if (family == "u-turn-2d") {
+    forward = random.uniform(-1.0, 1.0);
+    left = (random.unit() < 0.5 ? -1.0 : 1.0) * random.uniform(1.0, 4.0);
+    turn = 180.0 + random.uniform(-10.0, 10.0);
+  } else if (family == "nearly-straight-2d") {
+    forward = random.uniform(3.0, 10.0);
+    left = random.uniform(-0.2, 0.2);
+    turn = random.uniform(-5.0, 5.0);
+  } else {  // high-speed-2d, low-speed-2d: goal at 2–10 m in any direction, any heading
+    const double distance = random.uniform(2.0, 10.0);
+    const double bearing = random.uniform(-180.0, 180.0) * kRadiansPerDegree;
+    forward = distance * std::cos(bearing);
+    left = distance * std::sin(bearing);
+    turn = random.uniform(-180.0, 180.0);
+  }
+  const double yaw = draw.start_yaw * kRadiansPerDegree;
+  draw.goal = {roundTo(draw.start[0] + forward * std::cos(yaw) - left * std::sin(yaw), 0.001),
+               roundTo(draw.start[1] + forward * std::sin(yaw) + left * std::cos(yaw), 0.001)};
+  draw.goal_yaw = roundTo(wrapDegrees(draw.start_yaw + turn), 0.01);
+  if (family == "high-speed-2d" || family == "low-speed-2d") {
+    const double chord = std::hypot(draw.goal[0] - draw.start[0], draw.goal[1] - draw.start[1]);
+    const bool high = family == "high-speed-2d";
+    draw.start_speed = roundTo(chord * random.uniform(high ? 2.0 : 0.2, high ? 4.0 : 0.5), 0.001);
+    draw.goal_speed = roundTo(chord * random.uniform(high ? 2.0 : 0.2, high ? 4.0 : 0.5), 0.001);
+  }
+  draw.degree = random.integer(5, 10);
+  return draw;
 }
 
 }  // namespace
 
 const std::vector<std::string>& scenarioFamilies() {
-  static const std::vector<std::string> families = {"random-2d", "random-3d"};
+  static const std::vector<std::string> families = {
+      "random-2d",          "random-3d",     "sharp-turn-2d", "u-turn-2d",
+      "nearly-straight-2d", "high-speed-2d", "low-speed-2d"};
   return families;
 }
 
 Expected<GeneratedScenario> generateScenario(const std::string& family, std::uint64_t seed,
                                              int index) {
   const bool spatial = family == "random-3d";
-  if (family != "random-2d" && !spatial) {
+  const auto& families = scenarioFamilies();
+  if (std::find(families.begin(), families.end(), family) == families.end()) {
     return Error{fmt::format("family '{}': unknown, the families are: {}", family,
                              fmt::join(scenarioFamilies(), ", "))};
   }
@@ -81,26 +174,8 @@ Expected<GeneratedScenario> generateScenario(const std::string& family, std::uin
   mixed ^= mixed >> 31;
   PortableRandom random(mixed);
 
-  const Box box{10.0, 10.0, spatial ? 3.0 : 0.0};
-  const int dim = spatial ? 3 : 2;
-  const double min_distance = 2.0;
-  std::vector<double> start(dim), goal(dim);
-  for (int attempt = 0;; ++attempt) {
-    const double limits[3] = {box.x_max, box.y_max, box.z_max};
-    double distance_squared = 0.0;
-    for (int k = 0; k < dim; ++k) {
-      start[k] = roundTo(random.uniform(0.0, limits[k]), 0.001);
-      goal[k] = roundTo(random.uniform(0.0, limits[k]), 0.001);
-      distance_squared += (goal[k] - start[k]) * (goal[k] - start[k]);
-    }
-    // Rejection keeps the poses apart; with these boxes it accepts ~85% of draws.
-    if (distance_squared >= min_distance * min_distance || attempt > 1000) break;
-  }
-  const double start_yaw = roundTo(random.uniform(-180.0, 180.0), 0.01);
-  const double goal_yaw = roundTo(random.uniform(-180.0, 180.0), 0.01);
-  const double start_pitch = spatial ? roundTo(random.uniform(-20.0, 20.0), 0.01) : 0.0;
-  const double goal_pitch = spatial ? roundTo(random.uniform(-20.0, 20.0), 0.01) : 0.0;
-  const int degree = random.integer(5, 10);
+  const bool random_family = family == "random-2d" || spatial;
+  const Draw draw = random_family ? drawRandom(random, spatial) : drawShaped(family, random);
 
   char suffix[32];
   std::snprintf(suffix, sizeof(suffix), "%04d", index);
@@ -116,9 +191,11 @@ Expected<GeneratedScenario> generateScenario(const std::string& family, std::uin
   text += "  \"name\": \"" + scenario.name + "\",\n";
   text += "  \"description\": \"generated by smoothbench generate --family " + family + " --seed " +
           std::to_string(seed) + " (scenario " + std::to_string(index) + ")\",\n";
-  text += "  \"degree\": " + std::to_string(degree) + ",\n";
-  text += "  \"start\": " + poseJson(start, start_yaw, start_pitch, spatial) + ",\n";
-  text += "  \"goal\": " + poseJson(goal, goal_yaw, goal_pitch, spatial) + ",\n";
+  text += "  \"degree\": " + std::to_string(draw.degree) + ",\n";
+  text += "  \"start\": " +
+          poseJson(draw.start, draw.start_yaw, draw.start_pitch, spatial, draw.start_speed) + ",\n";
+  text += "  \"goal\": " +
+          poseJson(draw.goal, draw.goal_yaw, draw.goal_pitch, spatial, draw.goal_speed) + ",\n";
   text += "  \"weights\": " + weights + ",\n";
   text += "  \"turning_radius\": 1,\n";
   if (spatial) text += "  \"max_climb_deg\": 15,\n";

@@ -6,6 +6,16 @@
 //             apart; yaw uniform in [−180°, 180°); degree uniform in 5..10; turning radius 1 m.
 //  random-3d  as random-2d with z uniform in [0, 3] m and pitch uniform in [−20°, 20°] at both
 //             ends; max climb 15°.
+// Planar families that make the paper's claims bite (data/claims.json). The start is uniform in
+// the 10 m box with a uniform yaw; the goal is placed in the start's frame (forward f along the
+// start heading, left l), its yaw is the start's plus a turn; speeds default to the chord:
+//  sharp-turn-2d       goal 2–6 m away at a bearing within ±60° of the heading, turn ±(90°–150°).
+//  u-turn-2d           f in [−1, 1] m, |l| in [1, 4] m (either side), turn 180° ± 10°.
+//  nearly-straight-2d  f in [3, 10] m, l in [−0.2, 0.2] m, turn within ±5°.
+//  high-speed-2d       goal 2–10 m away in any direction, any turn; both end speeds 2–4 × chord.
+//  low-speed-2d        as high-speed-2d with end speeds 0.2–0.5 × chord.
+// Goals may lie outside the box. random-2d and random-3d draw exactly as before these were added
+// (their files are unchanged).
 // Each scenario carries the weight settings kGeneratedWeights (w1 from 1 down to 0), speeds
 // default to the chord length. Numbers are rounded to 0.001 (positions, m) and 0.01 (angles, °)
 // so the files stay readable.

@@ -95,6 +95,9 @@ Expected<double> numberInRange(const JsonCursor& value, double low, double high,
   return *number;
 }
 
+constexpr std::string_view kKindRule =
+    "must be \"compare\", \"ratio\", \"maximum_near_end\" or \"shape_sensitivity\"";
+
 Expected<ClaimPredicate> parsePredicate(const JsonCursor& object) {
   if (!object.isObject()) return object.error("must be an object");
   auto kind =
@@ -155,8 +158,14 @@ Expected<ClaimPredicate> parsePredicate(const JsonCursor& object) {
                                 "must be a distance to an end in parameter units, in [0, 0.5]");
     if (!within) return Error{within.error()};
     predicate.within = *within;
+  } else if (*kind == "shape_sensitivity") {
+    predicate.kind = PredicateKind::kShapeSensitivity;
+    if (auto status = object.checkKeys({"kind", "a"}); !status) return Error{status.error()};
+    auto a = parseSelector(object.member("a"));
+    if (!a) return Error{a.error()};
+    predicate.a = *a;
   } else {
-    return object.member("kind").error("must be \"compare\", \"ratio\" or \"maximum_near_end\"");
+    return object.member("kind").error(kKindRule);
   }
   return predicate;
 }
@@ -248,6 +257,8 @@ std::string_view predicateKindName(PredicateKind kind) {
       return "ratio";
     case PredicateKind::kMaximumNearEnd:
       return "maximum_near_end";
+    case PredicateKind::kShapeSensitivity:
+      return "shape_sensitivity";
   }
   return "";
 }

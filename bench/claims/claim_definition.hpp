@@ -10,6 +10,11 @@
 //                     "at_most" (≤ bound) or "within" (|a/b − 1| ≤ bound);
 //   maximum_near_end  max_curvature_t of every row matching `a` lies within `within` of an end of
 //                     the parameter range [0, segments] (one curve: t ≤ within or t ≥ 1 − within).
+//   shape_sensitivity the rows matching `a` (one Bézier curve each, params w1 and w2 with w2 > 0,
+//                     paths from results.json) ordered by r = w1/w2: the control-point
+//                     displacement per unit of r (max_k |p_k(r_{i+1}) − p_k(r_i)| / (r_{i+1} −
+//                     r_i)) is smaller on the first interval (r near 0) than on the last (largest
+//                     r); needs three distinct ratios.
 //
 // A row selector names a solver (or several) and conditions on the row's params: a number (equal),
 // {"above": x} (> x) or {"below": x} (< x); params it does not name are free. It can also name the
@@ -42,7 +47,7 @@ struct RowSelector {
   std::string setting;  // "" = any; else the row's setting (table row label) must equal it
 };
 
-enum class PredicateKind { kCompare, kRatio, kMaximumNearEnd };
+enum class PredicateKind { kCompare, kRatio, kMaximumNearEnd, kShapeSensitivity };
 
 struct ClaimPredicate {
   PredicateKind kind = PredicateKind::kCompare;
@@ -73,7 +78,8 @@ Expected<std::vector<ClaimDefinition>> parseClaimDefinitions(std::string_view js
 /// Reads and parses `file`.
 Expected<std::vector<ClaimDefinition>> loadClaimDefinitions(const std::filesystem::path& file);
 
-std::string_view predicateKindName(PredicateKind kind);  // "compare", "ratio", "maximum_near_end"
+/// "compare", "ratio", "maximum_near_end", "shape_sensitivity".
+std::string_view predicateKindName(PredicateKind kind);
 /// A selector as text, e.g. "composite w1=0;w2=1" or "exact-bending|exact-length".
 std::string selectorText(const RowSelector& selector);
 

@@ -154,6 +154,60 @@ PredicateResult evaluateNearEnd(const ClaimPredicate& predicate,
   return conclude(std::move(outcomes), skipped, "max_curvature_t");
 }
 
+PredicateResult evaluateShapeSensitivity(const ClaimPredicate& predicate,
+                                         const std::vector<const ResultRow*>& rows) {
+  struct Setting {
+    double ratio;
+    const ResultRow* row;
+    const ControlPoints* points;
+  };
+  std::vector<Setting> settings;
+  for (const ResultRow* row : matching(predicate.a, rows)) {
+    if (row->status != "ok" || row->path.segments.size() != 1) continue;
+    const auto* bezier = std::get_if<BezierSegment>(&row->path.segments.front());
+    const auto params = parseParams(row->params);
+    if (!bezier || !params) continue;
+    const auto w1 = params->find("w1"), w2 = params->find("w2");
+    if (w1 == params->end() || w2 == params->end()) continue;
+    const double* a = std::get_if<double>(&w1->second);
+    const double* b = std::get_if<double>(&w2->second);
+    if (!a || !b || !(*b > 0)) continue;
+    settings.push_back({*a / *b, row, &bezier->curve.controlPoints()});
+  }
+  std::sort(settings.begin(), settings.end(),
+            [](const Setting& x, const Setting& y) { return x.ratio < y.ratio; });
+  settings.erase(std::unique(settings.begin(), settings.end(),
+                             [](const Setting& x, const Setting& y) { return x.ratio == y.ratio; }),
+                 settings.end());
+  const std::string what = "control-point displacement per unit w1/w2";
+  if (settings.size() < 3) {
+    return {ClaimVerdict::kNotApplicable,
+            fmt::format("{}: {} ok one-curve rows with distinct w1/w2 (w2 > 0), needs 3 (paths are "
+                        "in results.json only)",
+                        what, settings.size())};
+  }
+  for (const auto& setting : settings) {
+    if (setting.points->rows() != settings.front().points->rows() ||
+        setting.points->cols() != settings.front().points->cols()) {
+      return {ClaimVerdict::kNotApplicable, what + ": control polygons of different sizes"};
+    }
+  }
+  auto rate = [&](std::size_t i) {
+    const double displacement =
+        (*settings[i + 1].points - *settings[i].points).rowwise().norm().maxCoeff();
+    return displacement / (settings[i + 1].ratio - settings[i].ratio);
+  };
+  const double low = rate(0), high = rate(settings.size() - 2);
+  PredicateResult result;
+  result.verdict = low < high ? ClaimVerdict::kHolds : ClaimVerdict::kFails;
+  result.detail = fmt::format("{}: {} on w1/w2 in [{}, {}] {} {} on [{}, {}] ({})", what,
+                              number(low), number(settings[0].ratio), number(settings[1].ratio),
+                              low < high ? "<" : ">=", number(high),
+                              number(settings[settings.size() - 2].ratio),
+                              number(settings.back().ratio), low < high ? "holds" : "fails");
+  return result;
+}
+
 }  // namespace
 
 std::string_view claimVerdictName(ClaimVerdict verdict) {
@@ -199,9 +253,17 @@ ClaimEvaluation evaluateClaim(const ClaimDefinition& claim,
   bool any_not_applicable = false, any_fails = false;
   std::vector<std::string> clauses;
   for (const auto& predicate : claim.predicates) {
-    const PredicateResult result = predicate.kind == PredicateKind::kMaximumNearEnd
-                                       ? evaluateNearEnd(predicate, rows)
-                                       : evaluatePairs(predicate, rows);
+    PredicateResult result;
+    switch (predicate.kind) {
+      case PredicateKind::kMaximumNearEnd:
+        result = evaluateNearEnd(predicate, rows);
+        break;
+      case PredicateKind::kShapeSensitivity:
+        result = evaluateShapeSensitivity(predicate, rows);
+        break;
+      default:
+        result = evaluatePairs(predicate, rows);
+    }
     any_not_applicable |= result.verdict == ClaimVerdict::kNotApplicable;
     any_fails |= result.verdict == ClaimVerdict::kFails;
     clauses.push_back(result.detail);

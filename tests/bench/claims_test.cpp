@@ -223,6 +223,36 @@ TEST(ClaimPredicates, MaximumNearAnEnd) {
   EXPECT_EQ(verdict(near_end, {chain}), ClaimVerdict::kHolds);
 }
 
+// A composite row whose path is one cubic with control points (0,0), (1, h), (2, h), (3, 0).
+ResultRow curveRow(const std::string& params, double h) {
+  ResultRow r = row("s", "composite", params, 3.0, 1.0);
+  ControlPoints points(4, 2);
+  points << 0, 0, 1, h, 2, h, 3, 0;
+  r.path.segments.push_back(BezierSegment{BezierCurve(points)});
+  return r;
+}
+
+TEST(ClaimPredicates, ShapeSensitivityAlongTheWeightRatio) {
+  const auto claim = claimFrom(R"([{"kind": "shape_sensitivity", "a": {"solver": "composite"}}])");
+  // w1/w2 = 0, 0.5, 1 (and w2 = 0, excluded): displacements 0.05 then 0.2, i.e. 0.1 then 0.4 per
+  // unit of ratio: more sensitive at the larger ratio.
+  std::vector<ResultRow> rows = {curveRow("w1=0;w2=1", 1.0), curveRow("w1=1;w2=2", 1.05),
+                                 curveRow("w1=1;w2=1", 1.25), curveRow("w1=1;w2=0", 9.0)};
+  const auto holds = evaluateClaim(claim, pointers(rows));
+  EXPECT_EQ(holds.verdict, ClaimVerdict::kHolds) << holds.detail;
+  EXPECT_NE(holds.detail.find("0.1 on w1/w2 in [0, 0.5] < 0.4 on [0.5, 1]"), std::string::npos)
+      << holds.detail;
+  // The same shapes in the other order: most sensitive near 0.
+  rows[1] = curveRow("w1=1;w2=2", 1.2);
+  EXPECT_EQ(verdict(claim, rows), ClaimVerdict::kFails);
+  // Two ratios are not enough; a row not ok does not count.
+  rows[2].status = "not_converged";
+  EXPECT_EQ(verdict(claim, rows), ClaimVerdict::kNotApplicable);
+  // Paths are in results.json only: rows read from results.csv have none.
+  for (auto& r : rows) r.path.segments.clear();
+  EXPECT_EQ(verdict(claim, rows), ClaimVerdict::kNotApplicable);
+}
+
 TEST(ClaimPredicates, AClaimIsTheConjunctionOfItsPredicates) {
   const auto claim = claimFrom(R"([
       {"kind": "compare", "metric": "length", "relation": "less", "a": )" +
@@ -317,7 +347,7 @@ TEST(ClaimDefinitions, TheCommittedClaimsFileLoads) {
     evaluated += claim.needs.empty() ? 1 : 0;
     timing += claim.depends_on_timing ? 1 : 0;
   }
-  EXPECT_GE(evaluated, 5);  // claims (1), (2), (3), (6), (7)
+  EXPECT_GE(evaluated, 6);  // claims (1), (2), (3), (4), (6), (7)
   EXPECT_EQ(timing, 1);     // (6)
 }
 

@@ -9,8 +9,10 @@
 #   plan               a scenario's `plan` block turned into waypoints (OMPL's RRTstar)
 #   results   -> io, measure     rows, the results schema, results.csv/json, compare, merge
 #   tables    -> results         table definitions (data/tables)
+#   claims    -> results         the paper's claims as data (data/claims.json), evaluated per
+#                                scenario and summarized per family with Wilson intervals
 #   run       -> tables, plan    work list, measuring a solve into a row, quality and timing passes
-#   report    -> tables          report.md, table CSVs, figures, comparing two reports
+#   report    -> tables, claims  report.md, table CSVs, figures, comparing two reports
 #   cli, microbench  (executables) -> run, report, scenario, and baselines/
 #
 # Every library stands on solvers/ only below it. No library here links baselines/: the
@@ -22,6 +24,7 @@ add_subdirectory(scenario)
 add_subdirectory(plan)
 add_subdirectory(results)
 add_subdirectory(tables)
+add_subdirectory(claims)
 add_subdirectory(run)
 add_subdirectory(report)
 add_subdirectory(cli)

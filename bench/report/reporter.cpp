@@ -11,6 +11,7 @@
 #include "bench/io/csv.hpp"
 #include "bench/io/median.hpp"
 #include "bench/report/section6_report.hpp"
+#include "bench/report/claims_section.hpp"
 #include "bench/report/svg_figure.hpp"
 #include "bench/results/result_schema.hpp"
 
@@ -517,7 +518,8 @@ std::string formatReportNumber(const std::optional<double>& value) {
 }
 
 Status writeReport(const ResultSet& results, const std::vector<TableDefinition>& tables,
-                   const std::filesystem::path& out_dir) {
+                   const std::filesystem::path& out_dir,
+                   const std::vector<ClaimDefinition>& claims) {
   Output output;
   std::string md;
   writeHeader(results.header, md);
@@ -542,6 +544,9 @@ Status writeReport(const ResultSet& results, const std::vector<TableDefinition>&
   }
   if (!any_sweep) md += "No sweep table was defined.\n\n";
   writeSection6Report(results.rows, output.files, md);
+  const ClaimsSection claims_section = claimsSection(claims, results.rows);
+  md += claims_section.markdown;
+  for (const auto& [name, content] : claims_section.files) output.add(name, content);
   writeFailures(results, output, md);
 
   for (const auto& [relative, content] : output.files) {

@@ -4,7 +4,9 @@
 // CSV files of every table; SVG figures (bench/report/svg_figure.hpp) under figures/.
 //
 // Files written into out_dir: report.md, <table id>.csv for every table definition (the sweep
-// too), paired.csv, failures.csv, figures/*.svg. Every file is written atomically (temporary file
+// too), paired.csv, failures.csv, figures/*.svg; with claims, claims.csv and
+// claim_evaluations.csv (bench/report/claims_section.hpp). Every file is written atomically
+// (temporary file
 // + rename), report.md last, so an interrupted report never replaces a good one half-written.
 //
 // Output is deterministic: the same ResultSet and tables give byte-identical files. The only date
@@ -23,14 +25,17 @@
 #include <string>
 #include <vector>
 
+#include "bench/claims/claim_definition.hpp"
 #include "bench/results/results.hpp"
 #include "bench/tables/table_definition.hpp"
 #include "solvers/expected.hpp"
 
 namespace smoothbench {
 
+/// `claims` (data/claims.json) give the claims section (bench/report/claims_section.hpp).
 Status writeReport(const ResultSet& results, const std::vector<TableDefinition>& tables,
-                   const std::filesystem::path& out_dir);
+                   const std::filesystem::path& out_dir,
+                   const std::vector<ClaimDefinition>& claims = {});
 
 /// Number as shown in report.md: 4 significant digits ("6.303", "0.1797", "1.2e+05"), "—" when
 /// absent or not finite.

@@ -17,6 +17,7 @@
 #include "bench/cli/run_output.hpp"
 #include "bench/run/run_header.hpp"
 #include "bench/run/runner.hpp"
+#include "bench/run/worker_pool.hpp"
 #include "bench/scenario/corpus.hpp"
 #include "solvers/parameters.hpp"
 #include "solvers/solver_registry.hpp"
@@ -37,6 +38,9 @@ struct RunCommandOptions {
   double min_time_ms = 2.0;
   int jobs = 1;
   std::string shard;
+  std::string isolate = "on";
+  double solve_timeout_s = 300.0;
+  long solve_memory_mb = -1;  // -1: the default, half the machine's memory
 };
 
 // A progress line on stderr, rewritten in place at most every 0.2 s; silent when stderr is not a
@@ -72,6 +76,10 @@ int runRun(const RunCommandOptions& options) {
   run.repetitions = options.repetitions;
   run.min_time_ms = options.min_time_ms;
   run.jobs = options.jobs;
+  run.isolate = options.isolate == "on";
+  run.solve_timeout_s = options.solve_timeout_s;
+  run.solve_memory_mb =
+      options.solve_memory_mb < 0 ? defaultWorkerMemoryMb() : options.solve_memory_mb;
   if (!options.shard.empty()) {
     if (auto status = parseShard(options.shard, run.shard_index, run.shard_count); !status) {
       reportError(kCommand, status.error());
@@ -163,8 +171,26 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       ->add_option("--min-time-ms", options->min_time_ms,
                    "Minimum measured time per row, milliseconds (default 2)")
       ->check(CLI::NonNegativeNumber);
-  command->add_option("--jobs", options->jobs, "Threads of the quality pass (timing is serial)")
+  command
+      ->add_option("--jobs", options->jobs,
+                   "Worker processes (--isolate on) or threads (off) of the quality pass; timing "
+                   "is serial")
       ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--isolate", options->isolate,
+                   "on (default): each solve in a worker process, so a crash, hang or memory "
+                   "blow-up is a result row; off: in this process (for debugging)")
+      ->check(CLI::IsMember({"on", "off"}));
+  command
+      ->add_option("--solve-timeout", options->solve_timeout_s,
+                   "SECONDS of wall time for one solve and its measurement (isolated; default "
+                   "300), then the row is time_limit")
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--solve-memory-mb", options->solve_memory_mb,
+                   "MB of address space of a worker process (isolated; default half the "
+                   "machine's memory; 0 = no limit), then the row is memory_limit")
+      ->check(CLI::NonNegativeNumber);
   command->add_option("--shard", options->shard,
                       "K/N: run only scenarios whose index (in name order) is K-1 mod N");
   command->callback([options, &exit_code] { exit_code = runRun(*options); });

@@ -338,7 +338,9 @@ const std::vector<StatusMeaning>& resultStatuses() {
       {statusName(SolveStatus::kNotConverged),
        "an iterative method stopped without meeting its tolerance"},
       {statusName(SolveStatus::kIterationLimit), "the iteration or evaluation limit was reached"},
-      {statusName(SolveStatus::kTimeLimit), "the time limit was reached"},
+      {statusName(SolveStatus::kTimeLimit),
+       "the time limit was reached: the solver's own, or (isolated run) --solve-timeout, when "
+       "the worker process was killed"},
       {statusName(SolveStatus::kUnsupported), "the solver cannot handle this kind of problem"},
       {statusName(SolveStatus::kNumericalFailure),
        "NaN or infinity met, or an internal numerical breakdown"},
@@ -346,6 +348,12 @@ const std::vector<StatusMeaning>& resultStatuses() {
       {"inaccurate_metric",
        "the path is the solver's answer, but a metric could not be computed to its stated "
        "accuracy (the message says which and why); the values are kept, not vouched for"},
+      {"crashed",
+       "isolated run: the worker process solving or measuring this row died (a signal such as "
+       "SIGSEGV or SIGABRT, or an exit); the message names the signal or the exit code"},
+      {"memory_limit",
+       "isolated run: the worker process passed --solve-memory-mb (an allocation failed, or its "
+       "resident size went over) and was ended"},
       {"error",
        "the harness could not use the answer: the solver said ok but the path is malformed or "
        "non-finite, a metric is NaN, measuring threw, or a derived parameter could not be "

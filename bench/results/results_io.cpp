@@ -235,6 +235,20 @@ Expected<ResultSet> parseResultsJson(std::string_view text, const std::string& s
   return results;
 }
 
+std::string formatResultRowJson(const ResultRow& row) {
+  return dumpCompact(rowToJson(row));
+}
+
+Expected<ResultRow> parseResultRowJson(std::string_view text, const std::string& source) {
+  auto document = parseJsonDocument(text, source);
+  if (!document) return Error{document.error()};
+  ResultRow row;
+  if (auto status = rowFromJson(JsonCursor(*document, source), row); !status) {
+    return Error{status.error()};
+  }
+  return row;
+}
+
 Status writeResultFiles(const std::filesystem::path& directory, const ResultSet& results) {
   if (auto status = writeFileAtomically(directory / "results.csv", formatResultsCsv(results.rows));
       !status) {

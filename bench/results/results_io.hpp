@@ -33,6 +33,11 @@ Expected<ResultSet> parseResultsCsv(std::string_view text, const std::string& so
 std::string formatResultsJson(const ResultSet& results);
 Expected<ResultSet> parseResultsJson(std::string_view text, const std::string& source);
 
+/// One row as a line of results.json (no newline), and back: parsing gives the exact row again
+/// (what the worker processes of an isolated run send to the runner, and the run journal holds).
+std::string formatResultRowJson(const ResultRow& row);
+Expected<ResultRow> parseResultRowJson(std::string_view text, const std::string& source);
+
 /// Writes <directory>/results.csv and <directory>/results.json, each atomically.
 Status writeResultFiles(const std::filesystem::path& directory, const ResultSet& results);
 /// Reads <directory>/results.json (or the file itself when `location` is a file).

@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <mutex>
 #include <thread>
 
+#include "bench/results/results_io.hpp"
 #include "bench/run/measure_result.hpp"
 #include "bench/run/pass_progress.hpp"
+#include "bench/run/worker_pool.hpp"
 
 namespace smoothbench {
 namespace {
@@ -63,27 +66,116 @@ bool resolveDerived(WorkItem& item, const WorkList& work, const std::vector<Resu
   return false;
 }
 
+// Resolves the parameters of an item about to be solved into item.values; false (with the item's
+// invalid_input row made) when they break a rule of the solver.
+bool prepareItem(WorkItem& item, const WorkList& work) {
+  const Solver& solver = *work.solvers[item.solver];
+  auto values = resolveParams(solver.parameters(), item.setting);
+  if (values) {
+    item.values = std::move(*values);
+    return true;
+  }
+  const Problem& problem = *work.scenarios[item.scenario];
+  item.row = identityRow(solver, problem, formatParams(item.setting), item.label);
+  item.row->status = std::string(statusName(SolveStatus::kInvalidInput));
+  item.row->message = values.error();
+  return false;
+}
+
+// Solves a prepared item and measures the answer into its row (in this process).
 void solveItem(WorkItem& item, const WorkList& work) {
   const Solver& solver = *work.solvers[item.solver];
   const Problem& problem = *work.scenarios[item.scenario];
   ResultRow row = identityRow(solver, problem, formatParams(item.setting), item.label);
-  auto values = resolveParams(solver.parameters(), item.setting);
-  if (!values) {
-    row.status = std::string(statusName(SolveStatus::kInvalidInput));
-    row.message = values.error();
-    item.row = std::move(row);
-    return;
+  item.row = measureResult(problem, solver.solve(problem, *item.values), std::move(row));
+}
+
+bool stopRequested(const RunOptions& options) {
+  return options.stop != nullptr && options.stop->load();
+}
+
+// The items solved in this process, on up to options.jobs threads. A solver that may not run
+// concurrently has its own lock: a worker that finds it taken defers the item instead of
+// waiting, and the deferred items run afterwards.
+void solveInProcess(WorkList& work, const std::vector<std::size_t>& items,
+                    const RunOptions& options, PassProgress& counter,
+                    std::vector<std::mutex>& solver_locks, const RowFinished& row_finished) {
+  std::vector<std::size_t> deferred;
+  std::mutex deferred_mutex;
+  std::mutex finished_mutex;
+  const auto run = [&](std::size_t i, bool may_defer) {
+    if (stopRequested(options)) return;
+    WorkItem& item = work.items[i];
+    std::unique_lock<std::mutex> exclusive;
+    if (options.jobs > 1 && !mayRunConcurrently(*work.solvers[item.solver])) {
+      exclusive = may_defer
+                      ? std::unique_lock<std::mutex>(solver_locks[item.solver], std::try_to_lock)
+                      : std::unique_lock<std::mutex>(solver_locks[item.solver]);
+      if (!exclusive.owns_lock()) {
+        std::lock_guard<std::mutex> lock(deferred_mutex);
+        deferred.push_back(i);
+        return;
+      }
+    }
+    solveItem(item, work);
+    counter.rowDone();
+    if (row_finished) {
+      std::lock_guard<std::mutex> lock(finished_mutex);
+      row_finished("quality", *item.row);
+    }
+  };
+  runParallel(items.size(), options.jobs, [&](std::size_t b) { run(items[b], true); });
+  std::sort(deferred.begin(), deferred.end());
+  const std::vector<std::size_t> waiting = std::move(deferred);
+  runParallel(waiting.size(), options.jobs, [&](std::size_t b) { run(waiting[b], false); });
+}
+
+// The items solved in worker processes, up to options.jobs at a time. The pool is made for this
+// call, so its workers are forked after the items' settings are known.
+void solveIsolated(WorkList& work, const std::vector<std::size_t>& items, const RunOptions& options,
+                   PassProgress& counter, const RowFinished& row_finished) {
+  WorkerPool pool(options.jobs, {options.solve_timeout_s, options.solve_memory_mb},
+                  [&work](std::string_view request) {
+                    WorkItem& item = work.items[std::stoul(std::string(request))];
+                    solveItem(item, work);
+                    return formatResultRowJson(*item.row);
+                  });
+  std::size_t next = 0;
+  while ((next < items.size() || pool.busyWorkers() > 0) && !stopRequested(options)) {
+    for (; next < items.size() && pool.hasIdleWorker(); ++next) {
+      pool.submit(items[next], std::to_string(items[next]));
+    }
+    for (const Completion& done : pool.wait(std::chrono::milliseconds(100))) {
+      WorkItem& item = work.items[done.task];
+      const Solver& solver = *work.solvers[item.solver];
+      const Problem& problem = *work.scenarios[item.scenario];
+      if (done.status.empty()) {
+        auto row = parseResultRowJson(done.reply, "the worker's answer");
+        if (row) {
+          item.row = std::move(*row);
+        } else {
+          item.row = identityRow(solver, problem, formatParams(item.setting), item.label);
+          item.row->status = "crashed";
+          item.row->message = "the worker's answer could not be read: " + row.error();
+        }
+      } else {
+        item.row = identityRow(solver, problem, formatParams(item.setting), item.label);
+        item.row->status = done.status;
+        item.row->message = done.message + " while solving and measuring";
+      }
+      counter.rowDone();
+      if (row_finished) row_finished("quality", *item.row);
+    }
   }
-  item.row = measureResult(problem, solver.solve(problem, *values), std::move(row));
-  item.values = std::move(*values);
 }
 
 }  // namespace
 
-void runQualityPass(WorkList& work, int jobs, const RunProgress& progress) {
+void runQualityPass(WorkList& work, const RunOptions& options, const RunProgress& progress,
+                    const RowFinished& row_finished) {
   PassProgress counter(progress, "quality", work.expectedRows());
   std::vector<std::mutex> solver_locks(work.solvers.size());
-  for (int level = 0; level <= work.max_level; ++level) {
+  for (int level = 0; level <= work.max_level && !stopRequested(options); ++level) {
     const std::vector<ResultRow> finished =
         level == 0 ? std::vector<ResultRow>{} : finishedRows(work);
     std::vector<std::size_t> batch;
@@ -102,35 +194,22 @@ void runQualityPass(WorkList& work, int jobs, const RunProgress& progress) {
         }
         if (!resolved) {
           counter.rowDone();
+          if (row_finished) row_finished("quality", *item.row);
           continue;
         }
       }
+      if (!prepareItem(item, work)) {
+        counter.rowDone();
+        if (row_finished) row_finished("quality", *item.row);
+        continue;
+      }
       batch.push_back(i);
     }
-    // A solver that may not run concurrently has its own lock. A worker that finds it taken
-    // defers the item instead of waiting, and the deferred items run afterwards.
-    std::vector<std::size_t> deferred;
-    std::mutex deferred_mutex;
-    const auto run = [&](std::size_t i, bool may_defer) {
-      WorkItem& item = work.items[i];
-      std::unique_lock<std::mutex> exclusive;
-      if (jobs > 1 && !mayRunConcurrently(*work.solvers[item.solver])) {
-        exclusive = may_defer
-                        ? std::unique_lock<std::mutex>(solver_locks[item.solver], std::try_to_lock)
-                        : std::unique_lock<std::mutex>(solver_locks[item.solver]);
-        if (!exclusive.owns_lock()) {
-          std::lock_guard<std::mutex> lock(deferred_mutex);
-          deferred.push_back(i);
-          return;
-        }
-      }
-      solveItem(item, work);
-      counter.rowDone();
-    };
-    runParallel(batch.size(), jobs, [&](std::size_t b) { run(batch[b], true); });
-    std::sort(deferred.begin(), deferred.end());
-    const std::vector<std::size_t> waiting = std::move(deferred);
-    runParallel(waiting.size(), jobs, [&](std::size_t b) { run(waiting[b], false); });
+    if (options.isolate) {
+      solveIsolated(work, batch, options, counter, row_finished);
+    } else {
+      solveInProcess(work, batch, options, counter, solver_locks, row_finished);
+    }
   }
 }
 

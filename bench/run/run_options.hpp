@@ -1,12 +1,14 @@
 // What a bench run is asked to do, and how it reports progress.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "bench/results/results.hpp"
 #include "bench/tables/table_definition.hpp"
 
 namespace smoothbench {
@@ -25,6 +27,18 @@ struct RunOptions {
   int shard_count = 1;
   /// Table definitions whose rows are added to the work list.
   std::vector<TableDefinition> tables;
+  /// Solves (and their measurement) in worker processes (bench/run/worker_pool.hpp): a crash,
+  /// a solve past `solve_timeout_s` or over `solve_memory_mb` becomes a row with status crashed,
+  /// time_limit or memory_limit. Off: in the runner's own process (threads for `jobs`), where
+  /// neither limit applies. The caller must not have started threads when isolation is on.
+  bool isolate = false;
+  /// Wall time of one solve and its measurement in a worker, seconds (> 0).
+  double solve_timeout_s = 300.0;
+  /// Address space of a worker process, MiB; 0 = no limit.
+  long solve_memory_mb = 0;
+  /// When set and true, the run stops as soon as it can: no new solve starts, running workers are
+  /// killed, rows not finished are left out (RunOutput::interrupted). Set from a signal handler.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// Called as rows finish; `phase` is "quality" or "timing", `done` and `total` count result rows
@@ -32,5 +46,10 @@ struct RunOptions {
 /// duplicate; timing: the ok rows). Calls are serialized.
 using RunProgress =
     std::function<void(std::string_view phase, std::size_t done, std::size_t total)>;
+
+/// Called with each row as it is finished: phase "quality" when the quality pass has made it,
+/// "timing" when the timing pass has filled its timing columns (or changed its status: a worker
+/// that died while the row was timed). Calls are serialized.
+using RowFinished = std::function<void(std::string_view phase, const ResultRow& row)>;
 
 }  // namespace smoothbench

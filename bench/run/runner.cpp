@@ -1,7 +1,9 @@
 #include "bench/run/runner.hpp"
 
 #include "bench/run/quality_pass.hpp"
+#include "bench/run/timing_pass.hpp"
 #include "bench/run/work_list.hpp"
+#include "solvers/parameters.hpp"
 
 namespace smoothbench {
 namespace {
@@ -16,20 +18,26 @@ Status checkOptions(const RunOptions& options) {
   if (options.repetitions < 0) {
     return Error{"--repetitions " + std::to_string(options.repetitions) + ": must be >= 0"};
   }
+  if (!(options.solve_timeout_s > 0.0)) {
+    return Error{"--solve-timeout " + formatNumber(options.solve_timeout_s) + ": must be > 0"};
+  }
+  if (options.solve_memory_mb < 0) {
+    return Error{"--solve-memory-mb " + std::to_string(options.solve_memory_mb) +
+                 ": must be >= 0 (0: no limit)"};
+  }
   return okStatus();
 }
 
 }  // namespace
 
 Expected<RunOutput> runBench(const SolverRegistry& registry, const std::vector<Problem>& scenarios,
-                             const RunOptions& options, const RunProgress& progress) {
+                             const RunOptions& options, const RunProgress& progress,
+                             const RowFinished& row_finished) {
   if (auto status = checkOptions(options); !status) return Error{status.error()};
   auto work = buildWorkList(registry, scenarios, options);
   if (!work) return Error{work.error()};
-  runQualityPass(*work, options.jobs, progress);
-  if (options.repetitions > 0) {
-    runTimingPass(*work, options.repetitions, options.min_time_ms, progress);
-  }
+  runQualityPass(*work, options, progress, row_finished);
+  if (options.repetitions > 0) runTimingPass(*work, options, progress, row_finished);
   RunOutput output;
   output.notes = std::move(work->notes);
   for (auto& item : work->items) {

@@ -10,9 +10,13 @@
 // one that returns a non-finite or malformed path, or a metric computation that throws, gives a
 // row with status "error" and a message saying what happened; the run goes on. An ok path with a
 // metric that could not be computed to its stated accuracy (PathMetrics::inaccuracy) gets the
-// status "inaccurate_metric", its metric values kept, and that explanation as message. There is no
-// process isolation: a solver that crashes the process or never returns stops the run; each
-// solver's own limits (max_time, max_iterations parameters) bound a solve.
+// status "inaccurate_metric", its metric values kept, and that explanation as message.
+// With options.isolate, solves and their measurement run in worker processes
+// (bench/run/worker_pool.hpp): a solver that crashes the process (any signal, abort), runs past
+// options.solve_timeout_s or over options.solve_memory_mb gives a row with status crashed,
+// time_limit or memory_limit and the run goes on with a fresh worker; every other row is the one
+// an in-process run makes. In process (isolate false), a solver that crashes or never returns
+// stops the run, and only each solver's own limits (max_time, max_iterations) bound a solve.
 #pragma once
 
 #include <string>
@@ -38,6 +42,7 @@ struct RunOutput {
 /// Runs the work list. Errors (before anything runs): bad options (shard, jobs, repetitions), an
 /// unknown solver name, a table that fails validateTableDefinition.
 Expected<RunOutput> runBench(const SolverRegistry& registry, const std::vector<Problem>& scenarios,
-                             const RunOptions& options, const RunProgress& progress = {});
+                             const RunOptions& options, const RunProgress& progress = {},
+                             const RowFinished& row_finished = {});
 
 }  // namespace smoothbench

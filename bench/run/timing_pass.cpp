@@ -2,11 +2,18 @@
 
 #include <benchmark/benchmark.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <optional>
 
 #include "bench/io/median.hpp"
 #include "bench/run/pass_progress.hpp"
+#include "bench/run/worker_pool.hpp"
 
 namespace smoothbench {
 namespace {
@@ -24,6 +31,7 @@ struct TimedRow {
   long batch = 1;
   std::vector<double> per_solve_us;
   double measured_seconds = 0.0;
+  bool failed = false;  // its worker died: no timing
 };
 
 double batchSeconds(const TimedRow& row) {
@@ -35,6 +43,48 @@ double batchSeconds(const TimedRow& row) {
   }
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
+
+// Times batches, in this process or in a worker process; a batch whose worker died ends its row's
+// timing with the death's status.
+class BatchTimer {
+ public:
+  BatchTimer(std::vector<TimedRow>& rows, const RunOptions& options) {
+    if (!options.isolate) return;
+    pool_ = std::make_unique<WorkerPool>(
+        1, WorkerLimits{options.solve_timeout_s, options.solve_memory_mb},
+        [&rows](std::string_view request) {
+          std::size_t index = 0;
+          long batch = 1;
+          std::sscanf(std::string(request).c_str(), "%zu %ld", &index, &batch);
+          TimedRow& row = rows[index];
+          row.batch = batch;
+          return fmt::format("{:a}", batchSeconds(row));
+        });
+  }
+
+  /// Seconds of one batch of rows[index]; empty when the worker died (the row's status is then
+  /// changed, its metrics dropped, and the row is not timed further).
+  std::optional<double> seconds(std::vector<TimedRow>& rows, std::size_t index) {
+    TimedRow& row = rows[index];
+    if (!pool_) return batchSeconds(row);
+    pool_->submit(index, fmt::format("{} {}", index, row.batch));
+    for (;;) {
+      for (const Completion& done : pool_->wait(std::chrono::milliseconds(100))) {
+        if (done.status.empty()) return std::strtod(done.reply.c_str(), nullptr);
+        ResultRow& result = *row.item->row;
+        result.status = done.status;
+        result.message =
+            done.message + " while being timed (its one solve in the quality pass had status ok)";
+        result.metrics.reset();
+        row.failed = true;
+        return std::nullopt;
+      }
+    }
+  }
+
+ private:
+  std::unique_ptr<WorkerPool> pool_;
+};
 
 }  // namespace
 
@@ -49,11 +99,12 @@ SolveTiming summarizeSamples(std::vector<double> per_solve_us) {
   return timing;
 }
 
-void runTimingPass(WorkList& work, int repetitions, double min_time_ms,
-                   const RunProgress& progress) {
+void runTimingPass(WorkList& work, const RunOptions& options, const RunProgress& progress,
+                   const RowFinished& row_finished) {
   std::vector<TimedRow> rows;
   for (auto& item : work.items) {
     if (item.dropped || !item.row || !item.values || item.row->status != "ok") continue;
+    if (item.row->repetitions > 0) continue;  // timed before (a resumed run)
     TimedRow row;
     row.item = &item;
     row.solver = work.solvers[item.solver];
@@ -61,23 +112,43 @@ void runTimingPass(WorkList& work, int repetitions, double min_time_ms,
     rows.push_back(std::move(row));
   }
   PassProgress counter(progress, "timing", rows.size());
+  BatchTimer timer(rows, options);
+  const auto stopped = [&] { return options.stop != nullptr && options.stop->load(); };
+  const auto give_up = [&](TimedRow& row) {
+    counter.rowDone();
+    if (row_finished) row_finished("timing", *row.item->row);
+  };
   // Warm-up and calibration in one: double each row's batch until a batch is long enough to time.
-  for (auto& row : rows) {
-    while (batchSeconds(row) < kMinSampleSeconds && row.batch < kMaxBatch) row.batch *= 2;
+  for (std::size_t r = 0; r < rows.size() && !stopped(); ++r) {
+    for (;;) {
+      const auto seconds = timer.seconds(rows, r);
+      if (!seconds) {
+        give_up(rows[r]);
+        break;
+      }
+      if (*seconds >= kMinSampleSeconds || rows[r].batch >= kMaxBatch) break;
+      rows[r].batch *= 2;
+    }
   }
-  const auto min_samples = static_cast<std::size_t>(std::max(repetitions, 1));
-  const double min_seconds = std::max(0.0, min_time_ms) * 1e-3;
+  const auto min_samples = static_cast<std::size_t>(std::max(options.repetitions, 1));
+  const double min_seconds = std::max(0.0, options.min_time_ms) * 1e-3;
   const auto finished = [&](const TimedRow& row) {
-    return row.per_solve_us.size() >= min_samples && row.measured_seconds >= min_seconds;
+    return row.failed ||
+           (row.per_solve_us.size() >= min_samples && row.measured_seconds >= min_seconds);
   };
   // Rounds: one sample of every unfinished row, in work-list order.
-  for (bool any_left = !rows.empty(); any_left;) {
+  for (bool any_left = !rows.empty(); any_left && !stopped();) {
     any_left = false;
-    for (auto& row : rows) {
+    for (std::size_t r = 0; r < rows.size() && !stopped(); ++r) {
+      TimedRow& row = rows[r];
       if (finished(row)) continue;
-      const double seconds = batchSeconds(row);
-      row.measured_seconds += seconds;
-      row.per_solve_us.push_back(seconds * 1e6 / static_cast<double>(row.batch));
+      const auto seconds = timer.seconds(rows, r);
+      if (!seconds) {
+        give_up(row);
+        continue;
+      }
+      row.measured_seconds += *seconds;
+      row.per_solve_us.push_back(*seconds * 1e6 / static_cast<double>(row.batch));
       if (finished(row)) {
         const SolveTiming timing = summarizeSamples(row.per_solve_us);
         ResultRow& result = *row.item->row;
@@ -86,6 +157,7 @@ void runTimingPass(WorkList& work, int repetitions, double min_time_ms,
         result.time_max_us = timing.max_us;
         result.repetitions = timing.samples;
         counter.rowDone();
+        if (row_finished) row_finished("timing", result);
       } else {
         any_left = true;
       }

@@ -35,9 +35,13 @@ struct SolveTiming {
 /// Median, minimum, maximum and count of per-solve sample times (microseconds; non-empty).
 SolveTiming summarizeSamples(std::vector<double> per_solve_us);
 
-/// Times every ok row of `work` that was solved (item.values) and stores the timing columns.
-/// `repetitions` >= 1.
-void runTimingPass(WorkList& work, int repetitions, double min_time_ms,
-                   const RunProgress& progress);
+/// Times every ok row of `work` that was solved (item.values) and not yet timed (repetitions 0),
+/// and stores the timing columns; options.repetitions >= 1. Isolated (options.isolate), the
+/// batches run in one worker process (bench/run/worker_pool.hpp), timed there by the same loop,
+/// the parent waiting meanwhile; --solve-timeout then bounds one batch. A worker that dies while
+/// a row is timed changes that row's status (crashed, time_limit, memory_limit; metrics dropped)
+/// and the row is not timed further.
+void runTimingPass(WorkList& work, const RunOptions& options, const RunProgress& progress,
+                   const RowFinished& row_finished);
 
 }  // namespace smoothbench

@@ -38,6 +38,10 @@ std::string pathDefect(const Path& path, const Problem& problem) {
     if (const auto* bezier = std::get_if<BezierSegment>(&segment)) {
       const auto& points = bezier->curve.controlPoints();
       if (points.rows() < 2) return where + " has fewer than 2 control points";
+      if (points.rows() > kMaxDegree + 1) {
+        return fmt::format("{} has {} control points, more than degree {} allows", where,
+                           points.rows(), kMaxDegree);
+      }
       if (!points.allFinite()) return where + " has a non-finite control point";
     } else if (const auto* arc = std::get_if<ArcSegment>(&segment)) {
       if (!arc->center.allFinite() || !std::isfinite(arc->radius) ||
@@ -70,6 +74,10 @@ ResultRow measureResult(const Problem& problem, Result result, ResultRow row) {
   if (row.status != statusName(SolveStatus::kOk)) return row;
   const std::string defect = pathDefect(row.path, problem);
   if (!defect.empty()) {
+    // Not kept: a malformed path may not even be writable (results.json reads back what it can
+    // hold: points of the row's dimension, at most kMaxDegree + 1 per curve).
+    row.path = Path{};
+    row.summary.path_kind = PathKind::kNone;
     row.status = "error";
     row.message = row.solver + " reported ok but " + defect +
                   (row.message.empty() ? "" : " (solver message: " + row.message + ")");

@@ -16,12 +16,13 @@ ResultRow identityRow(const Solver& solver, const Problem& problem, std::string 
                       std::string setting_label);
 
 /// Why `path` cannot be measured as an answer to `problem` (no segment, a wrong dimension, fewer
-/// than 2 control points, a non-finite value, a radius <= 0), or "" when it can.
+/// than 2 control points or more than kMaxDegree + 1, a non-finite value, a radius <= 0), or ""
+/// when it can.
 std::string pathDefect(const Path& path, const Problem& problem);
 
 /// Fills `row` from the solver's result: status, message, summary, diagnostics and path as
 /// returned. When the status is ok the path is checked (pathDefect) and measured
-/// (computeMetrics); a defect, a metric that the schema says must not be NaN (failedMetric), or a
+/// (computeMetrics); a defect (the path is then dropped: path_kind none), a metric that the schema says must not be NaN (failedMetric), or a
 /// metric computation that throws makes the row status "error" with a message saying what
 /// happened, and the row then has no metrics. Never throws.
 ///

@@ -155,7 +155,7 @@ void solveIsolated(WorkList& work, const std::vector<std::size_t>& items, const 
           item.row = std::move(*row);
         } else {
           item.row = identityRow(solver, problem, formatParams(item.setting), item.label);
-          item.row->status = "crashed";
+          item.row->status = "error";
           item.row->message = "the worker's answer could not be read: " + row.error();
         }
       } else {

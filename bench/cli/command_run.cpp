@@ -1,13 +1,20 @@
 // `smoothbench run`: every selected solver over a corpus, measured the same way
 // (bench/run/runner.hpp), written to results.csv and results.json, then the report. Bad corpus
 // files are reported by name and skipped; the exit code is non-zero at the end when there were any.
+#include <signal.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,6 +23,7 @@
 #include "bench/cli/commands.hpp"
 #include "bench/cli/run_output.hpp"
 #include "bench/run/run_header.hpp"
+#include "bench/run/run_journal.hpp"
 #include "bench/run/runner.hpp"
 #include "bench/run/worker_pool.hpp"
 #include "bench/scenario/corpus.hpp"
@@ -41,7 +49,65 @@ struct RunCommandOptions {
   std::string isolate = "on";
   double solve_timeout_s = 300.0;
   long solve_memory_mb = -1;  // -1: the default, half the machine's memory
+  bool resume = false;
 };
+
+// SIGINT/SIGTERM: the first asks the run to stop (and is remembered for the exit code); the
+// handler then restores the default, so a second one ends the process at once.
+std::atomic<bool> stop_requested{false};
+volatile std::sig_atomic_t stop_signal = 0;
+
+extern "C" void requestStop(int signal_number) {
+  stop_signal = signal_number;
+  stop_requested.store(true);
+  std::signal(signal_number, SIG_DFL);
+}
+
+// Installs requestStop for SIGINT and SIGTERM while it lives.
+class StopOnSignals {
+ public:
+  StopOnSignals() {
+    struct sigaction action {};
+    action.sa_handler = requestStop;
+    sigemptyset(&action.sa_mask);
+    for (int signal_number : {SIGINT, SIGTERM}) {
+      ::sigaction(signal_number, &action, nullptr);
+    }
+  }
+  ~StopOnSignals() {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+};
+
+// Content hash of the table definition files (as the corpus version is of the scenario files).
+std::string tablesVersion(const std::filesystem::path& directory) {
+  if (directory.empty()) return "none";
+  std::vector<std::string> bad;
+  std::vector<std::pair<std::string, std::string>> named_contents;
+  for (const auto& file : collectCorpusFiles({directory}, bad)) {
+    std::ifstream in(file.file, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    named_contents.emplace_back(file.relative_name, text.str());
+  }
+  return corpusVersion(std::move(named_contents));
+}
+
+// Everything that decides the rows, as the journal records it (not --jobs, --out, the report).
+std::string journalOptions(const RunOptions& run, const std::string& tables_version) {
+  std::vector<std::string> solvers = run.solvers;
+  std::sort(solvers.begin(), solvers.end());
+  return fmt::format(
+      "solvers={}; tables={}; shard={}/{}; repetitions={}; min_time_ms={}; isolate={}; "
+      "solve_timeout_s={}; solve_memory_mb={}",
+      solvers.empty() ? std::string("all") : fmt::format("{}", fmt::join(solvers, ",")),
+      tables_version, run.shard_index, run.shard_count, run.repetitions,
+      formatNumber(run.min_time_ms), run.isolate ? "on" : "off", formatNumber(run.solve_timeout_s),
+      run.solve_memory_mb);
+}
 
 // A progress line on stderr, rewritten in place at most every 0.2 s; silent when stderr is not a
 // terminal (logs of batch jobs stay clean).
@@ -102,17 +168,50 @@ int runRun(const RunCommandOptions& options) {
   const Corpus corpus = loadCorpus(corpus_arguments);
   for (const auto& bad : corpus.bad_files) reportError(kCommand, "skipped " + bad);
 
+  const std::filesystem::path out_dir =
+      options.out.empty() ? defaultOutputDirectory() : std::filesystem::path(options.out);
+  const std::filesystem::path journal_file = out_dir / kJournalFileName;
+  const JournalIdentity identity{corpus.version, journalOptions(run, tablesVersion(tables_dir))};
+  ResumedRows resumed;
+  auto journal = options.resume ? RunJournal::resume(journal_file, identity, resumed)
+                                : RunJournal::create(journal_file, identity);
+  if (!journal) {
+    reportError(kCommand, journal.error());
+    return options.resume ? kExitInputError : kExitInternalError;
+  }
+  if (options.resume) run.resumed = &resumed;
+  bool journal_failed = false;
+
   Expected<RunOutput> output = Error{""};
   {
+    StopOnSignals stop_on_signals;
+    run.stop = &stop_requested;
     ProgressLine progress;
-    output = runBench(builtinSolvers(), corpus.scenarios, run,
-                      [&](std::string_view phase, std::size_t done, std::size_t total) {
-                        progress.update(phase, done, total);
-                      });
+    output = runBench(
+        builtinSolvers(), corpus.scenarios, run,
+        [&](std::string_view phase, std::size_t done, std::size_t total) {
+          progress.update(phase, done, total);
+        },
+        [&](std::string_view phase, const ResultRow& row) {
+          journal_failed |= !journal->append(phase, row);
+        });
+  }
+  if (journal_failed) {
+    reportError(kCommand, "writing the journal " + journal_file.string() +
+                              " failed: an interrupted run could not be resumed fully");
   }
   if (!output) {
     reportError(kCommand, output.error());
     return kExitInputError;
+  }
+  if (output->interrupted) {
+    const int signal_number = stop_signal == 0 ? SIGINT : static_cast<int>(stop_signal);
+    reportError(
+        kCommand,
+        fmt::format("stopped by {}: the rows finished so far are in {}; `smoothbench run "
+                    "--resume` with the same options goes on from there",
+                    signal_number == SIGTERM ? "SIGTERM" : "SIGINT", journal_file.string()));
+    return 128 + signal_number;
   }
   for (const auto& note : output->notes) reportError(kCommand, "note: " + note);
 
@@ -128,13 +227,14 @@ int runRun(const RunCommandOptions& options) {
 
   // A shard holds part of the corpus: its report would be partial, so merge writes it.
   const bool with_report = !options.no_report && options.shard.empty();
-  const std::filesystem::path out_dir =
-      options.out.empty() ? defaultOutputDirectory() : std::filesystem::path(options.out);
   auto summary = writeRunOutputs(results, run.tables, out_dir, with_report);
   if (!summary) {
     reportError(kCommand, summary.error());
     return kExitInternalError;
   }
+  // The results are written: the journal has served (a later --resume finds nothing to resume).
+  std::error_code ignored;
+  std::filesystem::remove(journal_file, ignored);
   std::printf("smoothbench run: %zu scenarios (corpus %s), %s\n", corpus.scenarios.size(),
               corpus.version.c_str(), summary->c_str());
   if (!corpus.bad_files.empty()) {
@@ -193,6 +293,9 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::NonNegativeNumber);
   command->add_option("--shard", options->shard,
                       "K/N: run only scenarios whose index (in name order) is K-1 mod N");
+  command->add_flag("--resume", options->resume,
+                    "Continue the interrupted run whose journal is in --out (same corpus and "
+                    "options, else refused); rows already finished are not run again");
   command->callback([options, &exit_code] { exit_code = runRun(*options); });
 }
 

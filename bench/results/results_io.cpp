@@ -242,10 +242,12 @@ std::string formatResultRowJson(const ResultRow& row) {
 Expected<ResultRow> parseResultRowJson(std::string_view text, const std::string& source) {
   auto document = parseJsonDocument(text, source);
   if (!document) return Error{document.error()};
+  return resultRowFromJson(JsonCursor(*document, source));
+}
+
+Expected<ResultRow> resultRowFromJson(const JsonCursor& object) {
   ResultRow row;
-  if (auto status = rowFromJson(JsonCursor(*document, source), row); !status) {
-    return Error{status.error()};
-  }
+  if (auto status = rowFromJson(object, row); !status) return Error{status.error()};
   return row;
 }
 

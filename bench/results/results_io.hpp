@@ -19,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "bench/io/json_reader.hpp"
 #include "bench/results/results.hpp"
 #include "solvers/expected.hpp"
 
@@ -37,6 +38,8 @@ Expected<ResultSet> parseResultsJson(std::string_view text, const std::string& s
 /// (what the worker processes of an isolated run send to the runner, and the run journal holds).
 std::string formatResultRowJson(const ResultRow& row);
 Expected<ResultRow> parseResultRowJson(std::string_view text, const std::string& source);
+/// The same, from a row object inside a larger document (errors name the cursor's path).
+Expected<ResultRow> resultRowFromJson(const JsonCursor& object);
 
 /// Writes <directory>/results.csv and <directory>/results.json, each atomically.
 Status writeResultFiles(const std::filesystem::path& directory, const ResultSet& results);

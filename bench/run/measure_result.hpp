@@ -22,9 +22,9 @@ std::string pathDefect(const Path& path, const Problem& problem);
 
 /// Fills `row` from the solver's result: status, message, summary, diagnostics and path as
 /// returned. When the status is ok the path is checked (pathDefect) and measured
-/// (computeMetrics); a defect (the path is then dropped: path_kind none), a metric that the schema says must not be NaN (failedMetric), or a
-/// metric computation that throws makes the row status "error" with a message saying what
-/// happened, and the row then has no metrics. Never throws.
+/// (computeMetrics); a defect (the path is then dropped: path_kind none), a metric that the schema
+/// says must not be NaN (failedMetric), or a metric computation that throws makes the row status
+/// "error" with a message saying what happened, and the row then has no metrics. Never throws.
 ///
 /// Until every solver fills Result::summary, a summary field it leaves empty is taken from the
 /// diagnostics key of the same name ("iterations", "evaluations", "objective").

@@ -174,6 +174,7 @@ void solveIsolated(WorkList& work, const std::vector<std::size_t>& items, const 
 void runQualityPass(WorkList& work, const RunOptions& options, const RunProgress& progress,
                     const RowFinished& row_finished) {
   PassProgress counter(progress, "quality", work.expectedRows());
+  const ResumedRowIndex resumed(options.resumed ? &options.resumed->quality : nullptr);
   std::vector<std::mutex> solver_locks(work.solvers.size());
   for (int level = 0; level <= work.max_level && !stopRequested(options); ++level) {
     const std::vector<ResultRow> finished =
@@ -182,8 +183,9 @@ void runQualityPass(WorkList& work, const RunOptions& options, const RunProgress
     for (std::size_t i = 0; i < work.items.size(); ++i) {
       WorkItem& item = work.items[i];
       if (item.level != level || item.dropped) continue;
+      bool resolved = true;
       if (item.table_row) {
-        const bool resolved = resolveDerived(item, work, finished);
+        resolved = resolveDerived(item, work, finished);
         const std::string params = resolved ? formatParams(item.setting) : item.row->params;
         if (!work.claim(work.scenarios[item.scenario]->name, work.solvers[item.solver]->name(),
                         params)) {
@@ -192,11 +194,20 @@ void runQualityPass(WorkList& work, const RunOptions& options, const RunProgress
           counter.rowDropped();
           continue;
         }
-        if (!resolved) {
-          counter.rowDone();
-          if (row_finished) row_finished("quality", *item.row);
-          continue;
+      }
+      if (const ResultRow* done = resumed.find(item, work)) {
+        item.row = *done;
+        if (resolved) {
+          auto values = resolveParams(work.solvers[item.solver]->parameters(), item.setting);
+          if (values) item.values = std::move(*values);
         }
+        counter.rowDone();
+        continue;
+      }
+      if (!resolved) {
+        counter.rowDone();
+        if (row_finished) row_finished("quality", *item.row);
+        continue;
       }
       if (!prepareItem(item, work)) {
         counter.rowDone();

@@ -13,6 +13,13 @@
 
 namespace smoothbench {
 
+/// Rows of an interrupted run, read from its journal (bench/run/run_journal.hpp): the quality
+/// rows, and the rows the timing pass finished (with their timing columns, or a changed status).
+struct ResumedRows {
+  std::vector<ResultRow> quality;
+  std::vector<ResultRow> timed;
+};
+
 struct RunOptions {
   /// Solver names to run; empty means every solver of the registry.
   std::vector<std::string> solvers;
@@ -39,6 +46,9 @@ struct RunOptions {
   /// When set and true, the run stops as soon as it can: no new solve starts, running workers are
   /// killed, rows not finished are left out (RunOutput::interrupted). Set from a signal handler.
   const std::atomic<bool>* stop = nullptr;
+  /// A resumed run: rows already made, matched to work items by (scenario, solver, setting label),
+  /// are taken as they are instead of being solved (or timed) again.
+  const ResumedRows* resumed = nullptr;
 };
 
 /// Called as rows finish; `phase` is "quality" or "timing", `done` and `total` count result rows

@@ -37,8 +37,20 @@ Expected<RunOutput> runBench(const SolverRegistry& registry, const std::vector<P
   auto work = buildWorkList(registry, scenarios, options);
   if (!work) return Error{work.error()};
   runQualityPass(*work, options, progress, row_finished);
-  if (options.repetitions > 0) runTimingPass(*work, options, progress, row_finished);
+  if (options.resumed) {
+    // Rows the timing pass finished before the interruption: their timing (or changed status).
+    const ResumedRowIndex timed(&options.resumed->timed);
+    for (auto& item : work->items) {
+      if (item.dropped || !item.row) continue;
+      if (const ResultRow* done = timed.find(item, *work)) item.row = *done;
+    }
+  }
+  const auto stopped = [&] { return options.stop != nullptr && options.stop->load(); };
+  if (options.repetitions > 0 && !stopped()) {
+    runTimingPass(*work, options, progress, row_finished);
+  }
   RunOutput output;
+  output.interrupted = stopped();
   output.notes = std::move(work->notes);
   for (auto& item : work->items) {
     if (item.row && !item.dropped) output.rows.push_back(std::move(*item.row));

@@ -37,6 +37,9 @@ struct RunOutput {
   /// Things the user should know that are not errors (e.g. a table's scenario absent from this
   /// corpus, so the table's rows were not run for it).
   std::vector<std::string> notes;
+  /// The run stopped early (RunOptions::stop): `rows` holds the rows finished by then only, and
+  /// the timing columns may be missing from some; the journal has them all.
+  bool interrupted = false;
 };
 
 /// Runs the work list. Errors (before anything runs): bad options (shard, jobs, repetitions), an

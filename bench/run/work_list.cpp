@@ -62,7 +62,22 @@ std::string workKey(const std::string& scenario, std::string_view solver,
   return scenario + '\x1f' + std::string(solver) + '\x1f' + params;
 }
 
+std::string resumeKey(std::string_view scenario, std::string_view solver, std::string_view label) {
+  return std::string(scenario) + '\x1f' + std::string(solver) + '\x1f' + std::string(label);
+}
+
 }  // namespace
+
+ResumedRowIndex::ResumedRowIndex(const std::vector<ResultRow>* rows) {
+  if (!rows) return;
+  for (const auto& row : *rows) rows_[resumeKey(row.scenario, row.solver, row.setting)] = &row;
+}
+
+const ResultRow* ResumedRowIndex::find(const WorkItem& item, const WorkList& work) const {
+  const auto found = rows_.find(resumeKey(work.scenarios[item.scenario]->name,
+                                          work.solvers[item.solver]->name(), item.label));
+  return found == rows_.end() ? nullptr : found->second;
+}
 
 bool WorkList::claim(const std::string& scenario, std::string_view solver,
                      const std::string& params) {

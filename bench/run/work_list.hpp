@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -56,6 +57,19 @@ struct WorkList {
 
  private:
   std::set<std::string> claimed_;
+};
+
+/// Rows of a resumed run (RunOptions::resumed) by (scenario, solver, setting label), the key that
+/// names a work item before its derived parameters are known.
+class ResumedRowIndex {
+ public:
+  /// `rows` (may be null: none) must outlive the index.
+  explicit ResumedRowIndex(const std::vector<ResultRow>* rows);
+  /// The row made for `item` before, or nullptr.
+  const ResultRow* find(const WorkItem& item, const WorkList& work) const;
+
+ private:
+  std::map<std::string, const ResultRow*> rows_;
 };
 
 /// Builds the work list of `options` (solvers, shard, tables) over `scenarios`; level-0

@@ -34,6 +34,9 @@ namespace {
 
 constexpr int kHandlerErrorExitCode = 87;
 constexpr std::size_t kLengthBytes = 8;
+// How often the resident size of a busy worker is read (reading /proc costs ~10 us: not per
+// answer).
+constexpr std::chrono::milliseconds kMemoryCheckInterval(50);
 
 std::string encodeLength(std::size_t length) {
   std::string bytes(kLengthBytes, '\0');
@@ -276,6 +279,7 @@ void WorkerPool::submit(std::size_t task, std::string_view request) {
     }
     if (sendFrame(worker.socket, request)) {
       worker.busy = true;
+      worker.next_memory_check = std::chrono::steady_clock::now() + kMemoryCheckInterval;
       worker.deadline = std::chrono::steady_clock::now() +
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                             std::chrono::duration<double>(limits_.timeout_s));
@@ -328,14 +332,17 @@ std::vector<Completion> WorkerPool::wait(std::chrono::milliseconds slice) {
   for (auto& worker : workers_) {
     if (!worker.busy) continue;
     if (now >= worker.deadline) {
-      Completion late{worker.task, "time_limit",
-                      fmt::format("killed after the time limit of {} s (--solve-timeout)",
-                                  fmt::format("{:g}", limits_.timeout_s)),
-                      ""};
+      Completion late{
+          worker.task, "time_limit",
+          fmt::format("killed after the time limit of {:g} s (--solve-timeout)", limits_.timeout_s),
+          ""};
       reap(worker);
       done.push_back(std::move(late));
-    } else if (const long resident = residentMb(worker.pid);
-               limits_.memory_mb > 0 && resident > limits_.memory_mb) {
+      continue;
+    }
+    if (limits_.memory_mb <= 0 || now < worker.next_memory_check) continue;
+    worker.next_memory_check = now + kMemoryCheckInterval;
+    if (const long resident = residentMb(worker.pid); resident > limits_.memory_mb) {
       Completion big{worker.task, "memory_limit",
                      fmt::format("killed at {} MiB resident, over the limit of {} MiB "
                                  "(--solve-memory-mb)",

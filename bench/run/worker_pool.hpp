@@ -85,6 +85,7 @@ class WorkerPool {
     bool busy = false;
     std::size_t task = 0;
     std::chrono::steady_clock::time_point deadline;
+    std::chrono::steady_clock::time_point next_memory_check;
     std::string received;
   };
 

@@ -4,12 +4,17 @@
 
 #include <fmt/format.h>
 
+#include <poll.h>
+#include <sys/mman.h>
+
 #include <algorithm>
+#include <atomic>
 #include <chrono>
-#include <cstdio>
 #include <cstdlib>
-#include <memory>
-#include <optional>
+#include <functional>
+#include <new>
+#include <sstream>
+#include <string>
 
 #include "bench/io/median.hpp"
 #include "bench/run/pass_progress.hpp"
@@ -31,7 +36,7 @@ struct TimedRow {
   long batch = 1;
   std::vector<double> per_solve_us;
   double measured_seconds = 0.0;
-  bool failed = false;  // its worker died: no timing
+  bool done = false;  // timed, or given up (its worker died)
 };
 
 double batchSeconds(const TimedRow& row) {
@@ -44,47 +49,181 @@ double batchSeconds(const TimedRow& row) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// Times batches, in this process or in a worker process; a batch whose worker died ends its row's
-// timing with the death's status.
-class BatchTimer {
- public:
-  BatchTimer(std::vector<TimedRow>& rows, const RunOptions& options) {
-    if (!options.isolate) return;
-    pool_ = std::make_unique<WorkerPool>(
-        1, WorkerLimits{options.solve_timeout_s, options.solve_memory_mb},
-        [&rows](std::string_view request) {
-          std::size_t index = 0;
-          long batch = 1;
-          std::sscanf(std::string(request).c_str(), "%zu %ld", &index, &batch);
-          TimedRow& row = rows[index];
-          row.batch = batch;
-          return fmt::format("{:a}", batchSeconds(row));
-        });
-  }
+long long nowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
+      .count();
+}
 
-  /// Seconds of one batch of rows[index]; empty when the worker died (the row's status is then
-  /// changed, its metrics dropped, and the row is not timed further).
-  std::optional<double> seconds(std::vector<TimedRow>& rows, std::size_t index) {
-    TimedRow& row = rows[index];
-    if (!pool_) return batchSeconds(row);
-    pool_->submit(index, fmt::format("{} {}", index, row.batch));
-    for (;;) {
-      for (const Completion& done : pool_->wait(std::chrono::milliseconds(100))) {
-        if (done.status.empty()) return std::strtod(done.reply.c_str(), nullptr);
-        ResultRow& result = *row.item->row;
-        result.status = done.status;
-        result.message =
-            done.message + " while being timed (its one solve in the quality pass had status ok)";
-        result.metrics.reset();
-        row.failed = true;
-        return std::nullopt;
+// Hooks of the timing loop: before and after each batch of row r, and when row r's samples are
+// complete.
+struct TimingHooks {
+  std::function<void(std::size_t)> before_batch = [](std::size_t) {};
+  std::function<void()> after_batch = [] {};
+  std::function<void(std::size_t)> finished;
+  std::function<bool()> stopped = [] { return false; };
+};
+
+// The loop of kTimingMethod over the rows not done yet.
+void timeRows(std::vector<TimedRow>& rows, int repetitions, double min_time_ms,
+              const TimingHooks& hooks) {
+  const auto measure = [&](std::size_t r) {
+    hooks.before_batch(r);
+    const double seconds = batchSeconds(rows[r]);
+    hooks.after_batch();
+    return seconds;
+  };
+  // Warm-up and calibration in one: double each row's batch until a batch is long enough to time.
+  for (std::size_t r = 0; r < rows.size() && !hooks.stopped(); ++r) {
+    if (rows[r].done) continue;
+    while (measure(r) < kMinSampleSeconds && rows[r].batch < kMaxBatch) rows[r].batch *= 2;
+  }
+  const auto min_samples = static_cast<std::size_t>(std::max(repetitions, 1));
+  const double min_seconds = std::max(0.0, min_time_ms) * 1e-3;
+  // Rounds: one sample of every unfinished row, in work-list order.
+  for (bool any_left = true; any_left && !hooks.stopped();) {
+    any_left = false;
+    for (std::size_t r = 0; r < rows.size() && !hooks.stopped(); ++r) {
+      TimedRow& row = rows[r];
+      if (row.done) continue;
+      const double seconds = measure(r);
+      row.measured_seconds += seconds;
+      row.per_solve_us.push_back(seconds * 1e6 / static_cast<double>(row.batch));
+      if (row.per_solve_us.size() >= min_samples && row.measured_seconds >= min_seconds) {
+        row.done = true;
+        hooks.finished(r);
+      } else {
+        any_left = true;
       }
     }
   }
+}
 
- private:
-  std::unique_ptr<WorkerPool> pool_;
+void storeTiming(ResultRow& result, const SolveTiming& timing) {
+  result.time_median_us = timing.median_us;
+  result.time_min_us = timing.min_us;
+  result.time_max_us = timing.max_us;
+  result.repetitions = timing.samples;
+}
+
+// What the worker is timing, shared with the parent (MAP_SHARED): the row, and when its current
+// batch started (steady_clock nanoseconds; 0 between batches).
+struct TimingActivity {
+  std::atomic<long> row{-1};
+  std::atomic<long long> batch_start_ns{0};
 };
+
+// The timing loop in one worker process, the parent asleep in poll() but for a wake-up every
+// 0.1 s to check the limits, and for each finished row (its timing sent as one message). A
+// worker that dies, or whose batch passes --solve-timeout or whose resident size passes
+// --solve-memory-mb, fails the row it was timing; a fresh worker then times the rows left (from
+// the start: their samples died with the worker).
+void timeRowsIsolated(std::vector<TimedRow>& rows, const RunOptions& options,
+                      const std::function<void(std::size_t)>& finished,
+                      const std::function<void(std::size_t, const Completion&)>& failed) {
+  void* shared = ::mmap(nullptr, sizeof(TimingActivity), PROT_READ | PROT_WRITE,
+                        MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  if (shared == MAP_FAILED) {
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      rows[r].done = true;
+      failed(r, {r, "crashed", "could not map memory shared with a timing worker", ""});
+    }
+    return;
+  }
+  auto* activity = new (shared) TimingActivity;
+  const WorkerLimits limits{options.solve_timeout_s, options.solve_memory_mb};
+  const auto timeout_ns = static_cast<long long>(options.solve_timeout_s * 1e9);
+  const auto stopped = [&] { return options.stop != nullptr && options.stop->load(); };
+  // The row a death is charged to: the one being timed (the first left if none had started).
+  const auto blame = [&](Completion death) {
+    long r = activity->row.load();
+    if (r < 0 || rows[static_cast<std::size_t>(r)].done) {
+      r = static_cast<long>(
+          std::find_if(rows.begin(), rows.end(), [](const TimedRow& row) { return !row.done; }) -
+          rows.begin());
+    }
+    const auto index = static_cast<std::size_t>(r);
+    rows[index].done = true;
+    death.task = index;
+    failed(index, death);
+  };
+  const auto rows_left = [&] {
+    return std::any_of(rows.begin(), rows.end(), [](const TimedRow& row) { return !row.done; });
+  };
+  while (rows_left() && !stopped()) {
+    activity->row.store(-1);
+    activity->batch_start_ns.store(0);
+    auto worker = forkWorker(limits, [&](int socket) {
+      TimingHooks hooks;
+      hooks.before_batch = [&](std::size_t r) {
+        activity->row.store(static_cast<long>(r));
+        activity->batch_start_ns.store(nowNs());
+      };
+      hooks.after_batch = [&] { activity->batch_start_ns.store(0); };
+      hooks.finished = [&](std::size_t r) {
+        const SolveTiming timing = summarizeSamples(rows[r].per_solve_us);
+        sendFrame(socket, fmt::format("{} {:a} {:a} {:a} {}", r, timing.median_us, timing.min_us,
+                                      timing.max_us, timing.samples));
+      };
+      timeRows(rows, options.repetitions, options.min_time_ms, hooks);
+      sendFrame(socket, "end");
+    });
+    if (!worker) {
+      blame({0, "crashed", "could not start a worker process", ""});
+      continue;
+    }
+    for (;;) {
+      pollfd ready{worker->socket, POLLIN, 0};
+      if (::poll(&ready, 1, 100) > 0) {
+        std::string message;
+        if (!readFrame(worker->socket, message)) {
+          blame(describeDeath(endWorker(*worker), limits));
+          break;
+        }
+        if (message == "end") {
+          endWorker(*worker);
+          break;
+        }
+        std::istringstream fields(message);
+        std::size_t r = 0;
+        std::string median, min, max;
+        SolveTiming timing;
+        fields >> r >> median >> min >> max >> timing.samples;
+        timing.median_us = std::strtod(median.c_str(), nullptr);
+        timing.min_us = std::strtod(min.c_str(), nullptr);
+        timing.max_us = std::strtod(max.c_str(), nullptr);
+        rows[r].done = true;
+        storeTiming(*rows[r].item->row, timing);
+        finished(r);
+        continue;
+      }
+      if (stopped()) {
+        endWorker(*worker);
+        break;
+      }
+      const long long started = activity->batch_start_ns.load();
+      if (started != 0 && nowNs() - started > timeout_ns) {
+        endWorker(*worker);
+        blame({0, "time_limit",
+               fmt::format("killed after the time limit of {:g} s (--solve-timeout) for one batch",
+                           options.solve_timeout_s),
+               ""});
+        break;
+      }
+      if (const long resident = residentMb(worker->pid);
+          options.solve_memory_mb > 0 && resident > options.solve_memory_mb) {
+        endWorker(*worker);
+        blame({0, "memory_limit",
+               fmt::format("killed at {} MiB resident, over the limit of {} MiB "
+                           "(--solve-memory-mb)",
+                           resident, options.solve_memory_mb),
+               ""});
+        break;
+      }
+    }
+  }
+  activity->~TimingActivity();
+  ::munmap(shared, sizeof(TimingActivity));
+}
 
 }  // namespace
 
@@ -112,57 +251,28 @@ void runTimingPass(WorkList& work, const RunOptions& options, const RunProgress&
     rows.push_back(std::move(row));
   }
   PassProgress counter(progress, "timing", rows.size());
-  BatchTimer timer(rows, options);
-  const auto stopped = [&] { return options.stop != nullptr && options.stop->load(); };
-  const auto give_up = [&](TimedRow& row) {
+  const auto finished = [&](std::size_t r) {
     counter.rowDone();
-    if (row_finished) row_finished("timing", *row.item->row);
+    if (row_finished) row_finished("timing", *rows[r].item->row);
   };
-  // Warm-up and calibration in one: double each row's batch until a batch is long enough to time.
-  for (std::size_t r = 0; r < rows.size() && !stopped(); ++r) {
-    for (;;) {
-      const auto seconds = timer.seconds(rows, r);
-      if (!seconds) {
-        give_up(rows[r]);
-        break;
-      }
-      if (*seconds >= kMinSampleSeconds || rows[r].batch >= kMaxBatch) break;
-      rows[r].batch *= 2;
-    }
+  if (options.isolate) {
+    timeRowsIsolated(rows, options, finished, [&](std::size_t r, const Completion& death) {
+      ResultRow& result = *rows[r].item->row;
+      result.status = death.status;
+      result.message =
+          death.message + " while being timed (its one solve in the quality pass had status ok)";
+      result.metrics.reset();
+      finished(r);
+    });
+    return;
   }
-  const auto min_samples = static_cast<std::size_t>(std::max(options.repetitions, 1));
-  const double min_seconds = std::max(0.0, options.min_time_ms) * 1e-3;
-  const auto finished = [&](const TimedRow& row) {
-    return row.failed ||
-           (row.per_solve_us.size() >= min_samples && row.measured_seconds >= min_seconds);
+  TimingHooks hooks;
+  hooks.finished = [&](std::size_t r) {
+    storeTiming(*rows[r].item->row, summarizeSamples(rows[r].per_solve_us));
+    finished(r);
   };
-  // Rounds: one sample of every unfinished row, in work-list order.
-  for (bool any_left = !rows.empty(); any_left && !stopped();) {
-    any_left = false;
-    for (std::size_t r = 0; r < rows.size() && !stopped(); ++r) {
-      TimedRow& row = rows[r];
-      if (finished(row)) continue;
-      const auto seconds = timer.seconds(rows, r);
-      if (!seconds) {
-        give_up(row);
-        continue;
-      }
-      row.measured_seconds += *seconds;
-      row.per_solve_us.push_back(*seconds * 1e6 / static_cast<double>(row.batch));
-      if (finished(row)) {
-        const SolveTiming timing = summarizeSamples(row.per_solve_us);
-        ResultRow& result = *row.item->row;
-        result.time_median_us = timing.median_us;
-        result.time_min_us = timing.min_us;
-        result.time_max_us = timing.max_us;
-        result.repetitions = timing.samples;
-        counter.rowDone();
-        if (row_finished) row_finished("timing", result);
-      } else {
-        any_left = true;
-      }
-    }
-  }
+  hooks.stopped = [&] { return options.stop != nullptr && options.stop->load(); };
+  timeRows(rows, options.repetitions, options.min_time_ms, hooks);
 }
 
 }  // namespace smoothbench

@@ -18,6 +18,7 @@
 #include <cstring>
 #include <fstream>
 #include <new>
+#include <optional>
 
 // Sanitizers reserve terabytes of address space: RLIMIT_AS cannot be used under them, and the
 // parent's watch of the resident size is then the memory limit.
@@ -65,10 +66,6 @@ bool sendAll(int socket, std::string_view data) {
   return true;
 }
 
-bool sendFrame(int socket, std::string_view payload) {
-  return sendAll(socket, encodeLength(payload.size())) && sendAll(socket, payload);
-}
-
 bool readAll(int socket, char* out, std::size_t count) {
   while (count > 0) {
     const ssize_t got = ::read(socket, out, count);
@@ -80,6 +77,16 @@ bool readAll(int socket, char* out, std::size_t count) {
   return true;
 }
 
+[[noreturn]] void exitOutOfMemory() {
+  ::_exit(kMemoryExitCode);
+}
+
+}  // namespace
+
+bool sendFrame(int socket, std::string_view payload) {
+  return sendAll(socket, encodeLength(payload.size())) && sendAll(socket, payload);
+}
+
 bool readFrame(int socket, std::string& payload) {
   std::string length(kLengthBytes, '\0');
   if (!readAll(socket, length.data(), kLengthBytes)) return false;
@@ -87,11 +94,6 @@ bool readFrame(int socket, std::string& payload) {
   return readAll(socket, payload.data(), payload.size());
 }
 
-[[noreturn]] void exitOutOfMemory() {
-  ::_exit(kMemoryExitCode);
-}
-
-// Resident size of a process, MiB; -1 when it cannot be read.
 long residentMb(pid_t pid) {
   std::ifstream statm("/proc/" + std::to_string(pid) + "/statm");
   long total_pages = 0;
@@ -99,8 +101,6 @@ long residentMb(pid_t pid) {
   if (!(statm >> total_pages >> resident_pages)) return -1;
   return resident_pages * (::sysconf(_SC_PAGESIZE) / 1024) / 1024;
 }
-
-}  // namespace
 
 long defaultWorkerMemoryMb() {
   const long pages = ::sysconf(_SC_PHYS_PAGES);
@@ -160,22 +160,24 @@ std::size_t WorkerPool::busyWorkers() const {
       std::count_if(workers_.begin(), workers_.end(), [](const Worker& w) { return w.busy; }));
 }
 
-bool WorkerPool::start(Worker& worker) {
+std::optional<WorkerProcess> forkWorker(const WorkerLimits& limits,
+                                        const std::function<void(int socket)>& body,
+                                        const std::vector<int>& close_in_child) {
   int sockets[2];
-  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0) return false;
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0) return std::nullopt;
   std::fflush(nullptr);  // buffered output would otherwise be written twice
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(sockets[0]);
     ::close(sockets[1]);
-    return false;
+    return std::nullopt;
   }
   if (pid == 0) {
     ::close(sockets[0]);
     // The other workers' sockets: holding them would keep those workers from seeing EOF.
-    for (const auto& other : workers_) {
-      if (other.socket >= 0) ::close(other.socket);
+    for (int other : close_in_child) {
+      if (other >= 0) ::close(other);
     }
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != parent) ::_exit(0);
@@ -184,28 +186,15 @@ bool WorkerPool::start(Worker& worker) {
     const rlimit no_core{0, 0};  // a deliberately crashing solver leaves no core files
     ::setrlimit(RLIMIT_CORE, &no_core);
 #ifndef SMOOTHBENCH_SANITIZED_BUILD
-    if (limits_.memory_mb > 0) {
-      const auto bytes = static_cast<rlim_t>(limits_.memory_mb) * 1024 * 1024;
+    if (limits.memory_mb > 0) {
+      const auto bytes = static_cast<rlim_t>(limits.memory_mb) * 1024 * 1024;
       const rlimit address_space{bytes, bytes};
       ::setrlimit(RLIMIT_AS, &address_space);
     }
 #endif
     std::set_new_handler(exitOutOfMemory);
-    serve(sockets[1]);
-  }
-  ::close(sockets[1]);
-  worker.pid = pid;
-  worker.socket = sockets[0];
-  worker.received.clear();
-  return true;
-}
-
-void WorkerPool::serve(int socket) {
-  std::string request;
-  while (readFrame(socket, request)) {
-    std::string reply;
     try {
-      reply = handler_(request);
+      body(sockets[1]);
     } catch (const std::bad_alloc&) {
       exitOutOfMemory();
     } catch (const std::exception& e) {
@@ -214,17 +203,68 @@ void WorkerPool::serve(int socket) {
     } catch (...) {
       ::_exit(kHandlerErrorExitCode);
     }
-    if (!sendFrame(socket, reply)) break;
+    ::_exit(0);
   }
-  ::_exit(0);
+  ::close(sockets[1]);
+  return WorkerProcess{pid, sockets[0]};
 }
 
-int WorkerPool::reap(Worker& worker) {
+int endWorker(WorkerProcess& worker) {
   int status = 0;
   ::kill(worker.pid, SIGKILL);  // a worker already dying keeps the status it dies with
   while (::waitpid(worker.pid, &status, 0) < 0 && errno == EINTR) {
   }
   ::close(worker.socket);
+  worker = WorkerProcess{};
+  return status;
+}
+
+Completion describeDeath(int status, const WorkerLimits& limits) {
+  Completion done;
+  done.status = "crashed";
+  if (WIFEXITED(status) && WEXITSTATUS(status) == kMemoryExitCode) {
+    done.status = "memory_limit";
+    done.message = fmt::format(
+        "the worker process ran out of memory (an allocation failed under the limit of {} MiB "
+        "of address space, --solve-memory-mb)",
+        limits.memory_mb);
+  } else if (WIFEXITED(status)) {
+    done.message = fmt::format("the worker process exited with code {}", WEXITSTATUS(status));
+  } else if (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) {
+    done.message =
+        "the worker process was killed by SIGKILL from outside the run (the system's "
+        "out-of-memory killer?)";
+  } else if (WIFSIGNALED(status)) {
+    done.message =
+        fmt::format("the worker process was killed by {}", describeSignal(WTERMSIG(status)));
+  } else {
+    done.message = "the worker process ended";
+  }
+  return done;
+}
+
+bool WorkerPool::start(Worker& worker) {
+  std::vector<int> others;
+  for (const auto& other : workers_) others.push_back(other.socket);
+  auto process = forkWorker(
+      limits_, [this](int socket) { serve(socket); }, others);
+  if (!process) return false;
+  worker.pid = process->pid;
+  worker.socket = process->socket;
+  worker.received.clear();
+  return true;
+}
+
+void WorkerPool::serve(int socket) {
+  std::string request;
+  while (readFrame(socket, request)) {
+    if (!sendFrame(socket, handler_(request))) break;
+  }
+}
+
+int WorkerPool::reap(Worker& worker) {
+  WorkerProcess process{worker.pid, worker.socket};
+  const int status = endWorker(process);
   worker.pid = -1;
   worker.socket = -1;
   worker.busy = false;
@@ -232,34 +272,10 @@ int WorkerPool::reap(Worker& worker) {
   return status;
 }
 
-Completion WorkerPool::death(Worker& worker, const std::string& during) {
-  Completion done;
-  done.task = worker.task;
-  const int status = reap(worker);
-  if (WIFEXITED(status) && WEXITSTATUS(status) == kMemoryExitCode) {
-    done.status = "memory_limit";
-    done.message = fmt::format(
-        "the worker process ran out of memory {} (an allocation failed under the limit of {} MiB "
-        "of address space, --solve-memory-mb)",
-        during, limits_.memory_mb);
-  } else if (WIFEXITED(status)) {
-    done.status = "crashed";
-    done.message =
-        fmt::format("the worker process exited with code {} {}", WEXITSTATUS(status), during);
-  } else if (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) {
-    done.status = "crashed";
-    done.message = fmt::format(
-        "the worker process was killed by SIGKILL from outside the run {} (the system's "
-        "out-of-memory killer?)",
-        during);
-  } else if (WIFSIGNALED(status)) {
-    done.status = "crashed";
-    done.message = fmt::format("the worker process was killed by {} {}",
-                               describeSignal(WTERMSIG(status)), during);
-  } else {
-    done.status = "crashed";
-    done.message = "the worker process ended " + during;
-  }
+Completion WorkerPool::death(Worker& worker) {
+  const std::size_t task = worker.task;
+  Completion done = describeDeath(reap(worker), limits_);
+  done.task = task;
   return done;
 }
 
@@ -316,7 +332,7 @@ std::vector<Completion> WorkerPool::wait(std::chrono::milliseconds slice) {
       const ssize_t got = ::read(worker.socket, buffer, sizeof(buffer));
       if (got < 0 && errno == EINTR) continue;
       if (got <= 0) {
-        done.push_back(death(worker, "before answering"));
+        done.push_back(death(worker));
         continue;
       }
       worker.received.append(buffer, static_cast<std::size_t>(got));

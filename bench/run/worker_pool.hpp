@@ -26,6 +26,7 @@
 #include <chrono>
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -54,6 +55,30 @@ long defaultWorkerMemoryMb();
 
 /// "SIGSEGV (Segmentation fault)" for 11, and so on; "signal N" for one without a known name.
 std::string describeSignal(int signal_number);
+
+// The pieces of the pool, for a caller that gives a worker one long job (the timing pass).
+
+struct WorkerProcess {
+  pid_t pid = -1;
+  int socket = -1;  // the parent's end
+};
+
+/// Forks a worker set up as above (no core files, RLIMIT_AS, SIGINT/SIGTERM ignored, dies with
+/// the parent, a failed operator new exits with kMemoryExitCode) that runs body(its socket) and
+/// exits. `close_in_child`: the parent's sockets of other workers. Empty when fork fails.
+std::optional<WorkerProcess> forkWorker(const WorkerLimits& limits,
+                                        const std::function<void(int socket)>& body,
+                                        const std::vector<int>& close_in_child = {});
+/// Kills (SIGKILL), reaps and closes the worker; returns its wait status.
+int endWorker(WorkerProcess& worker);
+/// The status ("crashed" or "memory_limit") and message of a worker that ended unasked with wait
+/// status `status`.
+Completion describeDeath(int status, const WorkerLimits& limits);
+/// Resident size of a process, MiB; -1 when it cannot be read.
+long residentMb(pid_t pid);
+/// One message: 8-byte little-endian length, then the bytes. False when the peer is gone.
+bool sendFrame(int socket, std::string_view payload);
+bool readFrame(int socket, std::string& payload);
 
 class WorkerPool {
  public:
@@ -90,10 +115,10 @@ class WorkerPool {
   };
 
   bool start(Worker& worker);
-  [[noreturn]] void serve(int socket);
+  void serve(int socket);
   // Kills and reaps the worker; its slot is free for a fresh one.
   int reap(Worker& worker);
-  Completion death(Worker& worker, const std::string& during);
+  Completion death(Worker& worker);
 
   std::vector<Worker> workers_;
   WorkerLimits limits_;

@@ -258,7 +258,7 @@ TEST_F(FaultInjectionTest, AHangingSolveIsKilledAtTheTimeLimit) {
   EXPECT_LT(seconds, 10.0);
 }
 
-TEST_F(FaultInjectionTest, ACrashWhileTimedChangesOnlyThatRow) {
+TEST_F(FaultInjectionTest, ACrashOrHangWhileTimedChangesOnlyThatRow) {
   // Ok in the quality pass (the first solve of each scenario, in any process), then crashes: a
   // marker file per scenario remembers the first solve across worker processes.
   testing::ScopedTempDir markers;
@@ -269,15 +269,24 @@ TEST_F(FaultInjectionTest, ACrashWhileTimedChangesOnlyThatRow) {
     std::ofstream(marker) << "solved once";
     return lineResult(p);
   });
+  add(registry_, "fault-hang-when-timed", [dir](const Problem& p) {
+    const auto marker = dir / ("hang-" + p.name);
+    if (std::filesystem::exists(marker)) {
+      for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+    }
+    std::ofstream(marker) << "solved once";
+    return lineResult(p);
+  });
   const auto corpus = smallCorpus();
   RunOptions options;
   options.isolate = true;
   options.repetitions = 3;
   options.min_time_ms = 0.1;
-  options.solvers = {"fault-line", "fault-crash-when-timed"};
+  options.solve_timeout_s = 0.5;
+  options.solvers = {"fault-line", "fault-crash-when-timed", "fault-hang-when-timed"};
   const auto output = runBench(registry_, corpus, options);
   ASSERT_TRUE(output.ok()) << output.error();
-  ASSERT_EQ(output->rows.size(), 2 * corpus.size());
+  ASSERT_EQ(output->rows.size(), 3 * corpus.size());
   for (const auto& row : output->rows) {
     if (row.solver == "fault-line") {
       EXPECT_EQ(row.status, "ok");
@@ -286,6 +295,13 @@ TEST_F(FaultInjectionTest, ACrashWhileTimedChangesOnlyThatRow) {
       EXPECT_GT(*row.time_median_us, 0.0);
       EXPECT_LE(*row.time_min_us, *row.time_median_us);
       ASSERT_TRUE(row.metrics.has_value());
+    } else if (row.solver == "fault-hang-when-timed") {
+      EXPECT_EQ(row.status, "time_limit");
+      EXPECT_NE(row.message.find("time limit of 0.5 s (--solve-timeout) for one batch"),
+                std::string::npos)
+          << row.message;
+      EXPECT_FALSE(row.metrics.has_value());
+      EXPECT_EQ(row.repetitions, 0);
     } else {
       EXPECT_EQ(row.status, "crashed");
       EXPECT_NE(row.message.find("SIGSEGV"), std::string::npos) << row.message;

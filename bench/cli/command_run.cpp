@@ -202,6 +202,8 @@ int runRun(const RunCommandOptions& options) {
   }
   if (!output) {
     reportError(kCommand, output.error());
+    std::error_code ignored;
+    if (!options.resume) std::filesystem::remove(journal_file, ignored);  // nothing ran
     return kExitInputError;
   }
   if (output->interrupted) {

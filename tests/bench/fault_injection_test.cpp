@@ -25,6 +25,20 @@
 #include "bench/scenario/scenario_loader.hpp"
 #include "support/temp_dir.hpp"
 
+// Under AddressSanitizer a segfault is reported by the sanitizer, which then exits (status
+// crashed, message "exited with code 1"), and memory is limited by resident size only.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
 namespace smoothbench {
 namespace {
 
@@ -187,12 +201,13 @@ TEST_F(FaultInjectionTest, AnIsolatedRunSurvivesEveryFaultAndTheOtherRowsAreUnch
   isolated.isolate = true;
   isolated.jobs = 2;
   isolated.solve_timeout_s = 60.0;  // the hang has its own test, with a short limit
-  isolated.solve_memory_mb = 128;   // the test program itself takes ~25 MiB of address space
+  // The test program itself takes ~25 MiB of address space (a sanitizer's shadow memory more).
+  isolated.solve_memory_mb = kSanitized ? 512 : 128;
   const std::vector<ExpectedFault> faults = {
       {"fault-segfault", "crashed", "killed by SIGSEGV (Segmentation fault)"},
       {"fault-abort", "crashed", "killed by SIGABRT (Aborted)"},
       {"fault-exit", "crashed", "exited with code 3"},
-      {"fault-allocate", "memory_limit", "128 MiB"},
+      {"fault-allocate", "memory_limit", kSanitized ? "512 MiB" : "128 MiB"},
   };
   isolated.solvers = kSurvivable;
   for (const auto& fault : faults) isolated.solvers.push_back(fault.solver);
@@ -210,8 +225,10 @@ TEST_F(FaultInjectionTest, AnIsolatedRunSurvivesEveryFaultAndTheOtherRowsAreUnch
       if (row.solver != fault.solver) continue;
       ++fault_rows;
       EXPECT_EQ(row.status, fault.status) << row.solver << ": " << row.message;
-      EXPECT_NE(row.message.find(fault.message_part), std::string::npos)
-          << row.solver << ": " << row.message;
+      if (!(kSanitized && row.solver == "fault-segfault")) {
+        EXPECT_NE(row.message.find(fault.message_part), std::string::npos)
+            << row.solver << ": " << row.message;
+      }
       EXPECT_FALSE(row.metrics.has_value());
       EXPECT_TRUE(row.path.empty());
       EXPECT_FALSE(row.params.empty() && row.setting.empty());
@@ -304,7 +321,9 @@ TEST_F(FaultInjectionTest, ACrashOrHangWhileTimedChangesOnlyThatRow) {
       EXPECT_EQ(row.repetitions, 0);
     } else {
       EXPECT_EQ(row.status, "crashed");
-      EXPECT_NE(row.message.find("SIGSEGV"), std::string::npos) << row.message;
+      if (!kSanitized) {
+        EXPECT_NE(row.message.find("SIGSEGV"), std::string::npos) << row.message;
+      }
       EXPECT_NE(row.message.find("while being timed"), std::string::npos) << row.message;
       EXPECT_FALSE(row.metrics.has_value());
       EXPECT_FALSE(row.time_median_us.has_value());

@@ -172,6 +172,9 @@ int runRun(const RunCommandOptions& options) {
       options.out.empty() ? defaultOutputDirectory() : std::filesystem::path(options.out);
   const std::filesystem::path journal_file = out_dir / kJournalFileName;
   const JournalIdentity identity{corpus.version, journalOptions(run, tablesVersion(tables_dir))};
+  // From before the journal exists: a signal then already stops the run cleanly.
+  StopOnSignals stop_on_signals;
+  run.stop = &stop_requested;
   ResumedRows resumed;
   auto journal = options.resume ? RunJournal::resume(journal_file, identity, resumed)
                                 : RunJournal::create(journal_file, identity);
@@ -184,8 +187,6 @@ int runRun(const RunCommandOptions& options) {
 
   Expected<RunOutput> output = Error{""};
   {
-    StopOnSignals stop_on_signals;
-    run.stop = &stop_requested;
     ProgressLine progress;
     output = runBench(
         builtinSolvers(), corpus.scenarios, run,

@@ -1,8 +1,8 @@
 // Resume: a run killed with SIGKILL midway (in a forked child) keeps its finished rows in the
 // journal, and resuming it ends with the results of an uninterrupted run (timings aside), each row
 // journaled once; a journal of another corpus or other options is refused; a partial last line is
-// ignored; `smoothbench run` stopped by SIGINT exits 130 with its journal intact and `--resume`
-// completes it.
+// ignored; `smoothbench run` stopped by SIGINT exits 130 (SIGTERM 143) with its journal intact and
+// `--resume` completes it.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -307,6 +307,16 @@ TEST(RunCliResume, SigintStopsTheRunWithItsJournalAndResumeCompletesIt) {
   EXPECT_EQ(withoutTimings(resumed_set->rows), withoutTimings(whole_set->rows));
   ASSERT_EQ(resumed_set->rows.size(), 40u);
   for (const auto& row : resumed_set->rows) EXPECT_GE(row.repetitions, 50);
+
+  // SIGTERM stops it the same way, with 128 + 15.
+  const auto term_out = dir / "term";
+  const pid_t terminated = startCli(with({"--out", term_out.string()}), dir / "term.log");
+  const bool started = waitForLines(term_out / std::string(kJournalFileName), 2, 60.0);
+  ::kill(terminated, SIGTERM);
+  EXPECT_EQ(waitExitCode(terminated), 143) << readText(dir / "term.log");
+  ASSERT_TRUE(started);
+  EXPECT_NE(readText(dir / "term.log").find("stopped by SIGTERM"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(term_out / std::string(kJournalFileName)));
 }
 
 }  // namespace

@@ -164,6 +164,15 @@ void timeRowsIsolated(std::vector<TimedRow>& rows, const RunOptions& options,
         sendFrame(socket, fmt::format("{} {:a} {:a} {:a} {}", r, timing.median_us, timing.min_us,
                                       timing.max_us, timing.samples));
       };
+      // One untimed solve of each row first, as the quality pass did in process: the pages a
+      // solve writes become this worker's own (copy-on-write) before anything is timed.
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        if (rows[r].done) continue;
+        hooks.before_batch(r);
+        Result result = rows[r].solver->solve(*rows[r].problem, *rows[r].item->values);
+        benchmark::DoNotOptimize(result);
+        hooks.after_batch();
+      }
       timeRows(rows, options.repetitions, options.min_time_ms, hooks);
       sendFrame(socket, "end");
     });

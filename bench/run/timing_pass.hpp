@@ -37,11 +37,12 @@ SolveTiming summarizeSamples(std::vector<double> per_solve_us);
 
 /// Times every ok row of `work` that was solved (item.values) and not yet timed (repetitions 0),
 /// and stores the timing columns; options.repetitions >= 1. Isolated (options.isolate), the whole
-/// loop runs in one worker process (bench/run/worker_pool.hpp), so samples follow each other as in
-/// process; the parent sleeps in poll(), waking every 0.1 s to check the limits and for each
-/// finished row (one message). --solve-timeout then bounds one batch. A worker that dies or passes
-/// a limit changes the status of the row it was timing (crashed, time_limit, memory_limit; metrics
-/// dropped), and a fresh worker times the rows left from their start.
+/// loop runs in one worker process (bench/run/worker_pool.hpp), after one untimed solve of each
+/// row (its copy-on-write pages made its own), so samples follow each other as in process; the
+/// parent sleeps in poll(), waking every 0.1 s to check the limits and for each finished row (one
+/// message). --solve-timeout then bounds one batch. A worker that dies or passes a limit changes
+/// the status of the row it was timing (crashed, time_limit, memory_limit; metrics dropped), and a
+/// fresh worker times the rows left from their start.
 void runTimingPass(WorkList& work, const RunOptions& options, const RunProgress& progress,
                    const RowFinished& row_finished);
 

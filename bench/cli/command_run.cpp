@@ -1,13 +1,21 @@
 // `smoothbench run`: every selected solver over a corpus, measured the same way
 // (bench/run/runner.hpp), written to results.csv and results.json, then the report. Bad corpus
 // files are reported by name and skipped; the exit code is non-zero at the end when there were any.
+#include <signal.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,7 +25,9 @@
 #include "bench/cli/progress_line.hpp"
 #include "bench/cli/run_output.hpp"
 #include "bench/run/run_header.hpp"
+#include "bench/run/run_journal.hpp"
 #include "bench/run/runner.hpp"
+#include "bench/run/worker_pool.hpp"
 #include "bench/scenario/corpus.hpp"
 #include "solvers/parameters.hpp"
 #include "solvers/solver_registry.hpp"
@@ -39,6 +49,69 @@ struct RunCommandOptions {
   int jobs = 1;
   std::string shard;
   std::string progress = "auto";
+  std::string isolate = "on";
+  double solve_timeout_s = 300.0;
+  long solve_memory_mb = -1;  // -1: the default, half the machine's memory
+  bool resume = false;
+};
+
+// SIGINT/SIGTERM: the first asks the run to stop (and is remembered for the exit code); the
+// handler then restores the default, so a second one ends the process at once.
+std::atomic<bool> stop_requested{false};
+volatile std::sig_atomic_t stop_signal = 0;
+
+extern "C" void requestStop(int signal_number) {
+  stop_signal = signal_number;
+  stop_requested.store(true);
+  std::signal(signal_number, SIG_DFL);
+}
+
+// Installs requestStop for SIGINT and SIGTERM while it lives.
+class StopOnSignals {
+ public:
+  StopOnSignals() {
+    struct sigaction action {};
+    action.sa_handler = requestStop;
+    sigemptyset(&action.sa_mask);
+    for (int signal_number : {SIGINT, SIGTERM}) {
+      ::sigaction(signal_number, &action, nullptr);
+    }
+  }
+  ~StopOnSignals() {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+};
+
+// Content hash of the table definition files (as the corpus version is of the scenario files).
+std::string tablesVersion(const std::filesystem::path& directory) {
+  if (directory.empty()) return "none";
+  std::vector<std::string> bad;
+  std::vector<std::pair<std::string, std::string>> named_contents;
+  for (const auto& file : collectCorpusFiles({directory}, bad)) {
+    std::ifstream in(file.file, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    named_contents.emplace_back(file.relative_name, text.str());
+  }
+  return corpusVersion(std::move(named_contents));
+}
+
+// Everything that decides the rows, as the journal records it (not --jobs, --out, the report).
+std::string journalOptions(const RunOptions& run, const std::string& tables_version) {
+  std::vector<std::string> solvers = run.solvers;
+  std::sort(solvers.begin(), solvers.end());
+  return fmt::format(
+      "solvers={}; tables={}; shard={}/{}; repetitions={}; min_time_ms={}; isolate={}; "
+      "solve_timeout_s={}; solve_memory_mb={}",
+      solvers.empty() ? std::string("all") : fmt::format("{}", fmt::join(solvers, ",")),
+      tables_version, run.shard_index, run.shard_count, run.repetitions,
+      formatNumber(run.min_time_ms), run.isolate ? "on" : "off", formatNumber(run.solve_timeout_s),
+      run.solve_memory_mb);
+}
+
 };
 
 int runRun(const RunCommandOptions& options) {
@@ -47,6 +120,10 @@ int runRun(const RunCommandOptions& options) {
   run.repetitions = options.repetitions;
   run.min_time_ms = options.min_time_ms;
   run.jobs = options.jobs;
+  run.isolate = options.isolate == "on";
+  run.solve_timeout_s = options.solve_timeout_s;
+  run.solve_memory_mb =
+      options.solve_memory_mb < 0 ? defaultWorkerMemoryMb() : options.solve_memory_mb;
   if (!options.shard.empty()) {
     if (auto status = parseShard(options.shard, run.shard_index, run.shard_count); !status) {
       reportError(kCommand, status.error());
@@ -69,17 +146,53 @@ int runRun(const RunCommandOptions& options) {
   const Corpus corpus = loadCorpus(corpus_arguments);
   for (const auto& bad : corpus.bad_files) reportError(kCommand, "skipped " + bad);
 
+  const std::filesystem::path out_dir =
+      options.out.empty() ? defaultOutputDirectory() : std::filesystem::path(options.out);
+  const std::filesystem::path journal_file = out_dir / kJournalFileName;
+  const JournalIdentity identity{corpus.version, journalOptions(run, tablesVersion(tables_dir))};
+  // From before the journal exists: a signal then already stops the run cleanly.
+  StopOnSignals stop_on_signals;
+  run.stop = &stop_requested;
+  ResumedRows resumed;
+  auto journal = options.resume ? RunJournal::resume(journal_file, identity, resumed)
+                                : RunJournal::create(journal_file, identity);
+  if (!journal) {
+    reportError(kCommand, journal.error());
+    return options.resume ? kExitInputError : kExitInternalError;
+  }
+  if (options.resume) run.resumed = &resumed;
+  bool journal_failed = false;
+
   Expected<RunOutput> output = Error{""};
   {
     ProgressLine progress(*parseProgressMode(options.progress), ::isatty(STDERR_FILENO) == 1);
-    output = runBench(builtinSolvers(), corpus.scenarios, run,
-                      [&](std::string_view phase, std::size_t done, std::size_t total) {
-                        progress.update(phase, done, total);
-                      });
+    output = runBench(
+        builtinSolvers(), corpus.scenarios, run,
+        [&](std::string_view phase, std::size_t done, std::size_t total) {
+          progress.update(phase, done, total);
+        },
+        [&](std::string_view phase, const ResultRow& row) {
+          journal_failed |= !journal->append(phase, row);
+        });
+  }
+  if (journal_failed) {
+    reportError(kCommand, "writing the journal " + journal_file.string() +
+                              " failed: an interrupted run could not be resumed fully");
   }
   if (!output) {
     reportError(kCommand, output.error());
+    std::error_code ignored;
+    if (!options.resume) std::filesystem::remove(journal_file, ignored);  // nothing ran
     return kExitInputError;
+  }
+  if (output->interrupted) {
+    const int signal_number = stop_signal == 0 ? SIGINT : static_cast<int>(stop_signal);
+    reportError(
+        kCommand,
+        fmt::format("stopped by {}: the rows finished so far are in {}; `smoothbench run "
+                    "--resume` with the same options goes on from there",
+                    signal_number == SIGTERM ? "SIGTERM" : "SIGINT", journal_file.string()));
+    return 128 + signal_number;
   }
   for (const auto& note : output->notes) reportError(kCommand, "note: " + note);
 
@@ -95,13 +208,14 @@ int runRun(const RunCommandOptions& options) {
 
   // A shard holds part of the corpus: its report would be partial, so merge writes it.
   const bool with_report = !options.no_report && options.shard.empty();
-  const std::filesystem::path out_dir =
-      options.out.empty() ? defaultOutputDirectory() : std::filesystem::path(options.out);
   auto summary = writeRunOutputs(results, run.tables, out_dir, with_report);
   if (!summary) {
     reportError(kCommand, summary.error());
     return kExitInternalError;
   }
+  // The results are written: the journal has served (a later --resume finds nothing to resume).
+  std::error_code ignored;
+  std::filesystem::remove(journal_file, ignored);
   std::printf("smoothbench run: %zu scenarios (corpus %s), %s\n", corpus.scenarios.size(),
               corpus.version.c_str(), summary->c_str());
   if (!corpus.bad_files.empty()) {
@@ -138,7 +252,10 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       ->add_option("--min-time-ms", options->min_time_ms,
                    "Minimum measured time per row, milliseconds (default 2)")
       ->check(CLI::NonNegativeNumber);
-  command->add_option("--jobs", options->jobs, "Threads of the quality pass (timing is serial)")
+  command
+      ->add_option("--jobs", options->jobs,
+                   "Worker processes (--isolate on) or threads (off) of the quality pass; timing "
+                   "is serial")
       ->check(CLI::Validator(
           [](const std::string& value) -> std::string {
             // CLI11's PositiveNumber would print its bound (a 309-digit double) on 0.
@@ -148,7 +265,7 @@ void addRunCommand(CLI::App& app, int& exit_code) {
               if (used == value.size() && jobs >= 1 && jobs <= 4096) return {};
             } catch (const std::exception&) {
             }
-            return value + " is not a whole number of threads from 1 to 4096";
+            return value + " is not a whole number of jobs from 1 to 4096";
           },
           "1..4096"));
   command
@@ -156,8 +273,26 @@ void addRunCommand(CLI::App& app, int& exit_code) {
                    "Progress line on stderr: auto (in place on a terminal, a line every 10 s "
                    "otherwise), always (lines), never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
+  command
+      ->add_option("--isolate", options->isolate,
+                   "on (default): each solve in a worker process, so a crash, hang or memory "
+                   "blow-up is a result row; off: in this process (for debugging)")
+      ->check(CLI::IsMember({"on", "off"}));
+  command
+      ->add_option("--solve-timeout", options->solve_timeout_s,
+                   "SECONDS of wall time for one solve and its measurement (isolated; default "
+                   "300), then the row is time_limit")
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--solve-memory-mb", options->solve_memory_mb,
+                   "MB of address space of a worker process (isolated; default half the "
+                   "machine's memory; 0 = no limit), then the row is memory_limit")
+      ->check(CLI::NonNegativeNumber);
   command->add_option("--shard", options->shard,
                       "K/N: run only scenarios whose index (in name order) is K-1 mod N");
+  command->add_flag("--resume", options->resume,
+                    "Continue the interrupted run whose journal is in --out (same corpus and "
+                    "options, else refused); rows already finished are not run again");
   command->callback([options, &exit_code] { exit_code = runRun(*options); });
 }
 

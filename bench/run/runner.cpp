@@ -4,7 +4,9 @@
 
 #include "bench/plan/plan_scenario.hpp"
 #include "bench/run/quality_pass.hpp"
+#include "bench/run/timing_pass.hpp"
 #include "bench/run/work_list.hpp"
+#include "solvers/parameters.hpp"
 
 namespace smoothbench {
 namespace {
@@ -19,13 +21,21 @@ Status checkOptions(const RunOptions& options) {
   if (options.repetitions < 0) {
     return Error{"--repetitions " + std::to_string(options.repetitions) + ": must be >= 0"};
   }
+  if (!(options.solve_timeout_s > 0.0)) {
+    return Error{"--solve-timeout " + formatNumber(options.solve_timeout_s) + ": must be > 0"};
+  }
+  if (options.solve_memory_mb < 0) {
+    return Error{"--solve-memory-mb " + std::to_string(options.solve_memory_mb) +
+                 ": must be >= 0 (0: no limit)"};
+  }
   return okStatus();
 }
 
 }  // namespace
 
 Expected<RunOutput> runBench(const SolverRegistry& registry, const std::vector<Problem>& scenarios,
-                             const RunOptions& options, const RunProgress& progress) {
+                             const RunOptions& options, const RunProgress& progress,
+                             const RowFinished& row_finished) {
   if (auto status = checkOptions(options); !status) return Error{status.error()};
   std::vector<Problem> planned = scenarios;
   auto work = buildWorkList(registry, planned, options);
@@ -49,11 +59,21 @@ Expected<RunOutput> runBench(const SolverRegistry& registry, const std::vector<P
   for (std::size_t s = 0; s < work->scenarios.size(); ++s) {
     if (const auto& plan = planOf(s); plan && !plan->ok()) work->scenario_errors[s] = plan->error;
   }
-  runQualityPass(*work, options.jobs, progress);
-  if (options.repetitions > 0) {
-    runTimingPass(*work, options.repetitions, options.min_time_ms, progress);
+  runQualityPass(*work, options, progress, row_finished);
+  if (options.resumed) {
+    // Rows the timing pass finished before the interruption: their timing (or changed status).
+    const ResumedRowIndex timed(&options.resumed->timed);
+    for (auto& item : work->items) {
+      if (item.dropped || !item.row) continue;
+      if (const ResultRow* done = timed.find(item, *work)) item.row = *done;
+    }
+  }
+  const auto stopped = [&] { return options.stop != nullptr && options.stop->load(); };
+  if (options.repetitions > 0 && !stopped()) {
+    runTimingPass(*work, options, progress, row_finished);
   }
   RunOutput output;
+  output.interrupted = stopped();
   output.notes = std::move(work->notes);
   for (auto& item : work->items) {
     if (!item.row || item.dropped) continue;

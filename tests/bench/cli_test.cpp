@@ -120,7 +120,7 @@ TEST(Cli, RunJobsZeroIsAShortError) {
   const RunResult r = run("run --jobs 0 --no-report --out /nonexistent-never-written");
   EXPECT_EQ(r.exit_code, 1);
   expectOneLine(r.err);
-  EXPECT_NE(r.err.find("0 is not a whole number of threads from 1 to 4096"), std::string::npos)
+  EXPECT_NE(r.err.find("0 is not a whole number of jobs from 1 to 4096"), std::string::npos)
       << r.err;
   EXPECT_LT(r.err.size(), 200u) << r.err;
 }

@@ -3,6 +3,7 @@ add_executable(smoothbench
   command_compare.cpp
   command_generate.cpp
   command_list.cpp
+  command_measure.cpp
   command_merge.cpp
   command_report.cpp
   command_run.cpp

@@ -15,6 +15,7 @@
 #include "bench/cli/bench_commands.hpp"
 #include "bench/cli/commands.hpp"
 #include "bench/cli/run_output.hpp"
+#include "bench/run/param_overrides.hpp"
 #include "bench/run/run_header.hpp"
 #include "bench/run/runner.hpp"
 #include "bench/scenario/corpus.hpp"
@@ -37,6 +38,8 @@ struct RunCommandOptions {
   double min_time_ms = 2.0;
   int jobs = 1;
   std::string shard;
+  std::vector<std::string> assignments;  // --set SOLVER.PARAM=VALUE
+  std::vector<std::string> sweeps;       // --sweep SOLVER.PARAM=a,b,c
 };
 
 // A progress line on stderr, rewritten in place at most every 0.2 s; silent when stderr is not a
@@ -72,6 +75,19 @@ int runRun(const RunCommandOptions& options) {
   run.repetitions = options.repetitions;
   run.min_time_ms = options.min_time_ms;
   run.jobs = options.jobs;
+  const SolverRegistry& registry = builtinSolvers();
+  for (const auto& text : options.assignments) {
+    if (auto status = addParamOverride(registry, text, run); !status) {
+      reportError(kCommand, status.error());
+      return kExitInputError;
+    }
+  }
+  for (const auto& text : options.sweeps) {
+    if (auto status = addParamSweep(registry, text, run); !status) {
+      reportError(kCommand, status.error());
+      return kExitInputError;
+    }
+  }
   if (!options.shard.empty()) {
     if (auto status = parseShard(options.shard, run.shard_index, run.shard_count); !status) {
       reportError(kCommand, status.error());
@@ -97,7 +113,7 @@ int runRun(const RunCommandOptions& options) {
   Expected<RunOutput> output = Error{""};
   {
     ProgressLine progress;
-    output = runBench(builtinSolvers(), corpus.scenarios, run,
+    output = runBench(registry, corpus.scenarios, run,
                       [&](std::string_view phase, std::size_t done, std::size_t total) {
                         progress.update(phase, done, total);
                       });
@@ -167,6 +183,20 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::PositiveNumber);
   command->add_option("--shard", options->shard,
                       "K/N: run only scenarios whose index (in name order) is K-1 mod N");
+  command
+      ->add_option("--set", options->assignments,
+                   "SOLVER.PARAM=VALUE, repeatable: that value in every scenario-setting and "
+                   "sweep row of SOLVER (table rows keep their table's), e.g. --set "
+                   "composite.w3=0.1")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  command
+      ->add_option("--sweep", options->sweeps,
+                   "SOLVER.PARAM=a,b,c, repeatable: one more row of SOLVER per value and scenario "
+                   "(the scenario's first setting, the --set values, then PARAM), setting label "
+                   "sweep:PARAM=VALUE")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   command->callback([options, &exit_code] { exit_code = runRun(*options); });
 }
 

@@ -12,6 +12,7 @@
 
 #include "baselines/builtin_solvers.hpp"
 #include "bench/cli/commands.hpp"
+#include "bench/cli/solve_output.hpp"
 #include "bench/io/json_output.hpp"
 #include "bench/io/path_json.hpp"
 #include "bench/io/solver_json.hpp"
@@ -64,7 +65,10 @@ OutputJson summaryToJson(const ResultRow& row) {
   return out;
 }
 
-void printJson(const ResultRow& row, const ParamSettings& setting, double time_us) {
+}  // namespace
+
+void printSolveJson(const ResultRow& row, const ParamSettings& setting,
+                    std::optional<double> time_us) {
   OutputJson out;
   out["scenario"] = row.scenario;
   out["solver"] = row.solver;
@@ -82,18 +86,18 @@ void printJson(const ResultRow& row, const ParamSettings& setting, double time_u
   std::printf("%s\n", dumpOneMemberPerLine(out).c_str());
 }
 
-void printText(const ResultRow& row, const ParamSettings& setting, const ParamValues& resolved,
-               double time_us) {
+void printSolveText(const ResultRow& row, const ParamSettings& setting,
+                    const ParamSettings& resolved, std::optional<double> time_us) {
   const std::optional<PathMetrics>& metrics = row.metrics;
   std::string text;
   text += fmt::format("scenario        {} ({}D, degree {})\n", row.scenario, row.dim, row.degree);
   text += fmt::format("solver          {}\n", row.solver);
   text += fmt::format("params          {}   (resolved: {})\n",
                       setting.empty() ? std::string("(defaults)") : formatParams(setting),
-                      formatParams(resolved.all()));
+                      formatParams(resolved));
   text += fmt::format("status          {}{}\n", row.status,
                       row.status == "ok" ? std::string() : ": " + row.message);
-  text += fmt::format("time            {} us\n", formatNumber(time_us));
+  if (time_us) text += fmt::format("time            {} us\n", formatNumber(*time_us));
   if (metrics) {
     text += fmt::format("length          {} m\n", formatNumber(metrics->length));
     text += fmt::format("max curvature   {} 1/m at t = {}\n", formatNumber(metrics->max_curvature),
@@ -127,6 +131,8 @@ void printText(const ResultRow& row, const ParamSettings& setting, const ParamVa
   }
   std::fputs(text.c_str(), stdout);
 }
+
+namespace {
 
 int runSolve(const SolveOptions& options) {
   auto problem = loadScenarioFile(options.scenario_file);
@@ -166,9 +172,9 @@ int runSolve(const SolveOptions& options) {
                                       identityRow(*solver, *problem, formatParams(setting), ""));
 
   if (options.format == "json") {
-    printJson(row, setting, time_us);
+    printSolveJson(row, setting, time_us);
   } else {
-    printText(row, setting, *resolved, time_us);
+    printSolveText(row, setting, resolved->all(), time_us);
   }
   std::fflush(stdout);
   if (row.status == "error") {

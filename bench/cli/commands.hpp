@@ -33,5 +33,6 @@ void reportError(std::string_view command, std::string_view message);
 
 void addSolveCommand(CLI::App& app, int& exit_code);
 void addListCommand(CLI::App& app, int& exit_code);
+void addMeasureCommand(CLI::App& app, int& exit_code);
 
 }  // namespace smoothbench

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   int exit_code = kExitOk;
   addSolveCommand(app, exit_code);
   addListCommand(app, exit_code);
+  addMeasureCommand(app, exit_code);
   addRunCommand(app, exit_code);
   addMergeCommand(app, exit_code);
   addCompareCommand(app, exit_code);

@@ -2,7 +2,7 @@
 find_package(Threads REQUIRED)
 find_package(benchmark REQUIRED)  # benchmark::DoNotOptimize in the timing loop
 smoothbench_library(smoothbench_run bench/run
-  SOURCES measure_result.cpp quality_pass.cpp run_header.cpp runner.cpp timing_pass.cpp
+  SOURCES measure_result.cpp param_overrides.cpp quality_pass.cpp run_header.cpp runner.cpp timing_pass.cpp
           work_list.cpp
   PUBLIC_DEPS smoothbench_tables smoothbench_measure
   PRIVATE_DEPS smoothbench_build_info benchmark::benchmark Threads::Threads)

@@ -11,11 +11,17 @@
 #include "solvers/parameters.hpp"
 
 namespace smoothbench {
+
 ResultRow identityRow(const Solver& solver, const Problem& problem, std::string params,
+                      std::string setting_label) {
+  return identityRow(solver.name(), problem, std::move(params), std::move(setting_label));
+}
+
+ResultRow identityRow(std::string_view solver_name, const Problem& problem, std::string params,
                       std::string setting_label) {
   ResultRow row;
   row.scenario = problem.name;
-  row.solver = std::string(solver.name());
+  row.solver = std::string(solver_name);
   row.params = std::move(params);
   row.setting = std::move(setting_label);
   row.dim = problem.dim;

@@ -14,6 +14,10 @@ namespace smoothbench {
 /// tags) and nothing else.
 ResultRow identityRow(const Solver& solver, const Problem& problem, std::string params,
                       std::string setting_label);
+/// The same for a path that no registered solver made (`smoothbench measure`): `solver_name` is
+/// whatever names its origin.
+ResultRow identityRow(std::string_view solver_name, const Problem& problem, std::string params,
+                      std::string setting_label);
 
 /// Why `path` cannot be measured as an answer to `problem` (no segment, a wrong dimension, fewer
 /// than 2 control points, a non-finite value, a radius <= 0), or "" when it can.

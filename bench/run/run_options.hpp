@@ -3,13 +3,25 @@
 
 #include <cstddef>
 #include <functional>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "bench/tables/table_definition.hpp"
+#include "solvers/parameters.hpp"
 
 namespace smoothbench {
+
+/// `--sweep SOLVER.PARAM=a,b,c` (bench/run/param_overrides.hpp): one extra row per value.
+struct ParamSweep {
+  std::string solver;
+  std::string param;
+  std::vector<ParamValue> values;  // typed as the parameter's spec says, in the order given
+};
+
+/// `--set SOLVER.PARAM=VALUE` values by solver name.
+using ParamOverrides = std::map<std::string, ParamSettings, std::less<>>;
 
 struct RunOptions {
   /// Solver names to run; empty means every solver of the registry.
@@ -25,6 +37,12 @@ struct RunOptions {
   int shard_count = 1;
   /// Table definitions whose rows are added to the work list.
   std::vector<TableDefinition> tables;
+  /// `--set SOLVER.PARAM=VALUE`, by solver name: values that replace the scenario's in every
+  /// scenario-setting and sweep row of that solver, not in table rows
+  /// (bench/run/param_overrides.hpp).
+  ParamOverrides overrides;
+  /// `--sweep`: extra rows, in the order given.
+  std::vector<ParamSweep> sweeps;
 };
 
 /// Called as rows finish; `phase` is "quality" or "timing", `done` and `total` count result rows

@@ -7,6 +7,8 @@
 #include <map>
 #include <tuple>
 
+#include "bench/run/param_overrides.hpp"
+
 namespace smoothbench {
 namespace {
 
@@ -87,6 +89,20 @@ Expected<WorkList> buildWorkList(const SolverRegistry& registry,
     return std::nullopt;
   };
 
+  const auto checkSelected = [&](const std::string& solver, std::string_view option) -> Status {
+    if (solverIndex(solver)) return okStatus();
+    return Error{
+        fmt::format("{} for solver '{}': that solver is not selected (--solvers)", option, solver)};
+  };
+  for (const auto& [solver, setting] : options.overrides) {
+    if (auto status = checkSelected(solver, "--set"); !status) return Error{status.error()};
+  }
+  for (const auto& sweep : options.sweeps) {
+    if (auto status = checkSelected(sweep.solver, "--sweep"); !status) {
+      return Error{status.error()};
+    }
+  }
+
   for (const auto& problem : scenarios) work.scenarios.push_back(&problem);
   std::stable_sort(work.scenarios.begin(), work.scenarios.end(),
                    [](const Problem* a, const Problem* b) { return a->name < b->name; });
@@ -135,8 +151,23 @@ Expected<WorkList> buildWorkList(const SolverRegistry& registry,
         item.solver = s;
         item.sequence = sequence[s]++;
         item.label = "scenario[" + std::to_string(i) + "]";
-        item.setting = settings[i];
+        item.setting = withOverrides(options.overrides, work.solvers[s]->name(), settings[i]);
         work.items.push_back(std::move(item));
+      }
+      for (const auto& sweep : options.sweeps) {
+        if (sweep.solver != work.solvers[s]->name()) continue;
+        const ParamSettings base = withOverrides(options.overrides, sweep.solver,
+                                                 settings.empty() ? ParamSettings{} : settings[0]);
+        for (const auto& value : sweep.values) {
+          WorkItem item;
+          item.scenario = p;
+          item.solver = s;
+          item.sequence = sequence[s]++;
+          item.setting = base;
+          item.setting[sweep.param] = value;
+          item.label = "sweep:" + formatParams({{sweep.param, value}});
+          work.items.push_back(std::move(item));
+        }
       }
     }
     for (const auto& plan : plans) {
@@ -154,7 +185,7 @@ Expected<WorkList> buildWorkList(const SolverRegistry& registry,
         item.sequence = sequence[item.solver]++;
         item.level = plan.level[r];
         item.label = table.id + ":" + row.label;
-        item.setting = row.params;
+        item.setting = row.params;  // a table is a fixed experiment: --set does not touch it
         if (!row.derived.empty()) {
           item.table = &table;
           item.table_row = &row;

@@ -1,11 +1,12 @@
 // The work list of a run (deterministic): for each scenario (sorted by name) in this shard, for
 // each selected solver (registration order): one item per solver->scenarioSettings(problem)
-// (setting label "scenario[i]"), then one item per row of every table that covers the scenario
-// and uses that solver (label "<table id>:<row label>"). Items are ordered by (scenario, solver,
-// dependency level, creation order); a table row whose parameters derive from another row's result
-// has a later level than the rows it depends on, and its setting is known only when they are done.
-// Identical (scenario, solver, params) items give one row: the first keeps its label, later ones
-// are dropped (claim()).
+// (setting label "scenario[i]"), then one item per value of each --sweep of that solver (label
+// "sweep:PARAM=VALUE", see bench/run/param_overrides.hpp), then one item per row of every table
+// that covers the scenario and uses that solver (label "<table id>:<row label>"). Items are ordered
+// by (scenario, solver, dependency level, creation order); a table row whose parameters derive from
+// another row's result has a later level than the rows it depends on, and its setting is known only
+// when they are done. Identical (scenario, solver, params) items give one row: the first keeps its
+// label, later ones are dropped (claim()).
 #pragma once
 
 #include <cstddef>
@@ -59,8 +60,9 @@ struct WorkList {
 };
 
 /// Builds the work list of `options` (solvers, shard, tables) over `scenarios`; level-0
-/// duplicates are already dropped. Errors: an unknown solver name, a table that fails
-/// validateTableDefinition.
+/// duplicates are already dropped; the --set values are applied to the scenario settings and
+/// sweep rows (not to table rows). Errors: an unknown solver name,
+/// a --set or --sweep of a solver not selected, a table that fails validateTableDefinition.
 Expected<WorkList> buildWorkList(const SolverRegistry& registry,
                                  const std::vector<Problem>& scenarios, const RunOptions& options);
 

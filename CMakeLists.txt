@@ -8,6 +8,7 @@ project(smoothbench VERSION 0.1.0 LANGUAGES CXX)
 #   smoothbench_io         bench/io        files, hashes, JSON and path text forms
 #   smoothbench_measure    bench/measure   the harness's metrics of a path
 #   smoothbench_scenario   bench/scenario  scenario files, corpus, generated families
+#   smoothbench_external   bench/external  solvers that are executables (manifest, JSON Lines)
 #   smoothbench_results    bench/results   result rows, their schema, CSV/JSON, compare, merge
 #   smoothbench_tables     bench/tables    table definitions (data/tables)
 #   smoothbench_run        bench/run       the runner: work list, quality pass, timing pass

@@ -6,11 +6,12 @@
 #                      conventions, the JSON form of paths and solver values, CSV, the median
 #   measure            the harness's metrics of a path (PathMetrics)
 #   scenario  -> io    scenario files, the corpus, generated families
+#   external  -> scenario        solvers that are executables (manifest, JSON Lines protocol)
 #   results   -> io, measure     rows, the results schema, results.csv/json, compare, merge
 #   tables    -> results         table definitions (data/tables)
 #   run       -> tables          work list, measuring a solve into a row, quality and timing passes
 #   report    -> tables          report.md, table CSVs, figures, comparing two reports
-#   cli, microbench  (executables) -> run, report, scenario, and baselines/
+#   cli, microbench  (executables) -> run, report, scenario, external, and baselines/
 #
 # Every library stands on solvers/ only below it. No library here links baselines/: the
 # executables do, and hand the runner a SolverRegistry. A new file goes in the lowest folder whose
@@ -18,6 +19,7 @@
 add_subdirectory(io)
 add_subdirectory(measure)
 add_subdirectory(scenario)
+add_subdirectory(external)
 add_subdirectory(results)
 add_subdirectory(tables)
 add_subdirectory(run)

@@ -10,10 +10,11 @@ add_executable(smoothbench
   command_solve.cpp
   commands.cpp
   main.cpp
-  run_output.cpp)
+  run_output.cpp
+  solver_options.cpp)
 smoothbench_expose(smoothbench PRIVATE bench/cli)
 target_link_libraries(smoothbench PRIVATE
-  smoothbench_run smoothbench_report smoothbench_scenario smoothbench_baselines
+  smoothbench_run smoothbench_report smoothbench_scenario smoothbench_external smoothbench_baselines
   smoothbench_build_info fmt::fmt smoothbench_warnings)
 if(TARGET CLI11::CLI11)
   target_link_libraries(smoothbench PRIVATE CLI11::CLI11)

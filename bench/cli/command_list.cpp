@@ -8,9 +8,9 @@
 
 #include <fmt/format.h>
 
-#include "baselines/builtin_solvers.hpp"
 #include "bench/cli/commands.hpp"
 #include "bench/cli/run_output.hpp"
+#include "bench/cli/solver_options.hpp"
 #include "bench/io/json_output.hpp"
 #include "bench/scenario/corpus.hpp"
 #include "bench/scenario/scenario_loader.hpp"
@@ -24,6 +24,7 @@ constexpr std::string_view kCommand = "list";
 struct ListOptions {
   std::string corpus;  // empty: the default corpus
   std::string format = "text";
+  std::vector<std::string> external;  // --external manifests
 };
 
 std::string typeName(ParamType type) {
@@ -54,9 +55,9 @@ struct ScenarioEntry {
   std::optional<Problem> problem;  // empty when the file is invalid
 };
 
-OutputJson solversToJson() {
+OutputJson solversToJson(const SolverRegistry& registry) {
   OutputJson solvers = OutputJson::array();
-  for (const Solver* solver : builtinSolvers().all()) {
+  for (const Solver* solver : registry.all()) {
     OutputJson entry;
     entry["name"] = std::string(solver->name());
     entry["description"] = std::string(solver->description());
@@ -83,9 +84,10 @@ OutputJson solversToJson() {
   return solvers;
 }
 
-void printJson(const std::filesystem::path& corpus, const std::vector<ScenarioEntry>& scenarios) {
+void printJson(const SolverRegistry& registry, const std::filesystem::path& corpus,
+               const std::vector<ScenarioEntry>& scenarios) {
   OutputJson out;
-  out["solvers"] = solversToJson();
+  out["solvers"] = solversToJson(registry);
   out["corpus"] = corpus.string();
   out["scenarios"] = OutputJson::array();
   for (const auto& entry : scenarios) {
@@ -105,9 +107,10 @@ void printJson(const std::filesystem::path& corpus, const std::vector<ScenarioEn
   std::printf("%s\n", out.dump(2).c_str());
 }
 
-void printText(const std::filesystem::path& corpus, const std::vector<ScenarioEntry>& scenarios) {
+void printText(const SolverRegistry& registry, const std::filesystem::path& corpus,
+               const std::vector<ScenarioEntry>& scenarios) {
   std::string text = "Solvers (set parameters with solve --set name=value):\n";
-  for (const Solver* solver : builtinSolvers().all()) {
+  for (const Solver* solver : registry.all()) {
     text += fmt::format("  {}: {}\n", solver->name(), solver->description());
     if (solver->parameters().empty()) text += "      (no parameters)\n";
     for (const auto& spec : solver->parameters()) {
@@ -131,6 +134,11 @@ void printText(const std::filesystem::path& corpus, const std::vector<ScenarioEn
 }
 
 int runList(const ListOptions& options) {
+  auto registry = makeSolverRegistry(options.external);
+  if (!registry) {
+    reportError(kCommand, registry.error());
+    return kExitInputError;
+  }
   const std::filesystem::path corpus =
       options.corpus.empty() ? defaultCorpusDirectory() : std::filesystem::path(options.corpus);
   std::error_code ec;
@@ -151,9 +159,9 @@ int runList(const ListOptions& options) {
     }
   }
   if (options.format == "json") {
-    printJson(corpus, scenarios);
+    printJson(**registry, corpus, scenarios);
   } else {
-    printText(corpus, scenarios);
+    printText(**registry, corpus, scenarios);
   }
   std::fflush(stdout);
   for (const auto& error : errors) reportError(kCommand, error);
@@ -177,6 +185,7 @@ void addListCommand(CLI::App& app, int& exit_code) {
   command->add_option("--format", options->format, "Output format")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
+  addExternalOption(command, options->external);
   command->callback([options, &exit_code] { exit_code = runList(*options); });
 }
 

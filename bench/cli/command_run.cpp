@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "baselines/builtin_solvers.hpp"
 #include "bench/cli/bench_commands.hpp"
 #include "bench/cli/commands.hpp"
 #include "bench/cli/run_output.hpp"
+#include "bench/cli/solver_options.hpp"
 #include "bench/run/param_overrides.hpp"
 #include "bench/run/run_header.hpp"
 #include "bench/run/runner.hpp"
@@ -40,6 +40,7 @@ struct RunCommandOptions {
   std::string shard;
   std::vector<std::string> assignments;  // --set SOLVER.PARAM=VALUE
   std::vector<std::string> sweeps;       // --sweep SOLVER.PARAM=a,b,c
+  std::vector<std::string> external;     // --external manifests
 };
 
 // A progress line on stderr, rewritten in place at most every 0.2 s; silent when stderr is not a
@@ -75,7 +76,12 @@ int runRun(const RunCommandOptions& options) {
   run.repetitions = options.repetitions;
   run.min_time_ms = options.min_time_ms;
   run.jobs = options.jobs;
-  const SolverRegistry& registry = builtinSolvers();
+  auto registry_or_error = makeSolverRegistry(options.external);
+  if (!registry_or_error) {
+    reportError(kCommand, registry_or_error.error());
+    return kExitInputError;
+  }
+  const SolverRegistry& registry = **registry_or_error;
   for (const auto& text : options.assignments) {
     if (auto status = addParamOverride(registry, text, run); !status) {
       reportError(kCommand, status.error());
@@ -197,6 +203,7 @@ void addRunCommand(CLI::App& app, int& exit_code) {
                    "sweep:PARAM=VALUE")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  addExternalOption(command, options->external);
   command->callback([options, &exit_code] { exit_code = runRun(*options); });
 }
 

@@ -10,9 +10,9 @@
 
 #include <fmt/format.h>
 
-#include "baselines/builtin_solvers.hpp"
 #include "bench/cli/commands.hpp"
 #include "bench/cli/solve_output.hpp"
+#include "bench/cli/solver_options.hpp"
 #include "bench/io/json_output.hpp"
 #include "bench/io/path_json.hpp"
 #include "bench/io/solver_json.hpp"
@@ -31,10 +31,11 @@ struct SolveOptions {
   std::string solver_name;
   std::vector<std::string> assignments;
   std::string format = "json";
+  std::vector<std::string> external;  // --external manifests
 };
 
-std::string knownSolverNames() {
-  return fmt::format("{}", fmt::join(builtinSolvers().names(), ", "));
+std::string knownSolverNames(const SolverRegistry& registry) {
+  return fmt::format("{}", fmt::join(registry.names(), ", "));
 }
 
 std::string diagnosticText(const DiagnosticValue& value) {
@@ -140,10 +141,15 @@ int runSolve(const SolveOptions& options) {
     reportError(kCommand, problem.error());
     return kExitInputError;
   }
-  const Solver* solver = builtinSolvers().find(options.solver_name);
+  auto registry = makeSolverRegistry(options.external);
+  if (!registry) {
+    reportError(kCommand, registry.error());
+    return kExitInputError;
+  }
+  const Solver* solver = (*registry)->find(options.solver_name);
   if (!solver) {
     reportError(kCommand, "--solver '" + options.solver_name +
-                              "': unknown solver; known solvers: " + knownSolverNames());
+                              "': unknown solver; known solvers: " + knownSolverNames(**registry));
     return kExitInputError;
   }
 
@@ -225,6 +231,7 @@ void addSolveCommand(CLI::App& app, int& exit_code) {
   command->add_option("--format", options->format, "Output format")
       ->check(CLI::IsMember({"json", "text"}))
       ->capture_default_str();
+  addExternalOption(command, options->external);
   command->callback([options, &exit_code] { exit_code = runSolve(*options); });
 }
 

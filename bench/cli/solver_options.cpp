@@ -1,0 +1,30 @@
+#include "bench/cli/solver_options.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include "baselines/builtin_solvers.hpp"
+#include "bench/external/external_solver.hpp"
+
+namespace smoothbench {
+
+void addExternalOption(CLI::App* command, std::vector<std::string>& files) {
+  command
+      ->add_option("--external", files,
+                   "Manifest of an external solver (JSON: name, description, command, "
+                   "parameters), repeatable; see README, \"Adding a baseline in another "
+                   "language\"")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
+Expected<std::unique_ptr<SolverRegistry>> makeSolverRegistry(
+    const std::vector<std::string>& files) {
+  auto registry = std::make_unique<SolverRegistry>();
+  registerBuiltinSolvers(*registry);
+  if (auto status = registerExternalSolvers(files, *registry); !status) {
+    return Error{"--external " + status.error()};
+  }
+  return registry;
+}
+
+}  // namespace smoothbench

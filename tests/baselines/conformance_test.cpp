@@ -1,4 +1,5 @@
-// Conformance tests run over every registered solver (builtinSolvers()), so a new baseline is
+// Conformance tests run over every registered solver (builtinSolvers(), plus the example external
+// solver baselines/external/hermite-cubic.json through its process), so a new baseline is
 // picked up with no test edits: declared defaults inside their ranges and a capabilities
 // description, poses met to 1e-9, status ok ⇔ a path, a summary that agrees with status and path,
 // finite metrics, determinism, and a bad problem gives an error status instead of a crash.
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "baselines/builtin_solvers.hpp"
+#include "bench/external/external_solver.hpp"
 #include "bench/measure/metrics.hpp"
 #include "solvers/solver_registry.hpp"
 #include "support/points.hpp"
@@ -22,6 +24,19 @@ namespace smoothbench {
 namespace {
 
 using testing::point;
+
+// The built-in solvers and the shipped example of an external one.
+const SolverRegistry& conformanceRegistry() {
+  static const SolverRegistry registry = [] {
+    SolverRegistry r;
+    registerBuiltinSolvers(r);
+    const Status status = registerExternalSolvers(
+        {std::string(SMOOTHBENCH_SOURCE_DIR) + "/baselines/external/hermite-cubic.json"}, r);
+    EXPECT_TRUE(status.ok()) << status.error();
+    return r;
+  }();
+  return registry;
+}
 
 Problem planarProblem(std::string name, Point goal, double goal_yaw_deg, int degree) {
   Problem problem;
@@ -82,7 +97,7 @@ bool sameSegments(const Path& a, const Path& b) {
 
 class SolverConformance : public ::testing::TestWithParam<std::string> {
  protected:
-  const Solver& solver() const { return *builtinSolvers().find(GetParam()); }
+  const Solver& solver() const { return *conformanceRegistry().find(GetParam()); }
 
   Result solveDefault(const Problem& problem) const {
     const auto settings = solver().scenarioSettings(problem);
@@ -212,7 +227,7 @@ TEST_P(SolverConformance, BadProblemGivesErrorNotCrash) {
 
 std::vector<std::string> registeredSolverNames() {
   std::vector<std::string> names;
-  for (auto name : builtinSolvers().names()) names.emplace_back(name);
+  for (auto name : conformanceRegistry().names()) names.emplace_back(name);
   return names;
 }
 

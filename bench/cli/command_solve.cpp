@@ -93,9 +93,11 @@ void printSolveText(const ResultRow& row, const ParamSettings& setting,
   std::string text;
   text += fmt::format("scenario        {} ({}D, degree {})\n", row.scenario, row.dim, row.degree);
   text += fmt::format("solver          {}\n", row.solver);
-  text += fmt::format("params          {}   (resolved: {})\n",
-                      setting.empty() ? std::string("(defaults)") : formatParams(setting),
-                      formatParams(resolved));
+  if (!resolved.empty()) {  // empty for `measure`: no solver, no parameters
+    text += fmt::format("params          {}   (resolved: {})\n",
+                        setting.empty() ? std::string("(defaults)") : formatParams(setting),
+                        formatParams(resolved));
+  }
   text += fmt::format("status          {}{}\n", row.status,
                       row.status == "ok" ? std::string() : ": " + row.message);
   if (time_us) text += fmt::format("time            {} us\n", formatNumber(*time_us));

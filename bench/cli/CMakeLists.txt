@@ -10,6 +10,7 @@ add_executable(smoothbench
   command_solve.cpp
   commands.cpp
   main.cpp
+  progress_line.cpp
   run_output.cpp
   solver_options.cpp)
 smoothbench_expose(smoothbench PRIVATE bench/cli)

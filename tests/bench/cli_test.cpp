@@ -110,7 +110,7 @@ TEST(Cli, MistypedCommandIsNamedWithTheClosestCommand) {
       << r.err;
   const RunResult far = run("frobnicate");
   EXPECT_EQ(far.exit_code, 1);
-  EXPECT_NE(far.err.find("unknown command 'frobnicate' (commands: solve, list, run"),
+  EXPECT_NE(far.err.find("unknown command 'frobnicate' (commands: solve, list, measure, run"),
             std::string::npos)
       << far.err;
   EXPECT_EQ(far.err.find("did you mean"), std::string::npos) << far.err;

@@ -13,7 +13,8 @@
 #                                scenario and summarized per family with Wilson intervals
 #   run       -> tables, plan    work list, measuring a solve into a row, quality and timing passes
 #   report    -> tables, claims  report.md, table CSVs, figures, comparing two reports
-#   cli, microbench  (executables) -> run, report, scenario, and baselines/
+#   external  -> scenario        solvers that are executables (manifest, JSON Lines protocol)
+#   cli, microbench  (executables) -> run, report, scenario, external, and baselines/
 #
 # Every library stands on solvers/ only below it. No library here links baselines/: the
 # executables do, and hand the runner a SolverRegistry. A new file goes in the lowest folder whose
@@ -22,6 +23,7 @@ add_subdirectory(io)
 add_subdirectory(measure)
 add_subdirectory(scenario)
 add_subdirectory(plan)
+add_subdirectory(external)
 add_subdirectory(results)
 add_subdirectory(tables)
 add_subdirectory(claims)

@@ -19,11 +19,12 @@
 #include <string>
 #include <vector>
 
-#include "baselines/builtin_solvers.hpp"
 #include "bench/cli/bench_commands.hpp"
 #include "bench/cli/commands.hpp"
 #include "bench/cli/progress_line.hpp"
 #include "bench/cli/run_output.hpp"
+#include "bench/cli/solver_options.hpp"
+#include "bench/run/param_overrides.hpp"
 #include "bench/run/run_header.hpp"
 #include "bench/run/run_journal.hpp"
 #include "bench/run/runner.hpp"
@@ -49,6 +50,9 @@ struct RunCommandOptions {
   int jobs = 1;
   std::string shard;
   std::string progress = "auto";
+  std::vector<std::string> assignments;  // --set SOLVER.PARAM=VALUE
+  std::vector<std::string> sweeps;       // --sweep SOLVER.PARAM=a,b,c
+  std::vector<std::string> external;     // --external manifests
   std::string isolate = "on";
   double solve_timeout_s = 300.0;
   long solve_memory_mb = -1;  // -1: the default, half the machine's memory
@@ -124,6 +128,24 @@ int runRun(const RunCommandOptions& options) {
   run.solve_timeout_s = options.solve_timeout_s;
   run.solve_memory_mb =
       options.solve_memory_mb < 0 ? defaultWorkerMemoryMb() : options.solve_memory_mb;
+  auto registry_or_error = makeSolverRegistry(options.external);
+  if (!registry_or_error) {
+    reportError(kCommand, registry_or_error.error());
+    return kExitInputError;
+  }
+  const SolverRegistry& registry = **registry_or_error;
+  for (const auto& text : options.assignments) {
+    if (auto status = addParamOverride(registry, text, run); !status) {
+      reportError(kCommand, status.error());
+      return kExitInputError;
+    }
+  }
+  for (const auto& text : options.sweeps) {
+    if (auto status = addParamSweep(registry, text, run); !status) {
+      reportError(kCommand, status.error());
+      return kExitInputError;
+    }
+  }
   if (!options.shard.empty()) {
     if (auto status = parseShard(options.shard, run.shard_index, run.shard_count); !status) {
       reportError(kCommand, status.error());
@@ -149,7 +171,12 @@ int runRun(const RunCommandOptions& options) {
   const std::filesystem::path out_dir =
       options.out.empty() ? defaultOutputDirectory() : std::filesystem::path(options.out);
   const std::filesystem::path journal_file = out_dir / kJournalFileName;
-  const JournalIdentity identity{corpus.version, journalOptions(run, tablesVersion(tables_dir))};
+  // --set, --sweep and --external decide rows too: a resume must be asked with the same ones.
+  const std::string row_options =
+      journalOptions(run, tablesVersion(tables_dir)) +
+      fmt::format("; set={}; sweep={}; external={}", fmt::join(options.assignments, ","),
+                  fmt::join(options.sweeps, ","), fmt::join(options.external, ","));
+  const JournalIdentity identity{corpus.version, row_options};
   // From before the journal exists: a signal then already stops the run cleanly.
   StopOnSignals stop_on_signals;
   run.stop = &stop_requested;
@@ -167,7 +194,7 @@ int runRun(const RunCommandOptions& options) {
   {
     ProgressLine progress(*parseProgressMode(options.progress), ::isatty(STDERR_FILENO) == 1);
     output = runBench(
-        builtinSolvers(), corpus.scenarios, run,
+        registry, corpus.scenarios, run,
         [&](std::string_view phase, std::size_t done, std::size_t total) {
           progress.update(phase, done, total);
         },
@@ -293,6 +320,21 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   command->add_flag("--resume", options->resume,
                     "Continue the interrupted run whose journal is in --out (same corpus and "
                     "options, else refused); rows already finished are not run again");
+  command
+      ->add_option("--set", options->assignments,
+                   "SOLVER.PARAM=VALUE, repeatable: that value in every scenario-setting and "
+                   "sweep row of SOLVER (table rows keep their table's), e.g. --set "
+                   "composite.w3=0.1")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  command
+      ->add_option("--sweep", options->sweeps,
+                   "SOLVER.PARAM=a,b,c, repeatable: one more row of SOLVER per value and scenario "
+                   "(the scenario's first setting, the --set values, then PARAM), setting label "
+                   "sweep:PARAM=VALUE")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  addExternalOption(command, options->external);
   command->callback([options, &exit_code] { exit_code = runRun(*options); });
 }
 

@@ -10,8 +10,9 @@
 
 #include <fmt/format.h>
 
-#include "baselines/builtin_solvers.hpp"
 #include "bench/cli/commands.hpp"
+#include "bench/cli/solve_output.hpp"
+#include "bench/cli/solver_options.hpp"
 #include "bench/io/json_output.hpp"
 #include "bench/io/path_json.hpp"
 #include "bench/io/solver_json.hpp"
@@ -31,10 +32,11 @@ struct SolveOptions {
   std::string solver_name;
   std::vector<std::string> assignments;
   std::string format = "json";
+  std::vector<std::string> external;  // --external manifests
 };
 
-std::string knownSolverNames() {
-  return fmt::format("{}", fmt::join(builtinSolvers().names(), ", "));
+std::string knownSolverNames(const SolverRegistry& registry) {
+  return fmt::format("{}", fmt::join(registry.names(), ", "));
 }
 
 std::string diagnosticText(const DiagnosticValue& value) {
@@ -65,7 +67,10 @@ OutputJson summaryToJson(const ResultRow& row) {
   return out;
 }
 
-void printJson(const ResultRow& row, const ParamSettings& setting, double time_us) {
+}  // namespace
+
+void printSolveJson(const ResultRow& row, const ParamSettings& setting,
+                    std::optional<double> time_us) {
   OutputJson out;
   out["scenario"] = row.scenario;
   out["solver"] = row.solver;
@@ -87,18 +92,20 @@ void printJson(const ResultRow& row, const ParamSettings& setting, double time_u
   std::printf("%s\n", dumpOneMemberPerLine(out).c_str());
 }
 
-void printText(const ResultRow& row, const ParamSettings& setting, const ParamValues& resolved,
-               double time_us) {
+void printSolveText(const ResultRow& row, const ParamSettings& setting,
+                    const ParamSettings& resolved, std::optional<double> time_us) {
   const std::optional<PathMetrics>& metrics = row.metrics;
   std::string text;
   text += fmt::format("scenario        {} ({}D, degree {})\n", row.scenario, row.dim, row.degree);
   text += fmt::format("solver          {}\n", row.solver);
-  text += fmt::format("params          {}   (resolved: {})\n",
-                      setting.empty() ? std::string("(defaults)") : formatParams(setting),
-                      formatParams(resolved.all()));
+  if (!resolved.empty()) {  // empty for `measure`: no solver, no parameters
+    text += fmt::format("params          {}   (resolved: {})\n",
+                        setting.empty() ? std::string("(defaults)") : formatParams(setting),
+                        formatParams(resolved));
+  }
   text += fmt::format("status          {}{}\n", row.status,
                       row.status == "ok" ? std::string() : ": " + row.message);
-  text += fmt::format("time            {} us\n", formatNumber(time_us));
+  if (time_us) text += fmt::format("time            {} us\n", formatNumber(*time_us));
   if (row.planning_time_us) {
     text += fmt::format(
         "planning time   {} us (RRT*, {} waypoints)\n", formatNumber(*row.planning_time_us),
@@ -142,6 +149,8 @@ void printText(const ResultRow& row, const ParamSettings& setting, const ParamVa
   std::fputs(text.c_str(), stdout);
 }
 
+namespace {
+
 int runSolve(const SolveOptions& options) {
   auto problem = loadScenarioFile(options.scenario_file);
   if (!problem) {
@@ -154,10 +163,15 @@ int runSolve(const SolveOptions& options) {
     reportError(kCommand, plan->error);
     return kExitSolveFailed;
   }
-  const Solver* solver = builtinSolvers().find(options.solver_name);
+  auto registry = makeSolverRegistry(options.external);
+  if (!registry) {
+    reportError(kCommand, registry.error());
+    return kExitInputError;
+  }
+  const Solver* solver = (*registry)->find(options.solver_name);
   if (!solver) {
     reportError(kCommand, "--solver '" + options.solver_name +
-                              "': unknown solver; known solvers: " + knownSolverNames());
+                              "': unknown solver; known solvers: " + knownSolverNames(**registry));
     return kExitInputError;
   }
 
@@ -190,9 +204,9 @@ int runSolve(const SolveOptions& options) {
   }
 
   if (options.format == "json") {
-    printJson(row, setting, time_us);
+    printSolveJson(row, setting, time_us);
   } else {
-    printText(row, setting, *resolved, time_us);
+    printSolveText(row, setting, resolved->all(), time_us);
   }
   std::fflush(stdout);
   if (row.status == "error") {
@@ -243,6 +257,7 @@ void addSolveCommand(CLI::App& app, int& exit_code) {
   command->add_option("--format", options->format, "Output format")
       ->check(CLI::IsMember({"json", "text"}))
       ->capture_default_str();
+  addExternalOption(command, options->external);
   command->callback([options, &exit_code] { exit_code = runSolve(*options); });
 }
 

@@ -4,12 +4,14 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "bench/results/results.hpp"
 #include "bench/tables/table_definition.hpp"
+#include "solvers/parameters.hpp"
 
 namespace smoothbench {
 
@@ -19,6 +21,16 @@ struct ResumedRows {
   std::vector<ResultRow> quality;
   std::vector<ResultRow> timed;
 };
+
+/// `--sweep SOLVER.PARAM=a,b,c` (bench/run/param_overrides.hpp): one extra row per value.
+struct ParamSweep {
+  std::string solver;
+  std::string param;
+  std::vector<ParamValue> values;  // typed as the parameter's spec says, in the order given
+};
+
+/// `--set SOLVER.PARAM=VALUE` values by solver name.
+using ParamOverrides = std::map<std::string, ParamSettings, std::less<>>;
 
 struct RunOptions {
   /// Solver names to run; empty means every solver of the registry.
@@ -49,6 +61,12 @@ struct RunOptions {
   /// A resumed run: rows already made, matched to work items by (scenario, solver, setting label),
   /// are taken as they are instead of being solved (or timed) again.
   const ResumedRows* resumed = nullptr;
+  /// `--set SOLVER.PARAM=VALUE`, by solver name: values that replace the scenario's in every
+  /// scenario-setting and sweep row of that solver, not in table rows
+  /// (bench/run/param_overrides.hpp).
+  ParamOverrides overrides;
+  /// `--sweep`: extra rows, in the order given.
+  std::vector<ParamSweep> sweeps;
 };
 
 /// Called as rows finish; `phase` is "quality" or "timing", `done` and `total` count result rows

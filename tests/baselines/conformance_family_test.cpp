@@ -1,9 +1,9 @@
 // The conformance checks over seeded generated families (bench/scenario/scenario_generator.hpp),
-// for every registered solver, as randomized invariant tests: hundreds of problems the solvers
-// were not tuned on. Every problem of a dimension a solver declares must be ok with its
-// scenario's default setting (or fail in a way listed below, with the reason), meet its poses,
-// give finite metrics, and solve identically twice.
-// Iterative methods get fewer problems than direct ones to keep the suite fast.
+// for every registered solver (and the example external solver), as randomized invariant tests:
+// hundreds of problems the solvers were not tuned on. Every problem of a dimension a solver
+// declares must be ok with its scenario's default setting (or fail in a way listed below, with the
+// reason), meet its poses, give finite metrics, and solve identically twice. Iterative methods get
+// fewer problems than direct ones to keep the suite fast.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -17,6 +17,7 @@
 #include "bench/scenario/scenario_loader.hpp"
 #include "solvers/solver_registry.hpp"
 #include "support/conformance_checks.hpp"
+#include "support/conformance_registry.hpp"
 #include "support/optimizing_baselines.hpp"
 
 namespace smoothbench {
@@ -65,7 +66,7 @@ bool allowedFailure(std::string_view solver, const Result& result) {
 
 class FamilyConformance : public ::testing::TestWithParam<std::string> {
  protected:
-  const Solver& solver() const { return *builtinSolvers().find(GetParam()); }
+  const Solver& solver() const { return *testing::conformanceRegistry().find(GetParam()); }
 
   Result solveDefault(const Problem& problem) const {
     const auto settings = solver().scenarioSettings(problem);
@@ -114,7 +115,7 @@ TEST_P(FamilyConformance, EveryGeneratedProblemIsSolvedMeetsItsPosesAndRepeats) 
 
 std::vector<std::string> registeredSolverNames() {
   std::vector<std::string> names;
-  for (auto name : builtinSolvers().names()) names.emplace_back(name);
+  for (auto name : testing::conformanceRegistry().names()) names.emplace_back(name);
   return names;
 }
 

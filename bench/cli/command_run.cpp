@@ -116,8 +116,6 @@ std::string journalOptions(const RunOptions& run, const std::string& tables_vers
       run.solve_memory_mb);
 }
 
-};
-
 int runRun(const RunCommandOptions& options) {
   RunOptions run;
   run.solvers = options.solvers;

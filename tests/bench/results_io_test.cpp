@@ -389,10 +389,13 @@ TEST(ResultsJson, CarriesTheSchemaAndTheStatuses) {
   }
   EXPECT_NE(std::find(statuses.begin(), statuses.end(), "error"), statuses.end());
   // The harness's own statuses, beside the solvers'.
-  for (const char* harness : {"inaccurate_metric", "planning_failed"}) {
+  const std::vector<std::string> harness_statuses = {"error", "inaccurate_metric", "planning_failed",
+                                                      "crashed", "memory_limit"};
+  for (const auto& harness : harness_statuses) {
     EXPECT_NE(std::find(statuses.begin(), statuses.end(), harness), statuses.end()) << harness;
   }
-  EXPECT_EQ(statuses.size(), std::size(kAllSolveStatuses) + 3) << "a status without a solver enum";
+  EXPECT_EQ(statuses.size(), std::size(kAllSolveStatuses) + harness_statuses.size())
+      << "a status neither a solver's nor listed here";
   EXPECT_EQ(schema["json_only_fields"].size(), 5u);
 }
 

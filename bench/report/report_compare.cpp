@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -45,8 +46,23 @@ bool isTimingCsvColumn(const std::string& name) {
 }
 
 bool isTimingTitle(std::string_view title) {
-  return title.find("time (µs") != std::string_view::npos ||
-         title.find("time ratio") != std::string_view::npos;
+  if (title.find("time (µs") != std::string_view::npos ||
+      title.find("time ratio") != std::string_view::npos ||
+      title.find("planning time") != std::string_view::npos) {
+    return true;
+  }
+  // A column titled by its results-schema name (e.g. planning_time_us) that is a timing column.
+  std::string_view name = title;
+  while (!name.empty() && name.front() == ' ') name.remove_prefix(1);
+  while (!name.empty() && name.back() == ' ') name.remove_suffix(1);
+  const ResultColumn* column = findResultColumn(name);
+  return column && column->source == ColumnSource::kTiming;
+}
+
+// A sentence's measured planning time ("planning time 5.5e+04 µs") is timing: masked.
+std::string withoutPlanningTime(std::string line) {
+  static const std::regex kPlanningTime("planning time [-+0-9.e]+ µs");
+  return std::regex_replace(line, kPlanningTime, "planning time (timing) µs");
 }
 
 // The cells of a markdown table line "| a | b \| c |" (pipes escaped as "\|" stay in a cell).
@@ -93,7 +109,7 @@ std::vector<NumberedLine> comparableReportLines(const std::string& text) {
     }
     if (line.front() != '|') {
       in_table = false;
-      out.push_back({number, line});
+      out.push_back({number, withoutPlanningTime(line)});
       continue;
     }
     const std::vector<std::string> cells = markdownCells(line);

@@ -249,6 +249,31 @@ TEST(CompareReports, TimingAndTheRunHeaderAreLeftOutEverythingElseCounts) {
   EXPECT_FALSE(compareReports(temp / "absent", temp / "new", 1e-6).ok());
 }
 
+// Planning time is timing too: a planning_time_us column and the RRT* sentence's time are left
+// out, the polyline's vertex count is not.
+TEST(CompareReports, PlanningTimeIsTimingButTheVertexCountIsNot) {
+  const testing::ScopedTempDir temp("compare-planning");
+  const auto write = [&](const std::string& side, const std::string& time, int vertices) {
+    const std::string md =
+        "# smoothbench report\n\n## Section 6\n\nRRT* polyline: " + std::to_string(vertices) +
+        " vertices, planning time " + time +
+        " µs.\n\n"
+        "| Method | length (m) | planning_time_us | planning time (µs) |\n|---|---:|---:|---:|\n"
+        "| Proposed | 21.12 | " +
+        time + " | " + time + " |\n";
+    ASSERT_TRUE(writeFileAtomically(temp / side / "report.md", md).ok());
+  };
+  write("old", "5.55e+04", 20);
+  write("new", "6.705e+04", 20);
+  auto same = compareReports(temp / "old", temp / "new", 1e-6);
+  ASSERT_TRUE(same.ok()) << same.error();
+  EXPECT_TRUE(same->empty()) << same->front().what << ": " << same->front().old_value;
+  write("new", "6.705e+04", 21);
+  auto changed = compareReports(temp / "old", temp / "new", 1e-6);
+  ASSERT_TRUE(changed.ok()) << changed.error();
+  EXPECT_EQ(changed->size(), 1u);
+}
+
 TEST(Compare, CliExitsFourOnARegressionOneOnBadInputAndZeroOtherwise) {
   const testing::ScopedTempDir temp("compare-cli");
   const auto& dir = temp.path();

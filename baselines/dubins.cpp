@@ -342,6 +342,7 @@ class DubinsSolver final : public Solver {
     result.path = std::move(path);
     result.summary.objective = airplane.length;  // a closed form: no iterations
     result.summary.path_kind = PathKind::kAnswer;
+    result.summary.free_end_pitch = accept_path_pitch;  // the climb angle, stated in the message
 
     const double stretch = std::sqrt(1.0 + slope * slope);  // 3D length per horizontal metre
     // One length per letter of the word; the helix turns have their own diagnostics.

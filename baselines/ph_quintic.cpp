@@ -334,6 +334,8 @@ class PhQuinticSolver final : public Solver {
     result.summary.objective = chosen.energy;
     result.summary.path_kind =
         status == SolveStatus::kOk ? PathKind::kAnswer : PathKind::kLastIterate;
+    // mode=optimized chooses the end speeds itself: the scenario's are not its constraints.
+    result.summary.free_end_speed = mode == "optimized";
     result.diagnostics.set("mode", mode);
     result.diagnostics.set("candidate", std::int64_t{chosen.index});
     if (!nlopt_result.empty()) result.diagnostics.set("nlopt_result", nlopt_result);

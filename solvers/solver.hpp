@@ -81,6 +81,12 @@ struct SolveSummary {
   /// metrics, not this, are what the report compares).
   std::optional<double> objective;
   PathKind path_kind = PathKind::kNone;
+  /// End conditions of the poses this answer leaves free by design, which the harness then does
+  /// not check (bench/measure/constraint_check.hpp; the row's message says so): the end pitch
+  /// (the Dubins airplane flies at one climb angle, end_pitch=path) and the end speeds |P'| (a
+  /// method that optimizes them, the optimized PH quintic).
+  bool free_end_pitch = false;
+  bool free_end_speed = false;
 };
 
 /// What a solver is and what it can take, as data: the runner and the reporter read this and never

@@ -24,6 +24,7 @@ struct MergeOptions {
   std::vector<std::string> shards;
   std::string tables;
   bool no_report = false;
+  std::string figures = std::to_string(kDefaultScenarioFigures);
 };
 
 int runMerge(const MergeOptions& options) {
@@ -47,7 +48,13 @@ int runMerge(const MergeOptions& options) {
     reportError(kCommand, tables.error());
     return kExitInputError;
   }
-  auto summary = writeRunOutputs(*merged, *tables, options.out, !options.no_report);
+  auto report_options = parseFiguresOption(options.figures);
+  if (!report_options) {
+    reportError(kCommand, report_options.error());
+    return kExitInputError;
+  }
+  auto summary =
+      writeRunOutputs(*merged, *tables, options.out, !options.no_report, *report_options);
   if (!summary) {
     reportError(kCommand, summary.error());
     return kExitInternalError;
@@ -68,6 +75,7 @@ void addMergeCommand(CLI::App& app, int& exit_code) {
   command->add_option("--tables", options->tables,
                       "Table definitions for the report; default: the source tree's data/tables");
   command->add_flag("--no-report", options->no_report, "Write the results files only");
+  command->add_option("--figures", options->figures, figuresOptionHelp());
   command->callback([options, &exit_code] { exit_code = runMerge(*options); });
 }
 

@@ -9,6 +9,7 @@
 #include "bench/cli/commands.hpp"
 #include "bench/cli/report_command.hpp"
 #include "bench/cli/run_output.hpp"
+#include "bench/io/output_directory.hpp"
 #include "bench/report/reporter.hpp"
 #include "bench/results/results_io.hpp"
 #include "bench/tables/table_definition.hpp"
@@ -18,13 +19,14 @@ namespace {
 
 constexpr std::string_view kCommand = "report";
 
-struct ReportOptions {
+struct ReportCommandOptions {
   std::string in;
   std::string out;     // empty: write into `in`
   std::string tables;  // empty: the default tables directory
+  std::string figures = std::to_string(kDefaultScenarioFigures);
 };
 
-int runReport(const ReportOptions& options) {
+int runReport(const ReportCommandOptions& options) {
   auto results = readResultSet(options.in);
   if (!results) {
     reportError(kCommand, results.error());
@@ -43,7 +45,15 @@ int runReport(const ReportOptions& options) {
     std::error_code ec;
     out_dir = std::filesystem::is_regular_file(in, ec) ? in.parent_path() : in;
   }
-  if (auto status = writeReport(*results, *tables, out_dir); !status) {
+  auto report_options = parseFiguresOption(options.figures);
+  if (!report_options) {
+    reportError(kCommand, report_options.error());
+    return kExitInputError;
+  }
+  // The results files of the run stay; the report files of an earlier report are replaced.
+  if (auto status = writeOutputDirectory(out_dir, renderReport(*results, *tables, *report_options),
+                                         {"results.csv", "results.json"});
+      !status) {
     reportError(kCommand, status.error());
     return kExitInternalError;
   }
@@ -55,7 +65,7 @@ int runReport(const ReportOptions& options) {
 }  // namespace
 
 void addReportCommand(CLI::App& app, int& exit_code) {
-  auto options = std::make_shared<ReportOptions>();
+  auto options = std::make_shared<ReportCommandOptions>();
   CLI::App* command = app.add_subcommand(
       "report", "Write report.md, table CSVs and SVG figures from a run's results.json");
   command->add_option("--in", options->in, "Run directory holding results.json (or the file)")
@@ -63,6 +73,7 @@ void addReportCommand(CLI::App& app, int& exit_code) {
   command->add_option("--out", options->out, "Output directory (default: the --in directory)");
   command->add_option("--tables", options->tables,
                       "Directory of table definitions (default: data/tables)");
+  command->add_option("--figures", options->figures, figuresOptionHelp());
   command->callback([options, &exit_code] {
     try {
       exit_code = runReport(*options);

@@ -15,6 +15,7 @@
 #include "bench/cli/bench_commands.hpp"
 #include "bench/cli/commands.hpp"
 #include "bench/cli/run_output.hpp"
+#include "bench/report/report_options.hpp"
 #include "bench/run/run_header.hpp"
 #include "bench/run/runner.hpp"
 #include "bench/scenario/corpus.hpp"
@@ -37,6 +38,7 @@ struct RunCommandOptions {
   double min_time_ms = 2.0;
   int jobs = 1;
   std::string shard;
+  std::string figures = std::to_string(kDefaultScenarioFigures);
 };
 
 // A progress line on stderr, rewritten in place at most every 0.2 s; silent when stderr is not a
@@ -93,6 +95,17 @@ int runRun(const RunCommandOptions& options) {
   if (corpus_arguments.empty()) corpus_arguments.push_back(defaultCorpusDirectory());
   const Corpus corpus = loadCorpus(corpus_arguments);
   for (const auto& bad : corpus.bad_files) reportError(kCommand, "skipped " + bad);
+  // A mistyped --corpus must not replace a good output directory with an empty run.
+  if (corpus.scenarios.empty()) {
+    reportError(kCommand,
+                "no scenario could be loaded from the corpus; nothing was run or written");
+    return kExitInputError;
+  }
+  auto report_options = parseFiguresOption(options.figures);
+  if (!report_options) {
+    reportError(kCommand, report_options.error());
+    return kExitInputError;
+  }
 
   Expected<RunOutput> output = Error{""};
   {
@@ -116,13 +129,15 @@ int runRun(const RunCommandOptions& options) {
                                                            formatNumber(run.min_time_ms) + " ms"
                                                      : "none (--repetitions 0: quality only)";
   if (!options.shard.empty()) results.header.shard = options.shard;
+  results.header.skipped_files = corpus.bad_files;
+  results.header.solvers = selectedSolverEntries(builtinSolvers(), run.solvers);
   results.rows = std::move(output->rows);
 
   // A shard holds part of the corpus: its report would be partial, so merge writes it.
   const bool with_report = !options.no_report && options.shard.empty();
   const std::filesystem::path out_dir =
       options.out.empty() ? defaultOutputDirectory() : std::filesystem::path(options.out);
-  auto summary = writeRunOutputs(results, run.tables, out_dir, with_report);
+  auto summary = writeRunOutputs(results, run.tables, out_dir, with_report, *report_options);
   if (!summary) {
     reportError(kCommand, summary.error());
     return kExitInternalError;
@@ -165,6 +180,7 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::NonNegativeNumber);
   command->add_option("--jobs", options->jobs, "Threads of the quality pass (timing is serial)")
       ->check(CLI::PositiveNumber);
+  command->add_option("--figures", options->figures, figuresOptionHelp());
   command->add_option("--shard", options->shard,
                       "K/N: run only scenarios whose index (in name order) is K-1 mod N");
   command->callback([options, &exit_code] { exit_code = runRun(*options); });

@@ -102,6 +102,12 @@ void printText(const ResultRow& row, const ParamSettings& setting, const ParamVa
     text += fmt::format("E1, E2, E3      {}, {}, {}\n", optionalText(metrics->e1),
                         optionalText(metrics->e2), optionalText(metrics->e3));
     text += fmt::format("min speed       {} m\n", optionalText(metrics->min_speed));
+    text +=
+        fmt::format("start error     {} m, {} deg\n", formatNumber(metrics->start_position_error),
+                    formatNumber(metrics->start_heading_error_deg));
+    text +=
+        fmt::format("goal error      {} m, {} deg\n", formatNumber(metrics->goal_position_error),
+                    formatNumber(metrics->goal_heading_error_deg));
     if (!metrics->inaccuracy.empty()) {
       text += fmt::format("inaccuracy      {}\n", metrics->inaccuracy);
     }
@@ -162,7 +168,7 @@ int runSolve(const SolveOptions& options) {
   const double time_us = std::chrono::duration<double, std::micro>(stop - start).count();
 
   // Measured exactly as `run` measures a row (path checks, NaN checks, metrics).
-  const ResultRow row = measureResult(*problem, std::move(result),
+  const ResultRow row = measureResult(*problem, solver->capabilities(), std::move(result),
                                       identityRow(*solver, *problem, formatParams(setting), ""));
 
   if (options.format == "json") {

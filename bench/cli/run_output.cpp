@@ -2,6 +2,7 @@
 
 #include <system_error>
 
+#include "bench/io/output_directory.hpp"
 #include "bench/io/source_tree.hpp"
 #include "bench/report/reporter.hpp"
 #include "bench/results/results_io.hpp"
@@ -25,19 +26,21 @@ Expected<std::vector<TableDefinition>> loadTablesOrNone(const std::filesystem::p
 
 Expected<std::string> writeRunOutputs(const ResultSet& results,
                                       const std::vector<TableDefinition>& tables,
-                                      const std::filesystem::path& out_dir, bool with_report) {
-  if (auto status = writeResultFiles(out_dir, results); !status) return Error{status.error()};
+                                      const std::filesystem::path& out_dir, bool with_report,
+                                      const ReportOptions& report_options) {
+  std::vector<OutputFile> files = {{"results.csv", formatResultsCsv(results.rows)},
+                                   {"results.json", formatResultsJson(results)}};
+  if (with_report) {
+    for (auto& file : renderReport(results, tables, report_options))
+      files.push_back(std::move(file));
+  }
+  if (auto status = writeOutputDirectory(out_dir, files); !status) return Error{status.error()};
   std::size_t ok = 0;
   for (const auto& row : results.rows) ok += row.status == "ok" ? 1 : 0;
   std::string summary = std::to_string(results.rows.size()) + " rows (" + std::to_string(ok) +
                         " ok, " + std::to_string(results.rows.size() - ok) + " not ok) in " +
                         (out_dir / "results.csv").string() + " and results.json";
-  if (with_report) {
-    if (auto status = writeReport(results, tables, out_dir); !status) {
-      return Error{"results written, but the report failed: " + status.error()};
-    }
-    summary += ", report in " + (out_dir / "report.md").string();
-  }
+  if (with_report) summary += ", report in " + (out_dir / "report.md").string();
   return summary;
 }
 

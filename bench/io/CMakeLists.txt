@@ -3,6 +3,6 @@
 # source tree's data.
 smoothbench_library(smoothbench_io bench/io
   SOURCES atomic_write.cpp csv.cpp json_output.cpp json_reader.cpp median.cpp path_json.cpp
-          sha256.cpp solver_json.cpp source_tree.cpp
+          output_directory.cpp sha256.cpp solver_json.cpp source_tree.cpp
   PUBLIC_DEPS smoothbench_solvers nlohmann_json::nlohmann_json fmt::fmt
   PRIVATE_DEPS smoothbench_build_info)

@@ -1,4 +1,4 @@
 # What the harness measures on every path, the same way for every solver.
 smoothbench_library(smoothbench_measure bench/measure
-  SOURCES metrics.cpp
+  SOURCES constraint_check.cpp metrics.cpp
   PUBLIC_DEPS smoothbench_solvers)

@@ -1,5 +1,6 @@
 # report.md, the table CSVs and the SVG figures of a result set; comparing two runs' reports.
 smoothbench_library(smoothbench_report bench/report
-  SOURCES report_compare.cpp reporter.cpp svg_figure.cpp
+  SOURCES report_compare.cpp report_options.cpp report_text.cpp reporter.cpp scenario_section.cpp
+          svg_figure.cpp
   PUBLIC_DEPS smoothbench_tables
   PRIVATE_DEPS fmt::fmt)

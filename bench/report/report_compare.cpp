@@ -37,7 +37,8 @@ ResultChange fileChange(const std::string& what, const std::string& old_value,
 bool isTimingCsvColumn(const std::string& name) {
   if (name == "time_ratio") return true;
   std::string_view base = name;
-  for (std::string_view prefix : {"composite_", "baseline_"}) {
+  // "composite_" is the prefix of reports written before the reference solver was a column.
+  for (std::string_view prefix : {"reference_", "composite_", "baseline_"}) {
     if (base.substr(0, prefix.size()) == prefix) base.remove_prefix(prefix.size());
   }
   const ResultColumn* column = findResultColumn(base);
@@ -83,8 +84,9 @@ std::vector<NumberedLine> comparableReportLines(const std::string& text) {
     ++number;
     if (line.rfind("## ", 0) == 0) in_run_section = line.rfind("## Run", 0) == 0;
     if (in_run_section) continue;
-    if (line.find(" faster than ") != std::string::npos && line.size() >= 9 &&
-        line.compare(line.size() - 9, 9, "same run.") == 0) {
+    if ((line.find(" faster than ") != std::string::npos ||
+         line.find(" slower than ") != std::string::npos) &&
+        line.size() >= 9 && line.compare(line.size() - 9, 9, "same run.") == 0) {
       continue;
     }
     if (line.empty() || line.find_first_not_of(' ') == std::string::npos) {

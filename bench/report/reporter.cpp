@@ -10,6 +10,8 @@
 #include "bench/io/atomic_write.hpp"
 #include "bench/io/csv.hpp"
 #include "bench/io/median.hpp"
+#include "bench/report/report_text.hpp"
+#include "bench/report/scenario_section.hpp"
 #include "bench/report/svg_figure.hpp"
 #include "bench/results/result_schema.hpp"
 
@@ -18,19 +20,8 @@ namespace {
 
 constexpr double kTieTolerance = 1e-6;
 
-std::string cell(std::string text) {
-  // Markdown table cells: no pipes, no line breaks.
-  std::string out;
-  for (char c : text) {
-    if (c == '|') {
-      out += "\\|";
-    } else if (c == '\n' || c == '\r') {
-      out += ' ';
-    } else {
-      out += c;
-    }
-  }
-  return out;
+std::string cell(const std::string& text) {
+  return markdownCell(text);
 }
 
 std::string csvNumber(const std::optional<double>& value) {
@@ -59,16 +50,6 @@ std::optional<double> paperValue(const TableRowDefinition& row, const std::strin
   const auto it = row.paper.find(paperKey(column));
   if (it == row.paper.end()) return std::nullopt;
   return it->second;
-}
-
-std::string fileStem(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                      c == '-' || c == '_';
-    out += keep ? c : '_';
-  }
-  return out;
 }
 
 std::optional<double> ratio(const std::optional<double>& numerator,
@@ -110,20 +91,14 @@ std::vector<LabelledPath> okPaths(const TableDefinition& table,
 }
 
 struct Output {
-  std::filesystem::path dir;
-  std::vector<std::pair<std::filesystem::path, std::string>> files;  // relative path, content
+  std::vector<OutputFile> files;
   void add(const std::filesystem::path& relative, std::string content) {
-    files.emplace_back(relative, std::move(content));
+    files.push_back({relative, std::move(content)});
   }
 };
 
-void writeHeader(const RunHeader& h, std::string& md) {
-  md += "# smoothbench report\n\n";
-  md +=
-      "Reproduces the comparisons of Cao et al., \"Smooth UAV Path Planning Based on "
-      "Composite-Energy-Minimizing Bézier Curves\" (Mathematics 2025, 13, 2318) on this "
-      "harness's corpus.\n\n";
-  md += "## Run\n\n| field | value |\n|---|---|\n";
+void writeRunSection(const RunHeader& h, std::string& md) {
+  md += "<a id=\"run\"></a>\n\n## Run\n\n| field | value |\n|---|---|\n";
   const std::pair<const char*, const std::string*> fields[] = {
       {"tool version", &h.tool_version},
       {"git revision", &h.git_revision},
@@ -139,62 +114,68 @@ void writeHeader(const RunHeader& h, std::string& md) {
     md += fmt::format("| {} | {} |\n", name, value->empty() ? "—" : cell(*value));
   }
   md += "\n";
+  if (h.skipped_files.empty()) {
+    md += "Skipped corpus files: none.\n\n";
+  } else {
+    md += fmt::format("Skipped corpus files ({}; not in the results):\n\n", h.skipped_files.size());
+    for (const auto& file : h.skipped_files) md += "- " + cell(file) + "\n";
+    md += "\n";
+  }
 }
 
-void writeObjectives(std::string& md) {
-  md += "## What each method minimizes\n\n";
-  md +=
-      "- **composite** (the paper's method): w1·E1 + w2·E2 (+ w3·E3, w4·E4), E_k = ∫0^1 "
-      "|P^(k)(t)|² dt, over the movable control points; one linear solve.\n";
-  md +=
-      "- **exact-bending**: the exact bending energy ∫κ² ds over the same movable control "
-      "points (iterative, NLopt).\n";
-  md +=
-      "- **exact-length**: the exact arc length L = ∫0^1 |P'(t)| dt over the same movable "
-      "control points (iterative, Ipopt).\n";
-  md +=
-      "- **ph-quintic**: a Pythagorean-hodograph quintic through the end poses; in its "
-      "default mode the free end speeds are optimized for least bending energy (iterative).\n";
-  md +=
-      "- **dubins**: the shortest path of bounded curvature 1/ρ (arcs and lines; curvature "
-      "jumps at the joins).\n\n";
-  md +=
-      "The papers behind Tables 1 and 2 (refs [26] Celestini 2022 and [27] Bulut 2023) are "
-      "not available here, so their exact objectives are unconfirmed: exact-bending and "
-      "exact-length are this harness's reading of \"accurate bending energy\" and "
-      "\"accurate arc length\".\n\n";
+// The solvers of the run as recorded (what each minimizes, from its capabilities); for a results
+// file written before they were recorded, the solvers met in the rows.
+std::vector<RunHeader::SolverEntry> runSolvers(const ResultSet& results) {
+  std::vector<RunHeader::SolverEntry> solvers = results.header.solvers;
+  for (const auto& row : results.rows) {
+    const bool known = std::any_of(solvers.begin(), solvers.end(),
+                                   [&](const auto& entry) { return entry.name == row.solver; });
+    if (!known) solvers.push_back({row.solver, ""});
+  }
+  return solvers;
 }
 
-std::string speedupLine(const TableDefinition& table, const std::string& scenario,
-                        const std::vector<ResultRow>& rows) {
-  // Composite rows of this table vs every exact-bending / exact-length result on the scenario.
+void writeSolvers(const std::vector<RunHeader::SolverEntry>& solvers, std::string& md) {
+  md += "<a id=\"solvers\"></a>\n\n## Solvers and what each minimizes\n\n";
+  if (solvers.empty()) md += "No solver was run.\n";
+  for (const auto& solver : solvers) {
+    md += fmt::format(
+        "- **{}**: {}\n", solver.name,
+        solver.minimizes.empty() ? "(not recorded in this results file)" : cell(solver.minimizes));
+  }
+  md += "\n";
+}
+
+// Median times of the table's rows of the reference solver against each other solver's rows of
+// the table on one scenario, both ok, same run.
+std::string speedupLine(const TableDefinition& table, const std::vector<const ResultRow*>& found,
+                        const std::string& reference) {
   std::string out;
-  for (const auto& row : table.rows) {
-    if (row.solver != "composite") continue;
-    const ResultRow* composite = findRowResult(table, row, scenario, rows);
-    if (!isOk(composite) || !composite->time_median_us) continue;
-    for (const char* baseline : {"exact-bending", "exact-length"}) {
-      for (const auto& other : rows) {
-        if (other.scenario != scenario || other.solver != baseline || other.status != "ok") {
-          continue;
-        }
-        const auto r = ratio(other.time_median_us, composite->time_median_us);
-        if (!r) continue;
-        out += fmt::format(
-            "- composite ({}) is {} faster than {} ({}), median times {} µs vs "
-            "{} µs, same run.\n",
-            cell(composite->params), formatRatio(r), baseline,
-            other.params.empty() ? "defaults" : cell(other.params),
-            formatReportNumber(composite->time_median_us),
-            formatReportNumber(other.time_median_us));
-      }
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const ResultRow* ours = found[i];
+    if (table.rows[i].solver != reference || !isOk(ours) || !ours->time_median_us) continue;
+    for (std::size_t j = 0; j < table.rows.size(); ++j) {
+      const ResultRow* other = found[j];
+      if (table.rows[j].solver == reference || !isOk(other)) continue;
+      const auto r = ratio(other->time_median_us, ours->time_median_us);
+      if (!r) continue;
+      // `compare` leaves out lines of this form (" faster than " or " slower than ", ending
+      // "same run.").
+      const bool faster = *r >= 1.0;
+      out += fmt::format(
+          "- {} ({}) is {} {} than {} ({}), median times {} µs vs {} µs, same run.\n", reference,
+          ours->params.empty() ? "defaults" : cell(ours->params),
+          formatRatio(faster ? *r : 1.0 / *r), faster ? "faster" : "slower", other->solver,
+          other->params.empty() ? "defaults" : cell(other->params),
+          formatReportNumber(ours->time_median_us), formatReportNumber(other->time_median_us));
     }
   }
   return out;
 }
 
-void writeTable(const TableDefinition& table, const ResultSet& results, Output& output,
-                std::string& md) {
+void writeTable(const TableDefinition& table, const std::vector<std::string>& scenarios,
+                const ResultSet& results, const std::string& reference, bool with_figures,
+                Output& output, std::string& md) {
   md += "### " + table.title + "\n\n";
   if (!table.paper_reference.empty()) md += "Source: " + table.paper_reference + ".\n\n";
 
@@ -206,7 +187,7 @@ void writeTable(const TableDefinition& table, const ResultSet& results, Output& 
   }
   std::string csv = csvLine(csv_header);
 
-  for (const auto& scenario : table.scenarios) {
+  for (const auto& scenario : scenarios) {
     const auto found = tableResults(table, scenario, results.rows);
     md += "Scenario `" + scenario + "`:\n\n| Method | solver | params |";
     std::string rule = "|---|---|---|";
@@ -241,11 +222,11 @@ void writeTable(const TableDefinition& table, const ResultSet& results, Output& 
       csv += csvLine(fields);
     }
     md += "\n";
-    const std::string speedup = speedupLine(table, scenario, results.rows);
+    const std::string speedup = speedupLine(table, found, reference);
     if (!speedup.empty()) md += speedup + "\n";
 
     const auto paths = okPaths(table, found);
-    if (!paths.empty()) {
+    if (with_figures && !paths.empty()) {
       const std::string stem = fileStem(table.id + "-" + scenario);
       output.add("figures/" + stem + "-paths.svg",
                  pathsFigure(table.id + ", " + scenario +
@@ -274,8 +255,11 @@ std::optional<double> settingNumber(const ResultRow* row, const std::string& nam
   return std::nullopt;
 }
 
-void writeSweep(const TableDefinition& table, const ResultSet& results, Output& output,
-                std::string& md) {
+// The sweep's solver is the one of its first row (the table definition's data, not a name here);
+// its rows are joined by the trade-off line, every other row is a single point.
+void writeSweep(const TableDefinition& table, const std::vector<std::string>& scenarios,
+                const ResultSet& results, bool with_figures, Output& output, std::string& md) {
+  const std::string swept = table.rows.empty() ? std::string() : table.rows.front().solver;
   md += "### " + table.title + "\n\n";
   if (!table.paper_reference.empty()) md += "Source: " + table.paper_reference + ".\n\n";
   std::vector<std::string> csv_header = {"table",  "scenario", "row", "solver", "params",
@@ -283,7 +267,7 @@ void writeSweep(const TableDefinition& table, const ResultSet& results, Output& 
   for (const auto& column : table.columns) csv_header.push_back(column);
   std::string csv = csvLine(csv_header);
 
-  for (const auto& scenario : table.scenarios) {
+  for (const auto& scenario : scenarios) {
     const auto found = tableResults(table, scenario, results.rows);
     md += "Scenario `" + scenario + "`:\n\n| Method | solver | w1 | w2 |";
     std::string rule = "|---|---|---:|---:|";
@@ -296,9 +280,9 @@ void writeSweep(const TableDefinition& table, const ResultSet& results, Output& 
     for (std::size_t i = 0; i < table.rows.size(); ++i) {
       const auto& row = table.rows[i];
       const ResultRow* result = found[i];
-      const bool composite = row.solver == "composite";
-      const auto w1 = composite ? settingNumber(result, "w1") : std::nullopt;
-      const auto w2 = composite ? settingNumber(result, "w2") : std::nullopt;
+      const bool composite = row.solver == swept;
+      const auto w1 = settingNumber(result, "w1");
+      const auto w2 = settingNumber(result, "w2");
       md += fmt::format("| {} | {} | {} | {} |", cell(row.label), row.solver,
                         formatReportNumber(w1), formatReportNumber(w2));
       std::vector<std::string> fields = {table.id,
@@ -326,7 +310,7 @@ void writeSweep(const TableDefinition& table, const ResultSet& results, Output& 
       }
     }
     md += "\n";
-    if (!sweep.empty() || !others.empty()) {
+    if (with_figures && (!sweep.empty() || !others.empty())) {
       const std::string stem = fileStem(table.id + "-" + scenario);
       output.add(
           "figures/" + stem + "-tradeoff.svg",
@@ -341,8 +325,8 @@ void writeSweep(const TableDefinition& table, const ResultSet& results, Output& 
 
 enum class Outcome { kWin, kLoss, kTie, kBothFailed };
 
-Outcome compare(const ResultRow& composite, const ResultRow& baseline, std::string_view metric) {
-  const auto a = composite.status == "ok" ? resultNumber(composite, metric) : std::nullopt;
+Outcome compare(const ResultRow& reference, const ResultRow& baseline, std::string_view metric) {
+  const auto a = reference.status == "ok" ? resultNumber(reference, metric) : std::nullopt;
   const auto b = baseline.status == "ok" ? resultNumber(baseline, metric) : std::nullopt;
   if (!a && !b) return Outcome::kBothFailed;
   if (!a) return Outcome::kLoss;
@@ -369,18 +353,18 @@ const char* outcomeName(Outcome outcome) {
 
 struct PairTally {
   int pairs = 0;
-  int composite_failed = 0;
+  int reference_failed = 0;
   int baseline_failed = 0;
   std::map<Outcome, int> length, curvature;
   std::vector<double> time_ratios;
-  void add(const ResultRow& composite, const ResultRow& baseline, Outcome l, Outcome k) {
+  void add(const ResultRow& reference, const ResultRow& baseline, Outcome l, Outcome k) {
     ++pairs;
-    if (composite.status != "ok") ++composite_failed;
+    if (reference.status != "ok") ++reference_failed;
     if (baseline.status != "ok") ++baseline_failed;
     ++length[l];
     ++curvature[k];
-    if (composite.status == "ok" && baseline.status == "ok") {
-      if (auto r = ratio(baseline.time_median_us, composite.time_median_us)) {
+    if (reference.status == "ok" && baseline.status == "ok") {
+      if (auto r = ratio(baseline.time_median_us, reference.time_median_us)) {
         time_ratios.push_back(*r);
       }
     }
@@ -395,14 +379,16 @@ std::string tallyText(const std::map<Outcome, int>& counts) {
   return fmt::format("{} / {} / {}", get(Outcome::kWin), get(Outcome::kLoss), get(Outcome::kTie));
 }
 
-void writePaired(const ResultSet& results, Output& output, std::string& md) {
-  md += "## Paired comparison over the corpus\n\n";
-  md +=
-      "On each scenario every composite result is paired with every result of each other "
-      "solver. W / L / T = composite shorter (or lower κmax) / longer (higher) / equal within "
-      "a relative 1e-6. Failures are counted, not dropped: only the composite failed = loss, "
-      "only the baseline failed = win. Time ratio = baseline median time / composite median "
-      "time (both ok, same run).\n\n";
+void writePaired(const ResultSet& results, const std::string& reference, Output& output,
+                 std::string& md) {
+  md += "<a id=\"paired\"></a>\n\n## Paired comparison over the corpus\n\n";
+  md += fmt::format(
+      "Reference: **{0}** (the run's first solver). On each scenario every {0} result is paired "
+      "with every result of each other solver (the baseline). W / L / T = {0} shorter (or lower "
+      "κmax) / longer (higher) / equal within a relative 1e-6. Failures are counted, not "
+      "dropped: only {0} failed = loss, only the baseline failed = win. Time ratio = baseline "
+      "median time / {0} median time (both ok, same run).\n\n",
+      reference);
   // Unique result rows by (scenario, solver, params), first occurrence kept, input order.
   std::vector<const ResultRow*> unique;
   std::set<std::tuple<std::string, std::string, std::string>> seen;
@@ -414,40 +400,40 @@ void writePaired(const ResultSet& results, Output& output, std::string& md) {
     if (std::find(scenarios.begin(), scenarios.end(), row->scenario) == scenarios.end()) {
       scenarios.push_back(row->scenario);
     }
-    if (row->solver != "composite" &&
+    if (row->solver != reference &&
         std::find(baselines.begin(), baselines.end(), row->solver) == baselines.end()) {
       baselines.push_back(row->solver);
     }
   }
   std::sort(scenarios.begin(), scenarios.end());
 
-  std::string csv =
-      csvLine({"scenario", "baseline", "baseline_params", "composite_params", "composite_status",
-               "baseline_status", "composite_length", "baseline_length", "length_outcome",
-               "composite_max_curvature", "baseline_max_curvature", "curvature_outcome",
-               "composite_time_median_us", "baseline_time_median_us", "time_ratio"});
+  std::string csv = csvLine(
+      {"scenario", "reference", "baseline", "baseline_params", "reference_params",
+       "reference_status", "baseline_status", "reference_length", "baseline_length",
+       "length_outcome", "reference_max_curvature", "baseline_max_curvature", "curvature_outcome",
+       "reference_time_median_us", "baseline_time_median_us", "time_ratio"});
   std::map<std::string, PairTally> overall;
   std::vector<std::tuple<std::string, std::string, PairTally>> per_scenario;
   for (const auto& scenario : scenarios) {
     for (const auto& baseline : baselines) {
       PairTally tally;
-      for (const auto* composite : unique) {
-        if (composite->scenario != scenario || composite->solver != "composite") continue;
+      for (const auto* ours : unique) {
+        if (ours->scenario != scenario || ours->solver != reference) continue;
         for (const auto* other : unique) {
           if (other->scenario != scenario || other->solver != baseline) continue;
-          const Outcome l = compare(*composite, *other, "length");
-          const Outcome k = compare(*composite, *other, "max_curvature");
-          tally.add(*composite, *other, l, k);
-          overall[baseline].add(*composite, *other, l, k);
-          const bool both_ok = composite->status == "ok" && other->status == "ok";
+          const Outcome l = compare(*ours, *other, "length");
+          const Outcome k = compare(*ours, *other, "max_curvature");
+          tally.add(*ours, *other, l, k);
+          overall[baseline].add(*ours, *other, l, k);
+          const bool both_ok = ours->status == "ok" && other->status == "ok";
           csv += csvLine(
-              {scenario, baseline, other->params, composite->params, composite->status,
-               other->status, csvNumber(resultNumber(*composite, "length")),
+              {scenario, reference, baseline, other->params, ours->params, ours->status,
+               other->status, csvNumber(resultNumber(*ours, "length")),
                csvNumber(resultNumber(*other, "length")), outcomeName(l),
-               csvNumber(resultNumber(*composite, "max_curvature")),
+               csvNumber(resultNumber(*ours, "max_curvature")),
                csvNumber(resultNumber(*other, "max_curvature")), outcomeName(k),
-               csvNumber(composite->time_median_us), csvNumber(other->time_median_us),
-               both_ok ? csvNumber(ratio(other->time_median_us, composite->time_median_us)) : ""});
+               csvNumber(ours->time_median_us), csvNumber(other->time_median_us),
+               both_ok ? csvNumber(ratio(other->time_median_us, ours->time_median_us)) : ""});
         }
       }
       if (tally.pairs) per_scenario.emplace_back(scenario, baseline, std::move(tally));
@@ -456,7 +442,7 @@ void writePaired(const ResultSet& results, Output& output, std::string& md) {
   output.add("paired.csv", csv);
 
   const std::string head =
-      "| pairs | length W / L / T | κmax W / L / T | composite failed | baseline failed | "
+      "| pairs | length W / L / T | κmax W / L / T | reference failed | baseline failed | "
       "median time ratio |\n";
   md += "Summary by baseline:\n\n| baseline " + head + "|---|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& baseline : baselines) {
@@ -464,7 +450,7 @@ void writePaired(const ResultSet& results, Output& output, std::string& md) {
     if (it == overall.end()) continue;
     const PairTally& t = it->second;
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", baseline, t.pairs,
-                      tallyText(t.length), tallyText(t.curvature), t.composite_failed,
+                      tallyText(t.length), tallyText(t.curvature), t.reference_failed,
                       t.baseline_failed, formatRatio(median(t.time_ratios)));
   }
   md += "\n";
@@ -478,14 +464,14 @@ void writePaired(const ResultSet& results, Output& output, std::string& md) {
   for (std::size_t i = 0; i < per_scenario.size() && i < kMaxLines; ++i) {
     const auto& [scenario, baseline, t] = per_scenario[i];
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", scenario, baseline, t.pairs,
-                      tallyText(t.length), tallyText(t.curvature), t.composite_failed,
+                      tallyText(t.length), tallyText(t.curvature), t.reference_failed,
                       t.baseline_failed, formatRatio(median(t.time_ratios)));
   }
   md += "\nCSV: [paired.csv](paired.csv)\n\n";
 }
 
 void writeFailures(const ResultSet& results, Output& output, std::string& md) {
-  md += "## Failure rows\n\n";
+  md += "<a id=\"failures\"></a>\n\n## Failure rows\n\n";
   std::string csv = csvLine({"scenario", "solver", "params", "setting", "status", "message"});
   std::string table;
   int count = 0;
@@ -507,45 +493,150 @@ void writeFailures(const ResultSet& results, Output& output, std::string& md) {
   output.add("failures.csv", csv);
 }
 
+// The tables (kind "table" or "sweep") whose scenarios are in the results, each with the ones
+// that are; the others are named in `left_out` with the reason.
+struct PresentTable {
+  const TableDefinition* table;
+  std::vector<std::string> scenarios;
+};
+
+std::vector<PresentTable> presentTables(const std::vector<TableDefinition>& tables,
+                                        const std::string& kind,
+                                        const std::vector<ScenarioRows>& corpus,
+                                        std::vector<std::string>& left_out) {
+  std::vector<PresentTable> present;
+  for (const auto& table : tables) {
+    if (table.kind != kind) continue;
+    PresentTable entry{&table, {}};
+    std::vector<std::string> missing;
+    for (const auto& scenario : table.scenarios) {
+      const bool found = std::any_of(corpus.begin(), corpus.end(),
+                                     [&](const auto& s) { return s.name == scenario; });
+      (found ? entry.scenarios : missing).push_back(scenario);
+    }
+    if (entry.scenarios.empty()) {
+      left_out.push_back(fmt::format("{} (its scenario{} {} not in the results)", table.id,
+                                     missing.size() == 1 ? "" : "s", fmt::join(missing, ", ")));
+      continue;
+    }
+    if (!missing.empty()) {
+      left_out.push_back(
+          fmt::format("{} on {} (not in the results)", table.id, fmt::join(missing, ", ")));
+    }
+    present.push_back(std::move(entry));
+  }
+  return present;
+}
+
+bool scenarioFiguresFor(const ReportOptions& options, std::size_t index) {
+  switch (options.figures) {
+    case ReportOptions::Figures::kAll:
+      return true;
+    case ReportOptions::Figures::kFirst:
+      return index < options.scenario_figures;
+    case ReportOptions::Figures::kTables:
+    case ReportOptions::Figures::kNone:
+      return false;
+  }
+  return false;
+}
+
+std::string figuresLine(const ReportOptions& options, std::size_t scenarios) {
+  switch (options.figures) {
+    case ReportOptions::Figures::kAll:
+      return "Figures: every scenario's.";
+    case ReportOptions::Figures::kFirst:
+      if (options.scenario_figures >= scenarios) return "Figures: every scenario's.";
+      return fmt::format(
+          "Figures: the first {} of {} scenarios' (name order; `--figures all` draws every one).",
+          options.scenario_figures, scenarios);
+    case ReportOptions::Figures::kTables:
+      return "Figures: only the paper tables' and sweeps' (`--figures tables`).";
+    case ReportOptions::Figures::kNone:
+      return "Figures: none (`--figures none`).";
+  }
+  return "";
+}
+
 }  // namespace
 
-std::string formatReportNumber(const std::optional<double>& value) {
-  const double number = value.value_or(std::nan(""));
-  if (!std::isfinite(number)) return "—";
-  return fmt::format("{:.4g}", number);
+std::vector<OutputFile> renderReport(const ResultSet& results,
+                                     const std::vector<TableDefinition>& tables,
+                                     const ReportOptions& options) {
+  Output output;
+  const std::vector<ScenarioRows> corpus = scenariosOf(results.rows);
+  const std::vector<RunHeader::SolverEntry> solvers = runSolvers(results);
+  const std::string reference = solvers.empty() ? std::string() : solvers.front().name;
+  std::vector<std::string> left_out;
+  const auto paper_tables = presentTables(tables, "table", corpus, left_out);
+  const auto sweeps = presentTables(tables, "sweep", corpus, left_out);
+  const bool table_figures = options.figures != ReportOptions::Figures::kNone;
+
+  std::string md = "# smoothbench report\n\n";
+  md += fmt::format("{} result rows: {} solver{} on {} scenario{}.\n\n", results.rows.size(),
+                    solvers.size(), solvers.size() == 1 ? "" : "s", corpus.size(),
+                    corpus.size() == 1 ? "" : "s");
+  // Index.
+  md += "## Contents\n\n- [Run](#run)\n- [Solvers](#solvers)\n- [Scenarios](#scenarios)\n";
+  for (const auto& scenario : corpus) {
+    std::size_t ok = 0;
+    for (const ResultRow* row : scenario.rows) ok += row->status == "ok" ? 1 : 0;
+    md += fmt::format("  - [{}](#{}): {}D, degree {}, {} of {} rows ok\n", cell(scenario.name),
+                      scenarioAnchor(scenario.name), scenario.dim, scenario.degree, ok,
+                      scenario.rows.size());
+  }
+  if (!paper_tables.empty()) md += "- [Tables of the paper](#paper-tables)\n";
+  if (solvers.size() > 1) md += "- [Paired comparison](#paired)\n";
+  if (!sweeps.empty()) md += "- [Weight sweep](#sweep)\n";
+  md += "- [Failure rows](#failures)\n\n";
+  if (!left_out.empty()) {
+    md += fmt::format("Paper tables and sweeps left out: {}.\n\n", fmt::join(left_out, "; "));
+  }
+
+  writeRunSection(results.header, md);
+  writeSolvers(solvers, md);
+
+  md += "<a id=\"scenarios\"></a>\n\n## Scenarios\n\n";
+  md += figuresLine(options, corpus.size()) + " Numbers: 4 significant digits (results.csv has " +
+        "them all); position and heading errors are the larger of start and goal; \"—\" where a " +
+        "row has no measured path.\n\n";
+  for (std::size_t i = 0; i < corpus.size(); ++i) {
+    writeScenarioSection(corpus[i], scenarioFiguresFor(options, i), output.files, md);
+  }
+
+  if (!paper_tables.empty()) {
+    md += "<a id=\"paper-tables\"></a>\n\n## Tables 1–4 of the paper, mirrored\n\n";
+    md +=
+        "Our numbers come from this run; the paper's (Cao et al., \"Smooth UAV Path Planning "
+        "Based on Composite-Energy-Minimizing Bézier Curves\", Mathematics 2025, 13, 2318) are "
+        "quoted beside them. The paper gives no coordinates for its examples, so its scenarios "
+        "are recreated (data/README.md, \"Paper corpus\"): expect the same ballpark, not the same "
+        "digits. The paper's times are seconds in Matlab; ours are microseconds of compiled "
+        "code.\n\n";
+    for (const auto& [table, scenarios] : paper_tables) {
+      writeTable(*table, scenarios, results, reference, table_figures, output, md);
+    }
+  }
+  if (solvers.size() > 1) writePaired(results, reference, output, md);
+  if (!sweeps.empty()) {
+    md += "<a id=\"sweep\"></a>\n\n## Weight sweep\n\n";
+    for (const auto& [table, scenarios] : sweeps) {
+      writeSweep(*table, scenarios, results, table_figures, output, md);
+    }
+  }
+  writeFailures(results, output, md);
+  output.add("report.md", std::move(md));  // last: it links the others
+  return std::move(output.files);
 }
 
 Status writeReport(const ResultSet& results, const std::vector<TableDefinition>& tables,
-                   const std::filesystem::path& out_dir) {
-  Output output;
-  std::string md;
-  writeHeader(results.header, md);
-  writeObjectives(md);
-  md += "## Tables 1–4 of the paper, mirrored\n\n";
-  md +=
-      "Our numbers come from this run; the paper's are quoted beside them. The paper gives no "
-      "coordinates for its examples, so its scenarios are recreated (data/README.md, \"Paper "
-      "corpus\"): expect the same ballpark, not the same digits. The paper's times are seconds "
-      "in Matlab; ours are microseconds of compiled code.\n\n";
-  for (const auto& table : tables) {
-    if (table.kind == "table") writeTable(table, results, output, md);
-  }
-  writePaired(results, output, md);
-  md += "## Weight sweep\n\n";
-  bool any_sweep = false;
-  for (const auto& table : tables) {
-    if (table.kind == "sweep") {
-      writeSweep(table, results, output, md);
-      any_sweep = true;
+                   const std::filesystem::path& out_dir, const ReportOptions& options) {
+  for (const auto& file : renderReport(results, tables, options)) {
+    if (auto status = writeFileAtomically(out_dir / file.relative, file.content); !status) {
+      return status;
     }
   }
-  if (!any_sweep) md += "No sweep table was defined.\n\n";
-  writeFailures(results, output, md);
-
-  for (const auto& [relative, content] : output.files) {
-    if (auto status = writeFileAtomically(out_dir / relative, content); !status) return status;
-  }
-  return writeFileAtomically(out_dir / "report.md", md);
+  return okStatus();
 }
 
 }  // namespace smoothbench

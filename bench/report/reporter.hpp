@@ -1,21 +1,29 @@
-// The report of a bench run: report.md with the paper's Tables 1–4 mirrored (our numbers beside
-// the paper's), the composite solver's speed-up over exact-bending and exact-length measured in
-// the same run, a corpus-wide paired comparison, the weight sweep and a list of failure rows;
-// CSV files of every table; SVG figures (bench/report/svg_figure.hpp) under figures/.
+// The report of a bench run, for any corpus: report.md with an index, the run header and the
+// skipped corpus files, the solvers with what each minimizes (recorded in the results from their
+// capabilities: the reporter names no solver), one section per scenario (every row's numbers and
+// figures, bench/report/scenario_section.hpp), the paper's Tables 1–4 and the weight sweep only
+// for the table definitions whose scenarios are in the results (one line names the others and
+// why), a corpus-wide paired comparison, and the failure rows; CSV files of every table shown;
+// SVG figures (bench/report/svg_figure.hpp) under figures/, as many as ReportOptions says.
 //
-// Files written into out_dir: report.md, <table id>.csv for every table definition (the sweep
-// too), paired.csv, failures.csv, figures/*.svg. Every file is written atomically (temporary file
-// + rename), report.md last, so an interrupted report never replaces a good one half-written.
+// Files: report.md, <table id>.csv for every table shown (the sweep too), paired.csv (with two
+// solvers or more), failures.csv, figures/*.svg. writeReport writes each atomically (temporary
+// file + rename), report.md last, so an interrupted report never replaces a good one
+// half-written; `run` writes them through bench/io/output_directory.hpp instead, so that the
+// files of an earlier report do not linger.
 //
-// Output is deterministic: the same ResultSet and tables give byte-identical files. The only date
-// is the run header's recorded date. Numbers: 4 significant digits in report.md, full round-trip
-// precision (formatNumber) in the CSV files.
+// Output is deterministic: the same ResultSet, tables and options give byte-identical files. The
+// only date is the run header's recorded date. Numbers: 4 significant digits in report.md, full
+// round-trip precision (formatNumber) in the CSV files.
 //
-// Paired comparison: on each scenario, every composite result row is paired with every row of each
-// other solver. A pair is a length (or max-curvature) win for the composite solver when its value
-// is smaller by more than a relative 1e-6, a loss when larger, else a tie. Failures are counted,
-// never dropped: a pair where only the composite solver failed is a loss, only the baseline a
-// win, both a "both failed". Time ratio = baseline time_median_us / composite time_median_us.
+// Reference solver: the run's first solver (registration order; recorded in the header, else
+// the first met in the rows). Paired comparison: on each scenario, every result row of the
+// reference is paired with every row of each other solver. A pair is a length (or max-curvature)
+// win for the reference when its value is smaller by more than a relative 1e-6, a loss when
+// larger, else a tie. Failures are counted, never dropped: a pair where only the reference failed
+// is a loss, only the baseline a win, both a "both failed". Time ratio = baseline time_median_us
+// / reference time_median_us. In a paper table, a line gives the same ratio for each reference
+// row against each other solver's row of the table.
 #pragma once
 
 #include <filesystem>
@@ -23,17 +31,22 @@
 #include <string>
 #include <vector>
 
+#include "bench/io/output_directory.hpp"
+#include "bench/report/report_options.hpp"
+#include "bench/report/report_text.hpp"
 #include "bench/results/results.hpp"
 #include "bench/tables/table_definition.hpp"
 #include "solvers/expected.hpp"
 
 namespace smoothbench {
 
-Status writeReport(const ResultSet& results, const std::vector<TableDefinition>& tables,
-                   const std::filesystem::path& out_dir);
+/// The report's files (relative paths; report.md last).
+std::vector<OutputFile> renderReport(const ResultSet& results,
+                                     const std::vector<TableDefinition>& tables,
+                                     const ReportOptions& options = {});
 
-/// Number as shown in report.md: 4 significant digits ("6.303", "0.1797", "1.2e+05"), "—" when
-/// absent or not finite.
-std::string formatReportNumber(const std::optional<double>& value);
+/// renderReport written into `out_dir`, file by file, atomically.
+Status writeReport(const ResultSet& results, const std::vector<TableDefinition>& tables,
+                   const std::filesystem::path& out_dir, const ReportOptions& options = {});
 
 }  // namespace smoothbench

@@ -226,7 +226,8 @@ std::string SvgFigure::render() const {
   return out;
 }
 
-std::vector<PathSample> samplePath(const Path& path, int per_segment) {
+std::vector<PathSample> samplePath(const Path& path, int per_segment, int vertical_axis) {
+  const int v = vertical_axis;
   std::vector<PathSample> samples;
   double arc_length = 0.0;
   Point previous;
@@ -237,7 +238,7 @@ std::vector<PathSample> samplePath(const Path& path, int per_segment) {
       if (previous.size() == point.size()) arc_length += (point - previous).norm();
       previous = point;
       PathSample sample;
-      sample.position = {point[0], point[1]};
+      sample.position = {point[0], point[v]};
       sample.arc_length = arc_length;
       sample.curvature = segmentCurvature(segment, s);
       // Normal in the xy projection, turned towards the side the tangent turns to.
@@ -245,11 +246,11 @@ std::vector<PathSample> samplePath(const Path& path, int per_segment) {
       const Point t0 = segmentUnitTangent(segment, std::max(0.0, s - h));
       const Point t1 = segmentUnitTangent(segment, std::min(1.0, s + h));
       const Point t = segmentUnitTangent(segment, s);
-      const double turn = t0[0] * t1[1] - t0[1] * t1[0];
-      const double planar = std::hypot(t[0], t[1]);
+      const double turn = t0[0] * t1[v] - t0[v] * t1[0];
+      const double planar = std::hypot(t[0], t[v]);
       if (planar > 1e-12) {
         const double sign = turn < 0 ? -1.0 : 1.0;
-        sample.normal = {-sign * t[1] / planar, sign * t[0] / planar};
+        sample.normal = {-sign * t[v] / planar, sign * t[0] / planar};
       }
       samples.push_back(sample);
     }
@@ -257,15 +258,19 @@ std::vector<PathSample> samplePath(const Path& path, int per_segment) {
   return samples;
 }
 
-std::string pathsFigure(const std::string& title, const std::vector<LabelledPath>& paths) {
+std::string pathsFigure(const std::string& title, const std::vector<LabelledPath>& paths,
+                        PathProjection projection) {
   const bool projected =
       std::any_of(paths.begin(), paths.end(), [](const auto& p) { return p.path.dim == 3; });
-  SvgFigure figure(title + (projected ? " (xy projection)" : ""), "x (m)", "y (m)");
+  const bool xz = projection == PathProjection::kXZ;
+  const int v = xz ? 2 : 1;
+  SvgFigure figure(title + (projected ? (xz ? " (xz projection)" : " (xy projection)") : ""),
+                   "x (m)", xz ? "z (m)" : "y (m)");
   Range xr, yr;
   double max_curvature = 0.0;
   std::vector<std::vector<PathSample>> all_samples;
   for (const auto& labelled : paths) {
-    all_samples.push_back(samplePath(labelled.path, 120));
+    all_samples.push_back(samplePath(labelled.path, 120, v));
     for (const auto& s : all_samples.back()) {
       xr.add(s.position.x);
       yr.add(s.position.y);
@@ -274,7 +279,7 @@ std::string pathsFigure(const std::string& title, const std::vector<LabelledPath
     for (const auto& segment : labelled.path.segments) {
       if (const auto* bezier = std::get_if<BezierSegment>(&segment)) {
         const auto& cp = bezier->curve.controlPoints();
-        for (Eigen::Index i = 0; i < cp.rows(); ++i) xr.add(cp(i, 0)), yr.add(cp(i, 1));
+        for (Eigen::Index i = 0; i < cp.rows(); ++i) xr.add(cp(i, 0)), yr.add(cp(i, v));
       }
     }
   }
@@ -302,7 +307,7 @@ std::string pathsFigure(const std::string& title, const std::vector<LabelledPath
       if (const auto* bezier = std::get_if<BezierSegment>(&segment)) {
         std::vector<PlotPoint> polygon;
         const auto& cp = bezier->curve.controlPoints();
-        for (Eigen::Index i = 0; i < cp.rows(); ++i) polygon.push_back({cp(i, 0), cp(i, 1)});
+        for (Eigen::Index i = 0; i < cp.rows(); ++i) polygon.push_back({cp(i, 0), cp(i, v)});
         figure.addPolyline(polygon, color, 1.0, true, 0.8);
         for (const auto& p : polygon) figure.addMarker(p, color, "square");
       }

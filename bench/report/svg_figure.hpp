@@ -3,7 +3,8 @@
 // deterministic: coordinates are printed with 2 decimals, in insertion order.
 //
 // Figures built on it:
-//  - pathsFigure: paths overlaid in the xy plane (3D paths are projected onto xy), with each Bézier
+//  - pathsFigure: paths overlaid in the xy plane (3D paths projected onto xy, or onto xz), each
+//  Bézier
 //    segment's control polygon (dashed) and a curvature comb (normals scaled by κ).
 //  - curvatureProfileFigure: κ(s) against arc length s, one line per path.
 //  - tradeoffFigure: length against max curvature for a weight sweep (a line through the sweep
@@ -65,7 +66,11 @@ struct LabelledPath {
   Path path;
 };
 
-std::string pathsFigure(const std::string& title, const std::vector<LabelledPath>& paths);
+/// Plane a paths figure shows: xy (2D paths, the plan view of 3D ones) or xz (the side view of 3D
+/// paths; needs every path to be 3D).
+enum class PathProjection { kXY, kXZ };
+std::string pathsFigure(const std::string& title, const std::vector<LabelledPath>& paths,
+                        PathProjection projection = PathProjection::kXY);
 std::string curvatureProfileFigure(const std::string& title,
                                    const std::vector<LabelledPath>& paths);
 
@@ -78,14 +83,15 @@ struct TradeoffPoint {
 std::string tradeoffFigure(const std::string& title, const std::vector<TradeoffPoint>& sweep,
                            const std::vector<TradeoffPoint>& others);
 
-/// Samples of a path: position (x, y of the first two coordinates), arc length from the start,
-/// curvature and unit normal in the xy plane, `per_segment` + 1 samples per segment.
+/// Samples of a path: position (x and the coordinate `vertical_axis`: 1 = y, 2 = z of a 3D path),
+/// arc length from the start, curvature and unit normal in that plane, `per_segment` + 1 samples
+/// per segment.
 struct PathSample {
   PlotPoint position;
   double arc_length = 0.0;
   double curvature = 0.0;
   PlotPoint normal;  // unit, towards the centre of curvature in the xy projection (zero if none)
 };
-std::vector<PathSample> samplePath(const Path& path, int per_segment);
+std::vector<PathSample> samplePath(const Path& path, int per_segment, int vertical_axis = 1);
 
 }  // namespace smoothbench

@@ -346,6 +346,10 @@ const std::vector<StatusMeaning>& resultStatuses() {
       {"inaccurate_metric",
        "the path is the solver's answer, but a metric could not be computed to its stated "
        "accuracy (the message says which and why); the values are kept, not vouched for"},
+      {"constraint_violation",
+       "the solver said ok but its path misses a constraint of the scenario (an end position, "
+       "heading or speed, a waypoint, a fixed control point) beyond the tolerances of "
+       "data/README.md; the message lists the errors; the metrics are kept"},
       {"error",
        "the harness could not use the answer: the solver said ok but the path is malformed or "
        "non-finite, a metric is NaN, measuring threw, or a derived parameter could not be "

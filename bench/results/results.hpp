@@ -54,6 +54,17 @@ struct RunHeader {
   std::string command_line;
   std::string timing_method;
   std::string shard;  // "K/N" or "" for an unsharded run
+  /// Corpus files that could not be loaded and were skipped, each "<file>: <reason>" as reported
+  /// on stderr, in the order met (results.json "skipped_files").
+  std::vector<std::string> skipped_files;
+  /// The solvers selected for the run, in registration order, with the sentence of their
+  /// capabilities saying what each minimizes (results.json "solvers"): the report describes the
+  /// methods from this, never by naming them itself.
+  struct SolverEntry {
+    std::string name;
+    std::string minimizes;
+  };
+  std::vector<SolverEntry> solvers;
 };
 
 struct ResultSet {

@@ -193,6 +193,15 @@ Expected<ResultSet> parseResultsCsv(std::string_view text, const std::string& so
 std::string formatResultsJson(const ResultSet& results) {
   OutputJson header = OutputJson::object();
   for (const auto& [key, member] : headerFields()) header[key] = results.header.*member;
+  header["skipped_files"] = OutputJson::array();
+  for (const auto& file : results.header.skipped_files) header["skipped_files"].push_back(file);
+  header["solvers"] = OutputJson::array();
+  for (const auto& solver : results.header.solvers) {
+    OutputJson entry = OutputJson::object();
+    entry["name"] = solver.name;
+    entry["minimizes"] = solver.minimizes;
+    header["solvers"].push_back(std::move(entry));
+  }
   std::string out = "{\n\"header\": " + dumpCompact(header) +
                     ",\n\"schema\": " + dumpCompact(resultSchemaToJson()) + ",\n\"rows\": [";
   for (std::size_t i = 0; i < results.rows.size(); ++i) {
@@ -217,6 +226,26 @@ Expected<ResultSet> parseResultsJson(std::string_view text, const std::string& s
     auto value = field.string();
     if (!value) return Error{value.error()};
     results.header.*member = std::move(*value);
+  }
+  // Both lists are absent from files written before they were recorded.
+  if (const JsonCursor skipped = header.member("skipped_files"); !skipped.missing()) {
+    if (!skipped.isArray()) return skipped.error("must be an array of strings");
+    for (std::size_t i = 0; i < skipped.size(); ++i) {
+      auto file = skipped.element(i).string();
+      if (!file) return Error{file.error()};
+      results.header.skipped_files.push_back(std::move(*file));
+    }
+  }
+  if (const JsonCursor solvers = header.member("solvers"); !solvers.missing()) {
+    if (!solvers.isArray()) return solvers.error("must be an array of {\"name\", \"minimizes\"}");
+    for (std::size_t i = 0; i < solvers.size(); ++i) {
+      const JsonCursor entry = solvers.element(i);
+      auto name = entry.member("name").string();
+      if (!name) return Error{name.error()};
+      auto minimizes = entry.member("minimizes").string();
+      if (!minimizes) return Error{minimizes.error()};
+      results.header.solvers.push_back({std::move(*name), std::move(*minimizes)});
+    }
   }
   const JsonCursor rows = root.member("rows");
   if (!rows.isArray()) return rows.error("must be an array");

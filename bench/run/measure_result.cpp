@@ -5,7 +5,9 @@
 #include <cmath>
 #include <exception>
 #include <variant>
+#include <vector>
 
+#include "bench/measure/constraint_check.hpp"
 #include "bench/measure/metrics.hpp"
 #include "bench/results/result_schema.hpp"
 #include "solvers/parameters.hpp"
@@ -55,7 +57,25 @@ std::string pathDefect(const Path& path, const Problem& problem) {
   return "";
 }
 
+namespace {
+
+// What the answer declares free, as a clause for the message ("" when nothing).
+std::string uncheckedClause(const SolveSummary& summary, const Problem& problem) {
+  std::vector<std::string> free;
+  if (summary.free_end_pitch && problem.dim == 3) free.emplace_back("end pitch");
+  if (summary.free_end_speed) free.emplace_back("end speeds");
+  if (free.empty()) return "";
+  return fmt::format("not checked, left free by the solver: {}", fmt::join(free, ", "));
+}
+
+}  // namespace
+
 ResultRow measureResult(const Problem& problem, Result result, ResultRow row) {
+  return measureResult(problem, SolverCapabilities{}, std::move(result), std::move(row));
+}
+
+ResultRow measureResult(const Problem& problem, const SolverCapabilities& capabilities,
+                        Result result, ResultRow row) {
   try {
     row.status = std::string(statusName(result.status));
     row.message = result.message;
@@ -82,10 +102,22 @@ ResultRow measureResult(const Problem& problem, Result result, ResultRow row) {
       row.message = fmt::format("metric '{}' of the {} path is NaN", bad, row.solver);
       return row;
     }
-    if (!metrics.inaccuracy.empty()) {  // values kept, but not vouched for
+    const ConstraintChecks checks{capabilities.explicit_control_points, row.summary.free_end_pitch,
+                                  row.summary.free_end_speed};
+    const std::vector<std::string> violations = constraintViolations(row.path, problem, checks);
+    const std::string unchecked = uncheckedClause(row.summary, problem);
+    if (!violations.empty()) {  // values kept: they show how far off the answer is
+      std::string message = fmt::format("{} reported ok but the path misses: {}", row.solver,
+                                        fmt::join(violations, "; "));
+      if (!metrics.inaccuracy.empty()) message += "; metric not accurate: " + metrics.inaccuracy;
+      if (!row.message.empty()) message += " (solver message: " + row.message + ")";
+      row.status = "constraint_violation";
+      row.message = std::move(message);
+    } else if (!metrics.inaccuracy.empty()) {  // values kept, but not vouched for
       row.status = "inaccurate_metric";
       row.message = "metric not accurate: " + metrics.inaccuracy;
     }
+    if (!unchecked.empty()) row.message += (row.message.empty() ? "" : "; ") + unchecked;
     row.metrics = std::move(metrics);
   } catch (const std::exception& e) {
     row.status = "error";

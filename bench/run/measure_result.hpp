@@ -23,10 +23,19 @@ std::string pathDefect(const Path& path, const Problem& problem);
 /// returned. When the status is ok the path is checked (pathDefect) and measured
 /// (computeMetrics); a defect, a metric that the schema says must not be NaN (failedMetric), or a
 /// metric computation that throws makes the row status "error" with a message saying what
-/// happened, and the row then has no metrics. Never throws.
+/// happened, and the row then has no metrics. A measured path that misses a constraint of the
+/// scenario (bench/measure/constraint_check.hpp: poses, waypoints, explicit control points when
+/// `capabilities` says the solver honours them; what the summary declares free is not checked)
+/// gets status "constraint_violation", its metrics kept and the message listing the errors
+/// (then the solver's message). Otherwise a metric not computed to its accuracy gives
+/// "inaccurate_metric". A constraint left unchecked because the answer declares it free is
+/// stated at the end of the message. Never throws.
 ///
 /// Until every solver fills Result::summary, a summary field it leaves empty is taken from the
 /// diagnostics key of the same name ("iterations", "evaluations", "objective").
+ResultRow measureResult(const Problem& problem, const SolverCapabilities& capabilities,
+                        Result result, ResultRow row);
+/// The same for a path of unknown origin: default capabilities (the poses are checked).
 ResultRow measureResult(const Problem& problem, Result result, ResultRow row);
 
 }  // namespace smoothbench

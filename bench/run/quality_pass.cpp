@@ -74,7 +74,8 @@ void solveItem(WorkItem& item, const WorkList& work) {
     item.row = std::move(row);
     return;
   }
-  item.row = measureResult(problem, solver.solve(problem, *values), std::move(row));
+  item.row =
+      measureResult(problem, solver.capabilities(), solver.solve(problem, *values), std::move(row));
   item.values = std::move(*values);
 }
 

@@ -1,5 +1,6 @@
 #include "bench/run/run_header.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -55,7 +56,8 @@ std::string gitRevision(const std::filesystem::path& source_dir) {
   const auto revision = commandOutput(git + " rev-parse --short HEAD");
   if (!revision || trim(*revision).empty()) return "unknown";
   std::string result = trim(*revision);
-  const auto status = commandOutput(git + " status --porcelain");
+  // Tracked files only: an untracked folder (a scratch output, a build) is not a code change.
+  const auto status = commandOutput(git + " status --porcelain --untracked-files=no");
   if (status && !trim(*status).empty()) result += "-dirty";
   return result;
 }
@@ -114,6 +116,19 @@ RunHeader makeRunHeader() {
   header.cpu = cpuDescription();
   header.date_utc = currentDateUtc();
   return header;
+}
+
+std::vector<RunHeader::SolverEntry> selectedSolverEntries(
+    const SolverRegistry& registry, const std::vector<std::string>& selected) {
+  std::vector<RunHeader::SolverEntry> entries;
+  for (const Solver* solver : registry.all()) {
+    const std::string name(solver->name());
+    if (!selected.empty() && std::find(selected.begin(), selected.end(), name) == selected.end()) {
+      continue;
+    }
+    entries.push_back({name, std::string(solver->capabilities().minimizes)});
+  }
+  return entries;
 }
 
 }  // namespace smoothbench

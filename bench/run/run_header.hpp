@@ -4,13 +4,16 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "bench/results/results.hpp"
+#include "solvers/solver_registry.hpp"
 
 namespace smoothbench {
 
-/// `git rev-parse --short HEAD` in `source_dir`, plus "-dirty" when `git status --porcelain`
-/// lists anything; "unknown" when git or the repository is absent.
+/// `git rev-parse --short HEAD` in `source_dir`, plus "-dirty" when a tracked file differs from
+/// it (`git status --porcelain --untracked-files=no` lists anything; untracked files are
+/// ignored); "unknown" when git or the repository is absent.
 std::string gitRevision(const std::filesystem::path& source_dir);
 
 /// The "model name" of the first processor in /proc/cpuinfo, plus the number of logical CPUs,
@@ -28,5 +31,10 @@ std::string currentCommandLine(const std::string& fallback);
 /// source tree (SMOOTHBENCH_SOURCE_DIR), build type and compiler as compiled in, CPU, date.
 /// The caller fills corpus_version, command_line, timing_method and shard.
 RunHeader makeRunHeader();
+
+/// The header's solver list: the registry's solvers in registration order, only those named in
+/// `selected` when it is not empty, each with capabilities().minimizes.
+std::vector<RunHeader::SolverEntry> selectedSolverEntries(const SolverRegistry& registry,
+                                                          const std::vector<std::string>& selected);
 
 }  // namespace smoothbench

@@ -91,6 +91,10 @@ inline ResultSet testResults() {
   set.header.corpus_version = "sha256:00112233aabbccdd";
   set.header.command_line = "smoothbench run --out x";
   set.header.timing_method = "test loop";
+  set.header.skipped_files = {"corpus/typo.json: line 3: expected ':'"};
+  set.header.solvers = {{"composite", "w1·E1 + w2·E2 | test"},
+                        {"exact-bending", "the exact bending energy"},
+                        {"dubins", "the length at a bounded turning radius"}};
   // Composite w1=1: kappa_max 0.5 -> the Dubins row runs with radius 2.
   set.rows.push_back(row("s-curve", "composite", "w1=1;w2=0", 6.11, 0.5, 0.25, kBezier1));
   set.rows.push_back(row("s-curve", "composite", "w1=0.5;w2=0.5", 6.2, 0.3, 0.25, kBezier3));

@@ -76,7 +76,9 @@ TEST(Reporter, TwoWritesAreIdentical) {
     const fs::path relative = fs::relative(entry.path(), a);
     EXPECT_EQ(readFile(entry.path()), readFile(b / relative)) << relative;
   }
-  EXPECT_EQ(files, 8);  // report.md, 4 CSV files, paths + curvature + trade-off figures
+  // report.md, 4 CSV files, the table's paths + curvature and the sweep's trade-off figures,
+  // paths + curvature of s-curve (u-turn has no measured path).
+  EXPECT_EQ(files, 10);
 }
 
 // A minimal XML check: every tag closes in order, attributes are quoted, one root <svg>.
@@ -135,19 +137,25 @@ TEST(Reporter, SpeedupAndPairedOutcomesMatchHandComputedValues) {
   const std::string md = readFile(dir / "report.md");
   // exact-bending 1000 µs vs composite w1=1 at 0.25 µs: 4000 times faster.
   EXPECT_NE(md.find("composite (w1=1;w2=0) is 4000× faster than exact-bending"), std::string::npos);
+  // dubins 0.1 µs vs composite w1=1 at 0.25 µs: 2.5 times slower.
+  EXPECT_NE(md.find("composite (w1=1;w2=0) is 2.5× slower than dubins (radius=2)"),
+            std::string::npos);
   const std::string paired = readFile(dir / "paired.csv");
   // s-curve, composite w1=0.5 (6.2, 0.3) vs exact-bending (6.25, 0.25): shorter, more curved;
   // time ratio 1000 / 0.25.
-  EXPECT_NE(paired.find("s-curve,exact-bending,,w1=0.5;w2=0.5,ok,ok,6.2,6.25,win,0.3,0.25,loss,"
+  EXPECT_NE(paired.find("s-curve,composite,exact-bending,,w1=0.5;w2=0.5,ok,ok,6.2,6.25,win,0.3,"
+                        "0.25,loss,"
                         "0.25,1000,4000\n"),
             std::string::npos)
       << paired;
   // u-turn: exact-bending failed -> a win for composite in both, no time ratio.
-  EXPECT_NE(paired.find("u-turn,exact-bending,,w1=0;w2=1,ok,not_converged,9,,win,1,,win,0.4,,\n"),
+  EXPECT_NE(paired.find(
+                "u-turn,composite,exact-bending,,w1=0;w2=1,ok,not_converged,9,,win,1,,win,0.4,,\n"),
             std::string::npos)
       << paired;
   // Dubins (6.09, 0.5) vs composite w1=1 (6.11, 0.5): longer, tie in curvature.
-  EXPECT_NE(paired.find("s-curve,dubins,radius=2,w1=1;w2=0,ok,ok,6.11,6.09,loss,0.5,0.5,tie,"),
+  EXPECT_NE(paired.find("s-curve,composite,dubins,radius=2,w1=1;w2=0,ok,ok,6.11,6.09,loss,0.5,0.5,"
+                        "tie,"),
             std::string::npos)
       << paired;
 }

@@ -6,6 +6,7 @@
 #include "bench/run/runner.hpp"
 #include "baselines/builtin_solvers.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -55,15 +56,18 @@ class TestSolver : public Solver {
   bool thread_safe_ = true;  // ExclusiveSolver sets false
 };
 
-// A quarter circle of the given radius starting at the problem's start (not meeting the goal:
-// the runner measures, it does not judge).
+// A full circle of the given radius, starting at the problem's start tangent to its heading (the
+// yaw, in the xy plane): it meets the poses exactly when the goal is the start pose at pitch 0
+// (circleScenarios), and misses the goal elsewhere.
 Path arcPath(const Problem& problem, double radius) {
+  const double yaw = problem.start.yaw_deg * M_PI / 180.0;
   ArcSegment arc;
   arc.center = problem.start.position;
-  arc.center[1] += radius;
+  arc.center[0] -= radius * std::sin(yaw);
+  arc.center[1] += radius * std::cos(yaw);
   arc.radius = radius;
-  arc.start_angle = -M_PI / 2;
-  arc.sweep = M_PI / 2;
+  arc.start_angle = yaw - M_PI / 2;
+  arc.sweep = 2 * M_PI;
   return Path{problem.dim, {arc}};
 }
 
@@ -120,6 +124,23 @@ std::vector<Problem> generatedScenarios(int count_2d, int count_3d, int first_in
     const auto scenario = generateScenario(planar ? "random-2d" : "random-3d", 5,
                                            first_index + (planar ? i : i - count_2d));
     auto problem = parseScenario(scenario->json_text, scenario->name);
+    EXPECT_TRUE(problem.ok()) << problem.error();
+    problems.push_back(std::move(*problem));
+  }
+  return problems;
+}
+
+// 2D scenarios whose goal is the start pose (speeds given, as the rule for coincident ends
+// asks), so that the circles of arcPath meet them: what the tests of the runner's mechanics use.
+std::vector<Problem> circleScenarios(int count) {
+  std::vector<Problem> problems;
+  for (int i = 0; i < count; ++i) {
+    const std::string pose = fmt::format(
+        "{{\"position\": [{}, {}], \"yaw_deg\": {}, \"speed\": 1}}", i, 0.5 * i, 17 * i);
+    const std::string json =
+        fmt::format("{{\"name\": \"circle-{:02}\", \"degree\": 6, \"start\": {}, \"goal\": {}}}", i,
+                    pose, pose);
+    auto problem = parseScenario(json, "circle");
     EXPECT_TRUE(problem.ok()) << problem.error();
     problems.push_back(std::move(*problem));
   }
@@ -187,12 +208,25 @@ TEST_F(RunnerTest, BrokenSolversGiveFailureRowsAndTheRunIsComplete) {
       EXPECT_NE(row.message.find("dim"), std::string::npos) << row.message;
     } else if (row.solver == "test-arc") {
       ++arcs;
-      ASSERT_EQ(row.status, "ok") << row.message;
-      // Quarter circle of radius 1: length π/2, curvature 1, bending energy κ²·L = π/2.
+      // A full circle back to the start, on scenarios whose goal is elsewhere: said ok, misses
+      // the goal, so not ok; the metrics are kept to show how far off it is.
+      ASSERT_EQ(row.status, "constraint_violation") << row.message;
+      EXPECT_EQ(
+          row.message.find("test-arc reported ok but the path misses: goal position misses by "),
+          0u)
+          << row.message;
+      // Circle of radius 1: length 2π, curvature 1, bending energy κ²·L = 2π.
       ASSERT_TRUE(row.metrics.has_value());
-      EXPECT_NEAR(row.metrics->length, M_PI / 2, 1e-12);
+      EXPECT_NEAR(row.metrics->length, 2 * M_PI, 1e-12);
       EXPECT_NEAR(row.metrics->max_curvature, 1.0, 1e-12);
-      EXPECT_NEAR(row.metrics->bending_energy, M_PI / 2, 1e-9);
+      EXPECT_NEAR(row.metrics->bending_energy, 2 * M_PI, 1e-9);
+      // The goal error is the distance from the start to the goal (the circle ends at the start).
+      const Problem& problem = row.scenario == scenarios[0].name   ? scenarios[0]
+                               : row.scenario == scenarios[1].name ? scenarios[1]
+                               : row.scenario == scenarios[2].name ? scenarios[2]
+                                                                   : scenarios[3];
+      EXPECT_NEAR(row.metrics->goal_position_error,
+                  (problem.goal.position - problem.start.position).norm(), 1e-12);
       EXPECT_FALSE(row.metrics->e1.has_value());  // not defined for arcs
       EXPECT_EQ(row.summary.iterations, 3);
       ASSERT_EQ(row.diagnostics.entries().size(), 1u);
@@ -226,7 +260,17 @@ TEST_F(RunnerTest, AMetricThatCannotBeResolvedGivesInaccurateMetricWithTheValues
   RunOptions options;
   options.repetitions = 0;
   options.solvers = {"test-near-cusp", "test-cusp"};
-  const auto output = runBench(registry_, generatedScenarios(1, 0), options);
+  // The poses of the cubic (δ = 0): p0 = (0, 0) towards p1 = (1, 1), p3 = (1, 0) from
+  // p2 = (0, 1), speeds 3·√2; δ = 1e−12 moves the goal by far less than the tolerance.
+  const std::string cubic_poses =
+      "{\"name\": \"cubic\", \"degree\": 3, \"start\": {\"position\": [0, 0], \"yaw_deg\": 45, "
+      "\"speed\": " +
+      formatNumber(3 * std::sqrt(2.0)) +
+      "}, \"goal\": {\"position\": [1, 0], \"yaw_deg\": -45, \"speed\": " +
+      formatNumber(3 * std::sqrt(2.0)) + "}}";
+  const auto problem = parseScenario(cubic_poses, "cubic");
+  ASSERT_TRUE(problem.ok()) << problem.error();
+  const auto output = runBench(registry_, {*problem}, options);
   ASSERT_TRUE(output.ok()) << output.error();
   ASSERT_EQ(output->rows.size(), 2u);
   const ResultRow& near_cusp = output->rows[0];
@@ -281,7 +325,7 @@ TEST_F(RunnerTest, UnknownSolverAndBadOptionsAreErrors) {
 }
 
 TEST_F(RunnerTest, DerivedTableRowsRunAfterTheirSourceAndDuplicatesRunOnce) {
-  const auto scenarios = generatedScenarios(2, 0);
+  const auto scenarios = circleScenarios(2);
   TableDefinition table;
   table.id = "t";
   table.title = "test table";
@@ -391,7 +435,7 @@ TEST_F(RunnerTest, SolverThatForbidsConcurrencyNeverRunsTwiceAtOnce) {
   options.repetitions = 0;
   options.jobs = 4;
   options.solvers = {"test-exclusive", "test-arc"};
-  const auto scenarios = generatedScenarios(12, 0);
+  const auto scenarios = circleScenarios(12);
   const auto output = runBench(registry, scenarios, options);
   ASSERT_TRUE(output.ok());
   EXPECT_EQ(overlaps.load(), 0);
@@ -457,7 +501,7 @@ TEST_F(RunnerTest, TimingMeasuresOkRowsOnly) {
   options.repetitions = 3;
   options.min_time_ms = 2.0;
   options.solvers = {"test-busy", "test-throws", "test-arc"};
-  const auto output = runBench(registry, generatedScenarios(1, 0), options);
+  const auto output = runBench(registry, circleScenarios(1), options);
   ASSERT_TRUE(output.ok());
   ASSERT_EQ(output->rows.size(), 3u);
   for (const auto& row : output->rows) {
@@ -480,7 +524,7 @@ TEST_F(RunnerTest, TimingMeasuresOkRowsOnly) {
     }
   }
   options.repetitions = 0;
-  const auto quality = runBench(registry, generatedScenarios(1, 0), options);
+  const auto quality = runBench(registry, circleScenarios(1), options);
   ASSERT_TRUE(quality.ok());
   for (const auto& row : quality->rows) {
     EXPECT_FALSE(row.time_median_us.has_value());
@@ -515,7 +559,7 @@ TEST_F(RunnerTest, TimingInterleavesTheRows) {
   RunOptions options;
   options.repetitions = 6;
   options.min_time_ms = 0.0;
-  const auto output = runBench(registry, generatedScenarios(1, 0), options);
+  const auto output = runBench(registry, circleScenarios(1), options);
   ASSERT_TRUE(output.ok()) << output.error();
   ASSERT_EQ(output->rows.size(), 2u);
   for (const auto& row : output->rows) EXPECT_EQ(row.repetitions, 6) << row.solver;
@@ -542,7 +586,7 @@ TEST(TimingSamples, MedianOfAnEvenCountIsTheMeanOfTheMiddleTwo) {
 TEST_F(RunnerTest, ProgressCountsResultRowsLikeTheFinalSummary) {
   // A table row that repeats a scenario setting (a duplicate known from the start) and a derived
   // row that turns out to equal another table row (dropped only once its level runs).
-  const auto scenarios = generatedScenarios(2, 0);
+  const auto scenarios = circleScenarios(2);
   TableDefinition table;
   table.id = "t";
   table.title = "t";
@@ -619,7 +663,7 @@ TEST_F(RunnerTest, ParallelQualityPassWithTimingMatchesTheSerialRun) {
 }
 
 Problem arcProblem() {
-  return generatedScenarios(1, 0).front();
+  return circleScenarios(2).back();
 }
 
 TEST_F(RunnerTest, MeasuringASolveJudgesThePathAndFillsTheSummary) {
@@ -661,6 +705,37 @@ TEST_F(RunnerTest, MeasuringASolveJudgesThePathAndFillsTheSummary) {
   row = measureResult(problem, okResult(zero_radius), identity());
   EXPECT_EQ(row.status, "error");
   EXPECT_NE(row.message.find("has radius 0"), std::string::npos) << row.message;
+
+  // An ok answer that misses a pose: not ok, the errors in the message, the metrics kept. The
+  // circle scenario's scale is its end speed, 1 m: a start 1e−3 m off is a violation, 3e−10 m
+  // (within the 1e−9 tolerance) is not.
+  for (const double shift : {1e-3, 3e-10}) {
+    Path off = arcPath(problem, 1.0);
+    std::get<ArcSegment>(off.segments[0]).center[0] += shift;
+    row = measureResult(problem, okResult(off), identity());
+    ASSERT_TRUE(row.metrics.has_value());
+    EXPECT_NEAR(row.metrics->start_position_error, shift, 1e-15);
+    if (shift > 1e-9) {
+      EXPECT_EQ(row.status, "constraint_violation");
+      EXPECT_EQ(row.message,
+                "test-arc reported ok but the path misses: start position misses by 0.001 m "
+                "(tolerance 1e-09 m); goal position misses by 0.001 m (tolerance 1e-09 m)");
+    } else {
+      EXPECT_EQ(row.status, "ok") << row.message;
+    }
+  }
+  // The same path from `solve`'s side: a heading 1e−5 rad off is a violation, the solver's own
+  // message kept after the errors.
+  Path turned = arcPath(problem, 1.0);
+  std::get<ArcSegment>(turned.segments[0]).start_angle += 1e-5;
+  Result turned_result = okResult(turned);
+  turned_result.message = "mine";
+  row = measureResult(problem, turned_result, identity());
+  EXPECT_EQ(row.status, "constraint_violation");
+  EXPECT_NE(row.message.find("start heading misses by 0.000572958 deg (tolerance 1e-06 rad)"),
+            std::string::npos)
+      << row.message;
+  EXPECT_NE(row.message.find("(solver message: mine)"), std::string::npos) << row.message;
 
   // A failure is recorded as returned, path (a last iterate) included, and not measured.
   Result failed = Result::failure(SolveStatus::kNotConverged, "stopped");

@@ -343,6 +343,10 @@ const std::vector<StatusMeaning>& resultStatuses() {
       {statusName(SolveStatus::kNumericalFailure),
        "NaN or infinity met, or an internal numerical breakdown"},
       {statusName(SolveStatus::kInternalError), "a library threw, or the solver returned nothing"},
+      {statusName(SolveStatus::kInfeasible),
+       "no answer meets the problem's constraints (the message gives the closest reached)"},
+      {statusName(SolveStatus::kCollision),
+       "the path meets an obstacle and the solver's avoidance could not fix it"},
       {"inaccurate_metric",
        "the path is the solver's answer, but a metric could not be computed to its stated "
        "accuracy (the message says which and why); the values are kept, not vouched for"},

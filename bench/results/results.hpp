@@ -24,7 +24,8 @@ struct ResultRow {
   int degree = 0;
   std::string tags;  // scenario tags joined with ' '
 
-  // The solve: statusName() ("ok", "not_converged", ...) or "error" when the harness could not
+  // The solve: statusName() ("ok", "not_converged", ...), "constraint_violation" or
+  // "inaccurate_metric" (bench/run/measure_result.hpp), or "error" when the harness could not
   // measure the answer; the message in words; the solver's typed summary and its other facts.
   std::string status;
   std::string message;
@@ -33,9 +34,10 @@ struct ResultRow {
   /// The path as the solver returned it (results.json only, for figures); measured only when ok.
   Path path;
 
-  /// What the harness measured on the path; present only when status is "ok" or
+  /// What the harness measured on the path; present only when status is "ok",
   /// "inaccurate_metric" (an ok path whose metrics are not all accurate: values kept, not vouched
-  /// for; PathMetrics::inaccuracy says which).
+  /// for; PathMetrics::inaccuracy says which) or "constraint_violation" (an ok path that misses a
+  /// constraint of the scenario: values kept, the message lists the errors).
   std::optional<PathMetrics> metrics;
 
   // Timing of solve() alone, microseconds per solve; absent when the row was not timed.

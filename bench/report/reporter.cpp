@@ -20,10 +20,6 @@ namespace {
 
 constexpr double kTieTolerance = 1e-6;
 
-std::string cell(const std::string& text) {
-  return markdownCell(text);
-}
-
 std::string csvNumber(const std::optional<double>& value) {
   return value ? formatNumber(*value) : std::string();
 }
@@ -111,14 +107,14 @@ void writeRunSection(const RunHeader& h, std::string& md) {
       {"shard", &h.shard},
       {"command line", &h.command_line}};
   for (const auto& [name, value] : fields) {
-    md += fmt::format("| {} | {} |\n", name, value->empty() ? "—" : cell(*value));
+    md += fmt::format("| {} | {} |\n", name, value->empty() ? "—" : markdownCell(*value));
   }
   md += "\n";
   if (h.skipped_files.empty()) {
     md += "Skipped corpus files: none.\n\n";
   } else {
     md += fmt::format("Skipped corpus files ({}; not in the results):\n\n", h.skipped_files.size());
-    for (const auto& file : h.skipped_files) md += "- " + cell(file) + "\n";
+    for (const auto& file : h.skipped_files) md += "- " + markdownCell(file) + "\n";
     md += "\n";
   }
 }
@@ -139,9 +135,9 @@ void writeSolvers(const std::vector<RunHeader::SolverEntry>& solvers, std::strin
   md += "<a id=\"solvers\"></a>\n\n## Solvers and what each minimizes\n\n";
   if (solvers.empty()) md += "No solver was run.\n";
   for (const auto& solver : solvers) {
-    md += fmt::format(
-        "- **{}**: {}\n", solver.name,
-        solver.minimizes.empty() ? "(not recorded in this results file)" : cell(solver.minimizes));
+    md += fmt::format("- **{}**: {}\n", solver.name,
+                      solver.minimizes.empty() ? "(not recorded in this results file)"
+                                               : markdownCell(solver.minimizes));
   }
   md += "\n";
 }
@@ -164,9 +160,9 @@ std::string speedupLine(const TableDefinition& table, const std::vector<const Re
       const bool faster = *r >= 1.0;
       out += fmt::format(
           "- {} ({}) is {} {} than {} ({}), median times {} µs vs {} µs, same run.\n", reference,
-          ours->params.empty() ? "defaults" : cell(ours->params),
+          ours->params.empty() ? "defaults" : markdownCell(ours->params),
           formatRatio(faster ? *r : 1.0 / *r), faster ? "faster" : "slower", other->solver,
-          other->params.empty() ? "defaults" : cell(other->params),
+          other->params.empty() ? "defaults" : markdownCell(other->params),
           formatReportNumber(ours->time_median_us), formatReportNumber(other->time_median_us));
     }
   }
@@ -199,8 +195,8 @@ void writeTable(const TableDefinition& table, const std::vector<std::string>& sc
     for (std::size_t i = 0; i < table.rows.size(); ++i) {
       const auto& row = table.rows[i];
       const ResultRow* result = found[i];
-      md += fmt::format("| {} | {} | {} |", cell(row.label), row.solver,
-                        result ? cell(result->params) : "—");
+      md += fmt::format("| {} | {} | {} |", markdownCell(row.label), row.solver,
+                        result ? markdownCell(result->params) : "—");
       std::vector<std::string> fields = {table.id,
                                          scenario,
                                          row.label,
@@ -218,7 +214,7 @@ void writeTable(const TableDefinition& table, const std::vector<std::string>& sc
       }
       std::string status = statusText(result);
       if (result && !result->message.empty() && !isOk(result)) status += ": " + result->message;
-      md += fmt::format(" {} |\n", cell(status));
+      md += fmt::format(" {} |\n", markdownCell(status));
       csv += csvLine(fields);
     }
     md += "\n";
@@ -283,7 +279,7 @@ void writeSweep(const TableDefinition& table, const std::vector<std::string>& sc
       const bool composite = row.solver == swept;
       const auto w1 = settingNumber(result, "w1");
       const auto w2 = settingNumber(result, "w2");
-      md += fmt::format("| {} | {} | {} | {} |", cell(row.label), row.solver,
+      md += fmt::format("| {} | {} | {} | {} |", markdownCell(row.label), row.solver,
                         formatReportNumber(w1), formatReportNumber(w2));
       std::vector<std::string> fields = {table.id,
                                          scenario,
@@ -300,7 +296,7 @@ void writeSweep(const TableDefinition& table, const std::vector<std::string>& sc
         md += fmt::format(" {} |", formatReportNumber(ours));
         fields.push_back(csvNumber(ours));
       }
-      md += fmt::format(" {} |\n", cell(statusText(result)));
+      md += fmt::format(" {} |\n", markdownCell(statusText(result)));
       csv += csvLine(fields);
       const auto length = isOk(result) ? resultNumber(*result, "length") : std::nullopt;
       const auto max_curvature =
@@ -478,8 +474,9 @@ void writeFailures(const ResultSet& results, Output& output, std::string& md) {
   for (const auto& row : results.rows) {
     if (row.status == "ok") continue;
     ++count;
-    table += fmt::format("| {} | {} | {} | {} | {} |\n", cell(row.scenario), cell(row.solver),
-                         cell(row.params), cell(row.status), cell(row.message));
+    table += fmt::format("| {} | {} | {} | {} | {} |\n", markdownCell(row.scenario),
+                         markdownCell(row.solver), markdownCell(row.params),
+                         markdownCell(row.status), markdownCell(row.message));
     csv += csvLine({row.scenario, row.solver, row.params, row.setting, row.status, row.message});
   }
   if (count == 0) {
@@ -581,9 +578,9 @@ std::vector<OutputFile> renderReport(const ResultSet& results,
   for (const auto& scenario : corpus) {
     std::size_t ok = 0;
     for (const ResultRow* row : scenario.rows) ok += row->status == "ok" ? 1 : 0;
-    md += fmt::format("  - [{}](#{}): {}D, degree {}, {} of {} rows ok\n", cell(scenario.name),
-                      scenarioAnchor(scenario.name), scenario.dim, scenario.degree, ok,
-                      scenario.rows.size());
+    md += fmt::format("  - [{}](#{}): {}D, degree {}, {} of {} rows ok\n",
+                      markdownCell(scenario.name), scenarioAnchor(scenario.name), scenario.dim,
+                      scenario.degree, ok, scenario.rows.size());
   }
   if (!paper_tables.empty()) md += "- [Tables of the paper](#paper-tables)\n";
   if (solvers.size() > 1) md += "- [Paired comparison](#paired)\n";

@@ -8,7 +8,8 @@
 // ResultSet::missing_columns); "scenario", "solver", "params" and "status" are required.
 //
 // results.json: {"header": {...RunHeader fields...}, "schema": {...}, "rows": [{...}, ...]}, one
-// row per line. "schema" is resultSchemaToJson() (columns with type, unit and source, the JSON-only
+// row per line. The header's text fields are strings; "skipped_files" is an array of strings and
+// "solvers" an array of {"name", "minimizes"} (both absent from files written before them). "schema" is resultSchemaToJson() (columns with type, unit and source, the JSON-only
 // fields, the statuses); readers may ignore it. Each row has every column as a key (absent values
 // are null; NaN and ±inf are the strings "nan", "inf", "-inf"), then "diagnostics", "path" and
 // "path_kind". Reading gives back the exact ResultSet that was written.

@@ -318,6 +318,8 @@ ResultSet headerAndRows() {
   set.header.command_line = "smoothbench run --jobs 2";
   set.header.timing_method = "steady_clock";
   set.header.shard = "1/2";
+  set.header.skipped_files = {"a/typo.json: line 1: expected ':'", "b.json: unreadable"};
+  set.header.solvers = {{"composite", "w1·E1 + w2·E2 \"quoted\""}, {"dubins", "the length"}};
   set.rows = roundTripRows();
   return set;
 }
@@ -336,6 +338,18 @@ TEST(ResultsJson, RoundTripIsExactIncludingHeaderDiagnosticsPathsAndNonFinite) {
   EXPECT_EQ(back->header.cpu, set.header.cpu);
   EXPECT_EQ(back->header.shard, "1/2");
   EXPECT_EQ(back->header.corpus_version, set.header.corpus_version);
+  EXPECT_EQ(back->header.skipped_files, set.header.skipped_files);
+  ASSERT_EQ(back->header.solvers.size(), 2u);
+  EXPECT_EQ(back->header.solvers[0].name, "composite");
+  EXPECT_EQ(back->header.solvers[0].minimizes, set.header.solvers[0].minimizes);
+  EXPECT_EQ(back->header.solvers[1].name, "dubins");
+  // A file written before the two lists has neither.
+  const auto old_file = parseResultsJson(R"({"header": {"shard": ""}, "rows": []})", "old.json");
+  ASSERT_TRUE(old_file.ok()) << old_file.error();
+  EXPECT_TRUE(old_file->header.skipped_files.empty() && old_file->header.solvers.empty());
+  const auto bad = parseResultsJson(R"({"header": {"skipped_files": "x"}, "rows": []})", "b.json");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find("skipped_files"), std::string::npos) << bad.error();
   ASSERT_EQ(back->rows.size(), 3u);
   EXPECT_TRUE(back->missing_columns.empty());
   EXPECT_EQ(formatResultsJson(*back), text);

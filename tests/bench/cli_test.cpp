@@ -385,6 +385,18 @@ TEST(Cli, SolveTextFormat) {
   EXPECT_NE(r.out.find("status          ok"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("length"), std::string::npos);
   EXPECT_NE(r.out.find("p7"), std::string::npos);
+  // The pose errors, as `run` checks them: p0 and p7 are the poses exactly, the headings to a few
+  // ulps.
+  for (const std::string label : {"start error     ", "goal error      "}) {
+    const auto at = r.out.find(label);
+    ASSERT_NE(at, std::string::npos) << r.out;
+    double position = -1, heading = -1;
+    ASSERT_EQ(std::sscanf(r.out.c_str() + at + label.size(), "%lf m, %lf deg", &position, &heading),
+              2)
+        << r.out;
+    EXPECT_EQ(position, 0.0);
+    EXPECT_LT(heading, 1e-12);
+  }
 }
 
 TEST(Cli, SolveFlagsAMetricItCannotResolveAndExitsWith2) {

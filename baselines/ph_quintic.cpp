@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "baselines/leg_chain.hpp"
 #include "baselines/nlopt_result_name.hpp"
 #include "baselines/ph_hermite.hpp"
 #include "solvers/solver.hpp"
@@ -174,7 +175,7 @@ class PhQuinticSolver final : public Solver {
                         "relative tolerance on objective and variables (NLopt ftol_rel, xtol_rel)"),
         ParamSpec::integer("max_evaluations", 2000, 1, 10000000,
                            "objective evaluations allowed (NLopt maxeval)"),
-        ParamSpec::real("max_time_s", 10.0, ParamRange::closed(0.0, 3600.0),
+        ParamSpec::real("max_time_s", 60.0, ParamRange::closed(0.0, 3600.0),
                         "time limit in seconds, wall clock (NLopt maxtime; 0 = unlimited)"),
         ParamSpec::integer("phi1_samples", 8, 1, 360,
                            "3D: number of equally spaced angles phi1 scanned (hermite, and the "
@@ -194,11 +195,15 @@ class PhQuinticSolver final : public Solver {
     can.thread_safe = true;
     can.planar = true;
     can.spatial = true;
+    can.waypoints = true;  // leg by leg, G1 at the waypoints (leg_chain.hpp)
     return can;
   }
 
  protected:
   Result solveImpl(const Problem& problem, const ParamValues& params) const override {
+    if (!problem.waypoints.empty()) {
+      return solveLegByLeg(problem, [&](const Problem& leg) { return solveImpl(leg, params); });
+    }
     HermiteData data;
     data.dim = problem.dim;
     data.p0 = problem.start.position;

@@ -25,12 +25,12 @@ Expected<std::vector<Problem>> legProblems(const Problem& problem);
 
 /// Solves every leg with `solve_leg` and joins the paths. The result's path is every leg's
 /// segments in order; summary: evaluations, iterations and objective summed over the legs (empty
-/// when no leg has them), free_end_pitch / free_end_speed when any leg declares them; diagnostics: `legs` (count) and, for each key a leg reports, the legs'
-/// values joined by ';' under `leg_<key>` (e.g. leg_word = "LSL;RSR"), and the declared end-pitch
-/// errors `start_pitch_error_deg` of the first leg and `goal_pitch_error_deg` of the last. The
-/// message: the first leg's
-/// message if there is one leg, else "chain of N legs through the waypoints (G1 joins; free
-/// headings: bisectors of the adjacent legs)" followed by the distinct leg messages.
+/// when no leg has them), free_end_pitch / free_end_speed when any leg declares them; diagnostics:
+/// `legs` (count) and, for each key a leg reports, the legs' values joined by ';' under `leg_<key>`
+/// (e.g. leg_word = "LSL;RSR"), and the declared end-pitch errors `start_pitch_error_deg` of the
+/// first leg and `goal_pitch_error_deg` of the last. The message: the first leg's message if there
+/// is one leg, else "chain of N legs through the waypoints (G1 joins; free headings: bisectors of
+/// the adjacent legs)" followed by the distinct leg messages.
 Result solveLegByLeg(const Problem& problem,
                      const std::function<Result(const Problem& leg)>& solve_leg);
 

@@ -6,11 +6,15 @@
 #                      conventions, the JSON form of paths and solver values, CSV, the median
 #   measure            the harness's metrics of a path (PathMetrics)
 #   scenario  -> io    scenario files, the corpus, generated families
+#   plan               a scenario's `plan` block turned into waypoints (OMPL's RRTstar)
 #   results   -> io, measure     rows, the results schema, results.csv/json, compare, merge
 #   tables    -> results         table definitions (data/tables)
-#   run       -> tables          work list, measuring a solve into a row, quality and timing passes
-#   report    -> tables          report.md, table CSVs, figures, comparing two reports
-#   cli, microbench  (executables) -> run, report, scenario, and baselines/
+#   claims    -> results         the paper's claims as data (data/claims.json), evaluated per
+#                                scenario and summarized per family with Wilson intervals
+#   run       -> tables, plan    work list, measuring a solve into a row, quality and timing passes
+#   report    -> tables, claims  report.md, table CSVs, figures, comparing two reports
+#   external  -> scenario        solvers that are executables (manifest, JSON Lines protocol)
+#   cli, microbench  (executables) -> run, report, scenario, external, and baselines/
 #
 # Every library stands on solvers/ only below it. No library here links baselines/: the
 # executables do, and hand the runner a SolverRegistry. A new file goes in the lowest folder whose
@@ -18,8 +22,11 @@
 add_subdirectory(io)
 add_subdirectory(measure)
 add_subdirectory(scenario)
+add_subdirectory(plan)
+add_subdirectory(external)
 add_subdirectory(results)
 add_subdirectory(tables)
+add_subdirectory(claims)
 add_subdirectory(run)
 add_subdirectory(report)
 add_subdirectory(cli)

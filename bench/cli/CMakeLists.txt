@@ -3,6 +3,7 @@ add_executable(smoothbench
   command_compare.cpp
   command_generate.cpp
   command_list.cpp
+  command_measure.cpp
   command_merge.cpp
   command_report.cpp
   command_run.cpp
@@ -10,10 +11,11 @@ add_executable(smoothbench
   commands.cpp
   main.cpp
   progress_line.cpp
-  run_output.cpp)
+  run_output.cpp
+  solver_options.cpp)
 smoothbench_expose(smoothbench PRIVATE bench/cli)
 target_link_libraries(smoothbench PRIVATE
-  smoothbench_run smoothbench_report smoothbench_scenario smoothbench_baselines
+  smoothbench_run smoothbench_report smoothbench_scenario smoothbench_external smoothbench_baselines
   smoothbench_build_info fmt::fmt smoothbench_warnings)
 if(TARGET CLI11::CLI11)
   target_link_libraries(smoothbench PRIVATE CLI11::CLI11)

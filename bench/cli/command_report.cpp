@@ -24,6 +24,7 @@ struct ReportCommandOptions {
   std::string out;     // empty: write into `in`
   std::string tables;  // empty: the default tables directory
   std::string figures = std::to_string(kDefaultScenarioFigures);
+  std::string claims;  // empty: the default claims file (none when it does not exist)
 };
 
 int runReport(const ReportCommandOptions& options) {
@@ -39,6 +40,12 @@ int runReport(const ReportCommandOptions& options) {
     reportError(kCommand, tables.error());
     return kExitInputError;
   }
+  auto claims = loadClaimsOrNone(options.claims.empty() ? defaultClaimsFile()
+                                                        : std::filesystem::path(options.claims));
+  if (!claims) {
+    reportError(kCommand, claims.error());
+    return kExitInputError;
+  }
   std::filesystem::path out_dir = options.out;
   if (out_dir.empty()) {
     const std::filesystem::path in = options.in;
@@ -51,8 +58,9 @@ int runReport(const ReportCommandOptions& options) {
     return kExitInputError;
   }
   // The results files of the run stay; the report files of an earlier report are replaced.
-  if (auto status = writeOutputDirectory(out_dir, renderReport(*results, *tables, *report_options),
-                                         {"results.csv", "results.json"});
+  if (auto status =
+          writeOutputDirectory(out_dir, renderReport(*results, *tables, *report_options, *claims),
+                               {"results.csv", "results.json"});
       !status) {
     reportError(kCommand, status.error());
     return kExitInternalError;
@@ -74,6 +82,8 @@ void addReportCommand(CLI::App& app, int& exit_code) {
   command->add_option("--tables", options->tables,
                       "Directory of table definitions (default: data/tables)");
   command->add_option("--figures", options->figures, figuresOptionHelp());
+  command->add_option("--claims", options->claims,
+                      "Claims file for the claims section (default: data/claims.json)");
   command->callback([options, &exit_code] {
     try {
       exit_code = runReport(*options);

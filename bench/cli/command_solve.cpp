@@ -10,11 +10,13 @@
 
 #include <fmt/format.h>
 
-#include "baselines/builtin_solvers.hpp"
 #include "bench/cli/commands.hpp"
+#include "bench/cli/solve_output.hpp"
+#include "bench/cli/solver_options.hpp"
 #include "bench/io/json_output.hpp"
 #include "bench/io/path_json.hpp"
 #include "bench/io/solver_json.hpp"
+#include "bench/plan/plan_scenario.hpp"
 #include "bench/results/result_schema.hpp"
 #include "bench/run/measure_result.hpp"
 #include "bench/scenario/scenario_loader.hpp"
@@ -30,10 +32,11 @@ struct SolveOptions {
   std::string solver_name;
   std::vector<std::string> assignments;
   std::string format = "json";
+  std::vector<std::string> external;  // --external manifests
 };
 
-std::string knownSolverNames() {
-  return fmt::format("{}", fmt::join(builtinSolvers().names(), ", "));
+std::string knownSolverNames(const SolverRegistry& registry) {
+  return fmt::format("{}", fmt::join(registry.names(), ", "));
 }
 
 std::string diagnosticText(const DiagnosticValue& value) {
@@ -64,7 +67,10 @@ OutputJson summaryToJson(const ResultRow& row) {
   return out;
 }
 
-void printJson(const ResultRow& row, const ParamSettings& setting, double time_us) {
+}  // namespace
+
+void printSolveJson(const ResultRow& row, const ParamSettings& setting,
+                    std::optional<double> time_us) {
   OutputJson out;
   out["scenario"] = row.scenario;
   out["solver"] = row.solver;
@@ -79,21 +85,32 @@ void printJson(const ResultRow& row, const ParamSettings& setting, double time_u
   out["diagnostics"] = diagnosticsToJson(row.diagnostics);
   out["time_us"] = numberToJson(time_us);
   out["summary"] = summaryToJson(row);
+  if (row.planning_time_us) {
+    out["planning_time_us"] = numberToJson(*row.planning_time_us);
+    out["planned_path"] = pathToJson(row.planned_path);
+  }
   std::printf("%s\n", dumpOneMemberPerLine(out).c_str());
 }
 
-void printText(const ResultRow& row, const ParamSettings& setting, const ParamValues& resolved,
-               double time_us) {
+void printSolveText(const ResultRow& row, const ParamSettings& setting,
+                    const ParamSettings& resolved, std::optional<double> time_us) {
   const std::optional<PathMetrics>& metrics = row.metrics;
   std::string text;
   text += fmt::format("scenario        {} ({}D, degree {})\n", row.scenario, row.dim, row.degree);
   text += fmt::format("solver          {}\n", row.solver);
-  text += fmt::format("params          {}   (resolved: {})\n",
-                      setting.empty() ? std::string("(defaults)") : formatParams(setting),
-                      formatParams(resolved.all()));
+  if (!resolved.empty()) {  // empty for `measure`: no solver, no parameters
+    text += fmt::format("params          {}   (resolved: {})\n",
+                        setting.empty() ? std::string("(defaults)") : formatParams(setting),
+                        formatParams(resolved));
+  }
   text += fmt::format("status          {}{}\n", row.status,
                       row.status == "ok" ? std::string() : ": " + row.message);
-  text += fmt::format("time            {} us\n", formatNumber(time_us));
+  if (time_us) text += fmt::format("time            {} us\n", formatNumber(*time_us));
+  if (row.planning_time_us) {
+    text += fmt::format(
+        "planning time   {} us (RRT*, {} waypoints)\n", formatNumber(*row.planning_time_us),
+        row.planned_path.segments.empty() ? 0 : row.planned_path.segments.size() - 1);
+  }
   if (metrics) {
     text += fmt::format("length          {} m\n", formatNumber(metrics->length));
     text += fmt::format("max curvature   {} 1/m at t = {}\n", formatNumber(metrics->max_curvature),
@@ -102,6 +119,10 @@ void printText(const ResultRow& row, const ParamSettings& setting, const ParamVa
     text += fmt::format("E1, E2, E3      {}, {}, {}\n", optionalText(metrics->e1),
                         optionalText(metrics->e2), optionalText(metrics->e3));
     text += fmt::format("min speed       {} m\n", optionalText(metrics->min_speed));
+    if (metrics->discrete_max_curvature) {
+      text += fmt::format("discrete κmax   {} 1/m (polyline: three-point circle at the vertices)\n",
+                          formatNumber(*metrics->discrete_max_curvature));
+    }
     text +=
         fmt::format("start error     {} m, {} deg\n", formatNumber(metrics->start_position_error),
                     formatNumber(metrics->start_heading_error_deg));
@@ -134,16 +155,29 @@ void printText(const ResultRow& row, const ParamSettings& setting, const ParamVa
   std::fputs(text.c_str(), stdout);
 }
 
+namespace {
+
 int runSolve(const SolveOptions& options) {
   auto problem = loadScenarioFile(options.scenario_file);
   if (!problem) {
     reportError(kCommand, problem.error());
     return kExitInputError;
   }
-  const Solver* solver = builtinSolvers().find(options.solver_name);
+  // The planning stage, as in `run`: the plan's polyline gives the waypoints.
+  const std::optional<PlanOutcome> plan = planScenario(*problem);
+  if (plan && !plan->ok()) {
+    reportError(kCommand, plan->error);
+    return kExitSolveFailed;
+  }
+  auto registry = makeSolverRegistry(options.external);
+  if (!registry) {
+    reportError(kCommand, registry.error());
+    return kExitInputError;
+  }
+  const Solver* solver = (*registry)->find(options.solver_name);
   if (!solver) {
     reportError(kCommand, "--solver '" + options.solver_name +
-                              "': unknown solver; known solvers: " + knownSolverNames());
+                              "': unknown solver; known solvers: " + knownSolverNames(**registry));
     return kExitInputError;
   }
 
@@ -168,13 +202,17 @@ int runSolve(const SolveOptions& options) {
   const double time_us = std::chrono::duration<double, std::micro>(stop - start).count();
 
   // Measured exactly as `run` measures a row (path checks, NaN checks, metrics).
-  const ResultRow row = measureResult(*problem, solver->capabilities(), std::move(result),
-                                      identityRow(*solver, *problem, formatParams(setting), ""));
+  ResultRow row = measureResult(*problem, solver->capabilities(), std::move(result),
+                                identityRow(*solver, *problem, formatParams(setting), ""));
+  if (plan) {
+    row.planning_time_us = plan->planning_time_us;
+    row.planned_path = plan->polyline;
+  }
 
   if (options.format == "json") {
-    printJson(row, setting, time_us);
+    printSolveJson(row, setting, time_us);
   } else {
-    printText(row, setting, *resolved, time_us);
+    printSolveText(row, setting, resolved->all(), time_us);
   }
   std::fflush(stdout);
   if (row.status == "error") {
@@ -226,6 +264,7 @@ void addSolveCommand(CLI::App& app, int& exit_code) {
   command->add_option("--format", options->format, "Output format")
       ->check(CLI::IsMember({"json", "text"}))
       ->capture_default_str();
+  addExternalOption(command, options->external);
   command->callback([options, &exit_code] { exit_code = runSolve(*options); });
 }
 

@@ -39,5 +39,6 @@ std::string unknownCommandMessage(std::string_view given, const std::vector<std:
 
 void addSolveCommand(CLI::App& app, int& exit_code);
 void addListCommand(CLI::App& app, int& exit_code);
+void addMeasureCommand(CLI::App& app, int& exit_code);
 
 }  // namespace smoothbench

@@ -10,8 +10,10 @@
 #include "bench/io/atomic_write.hpp"
 #include "bench/io/csv.hpp"
 #include "bench/io/median.hpp"
+#include "bench/report/claims_section.hpp"
 #include "bench/report/report_text.hpp"
 #include "bench/report/scenario_section.hpp"
+#include "bench/report/section6_report.hpp"
 #include "bench/report/svg_figure.hpp"
 #include "bench/results/result_schema.hpp"
 
@@ -559,7 +561,8 @@ std::string figuresLine(const ReportOptions& options, std::size_t scenarios) {
 
 std::vector<OutputFile> renderReport(const ResultSet& results,
                                      const std::vector<TableDefinition>& tables,
-                                     const ReportOptions& options) {
+                                     const ReportOptions& options,
+                                     const std::vector<ClaimDefinition>& claims) {
   Output output;
   const std::vector<ScenarioRows> corpus = scenariosOf(results.rows);
   const std::vector<RunHeader::SolverEntry> solvers = runSolvers(results);
@@ -568,6 +571,11 @@ std::vector<OutputFile> renderReport(const ResultSet& results,
   const auto paper_tables = presentTables(tables, "table", corpus, left_out);
   const auto sweeps = presentTables(tables, "sweep", corpus, left_out);
   const bool table_figures = options.figures != ReportOptions::Figures::kNone;
+  // The paper's section 6 and the claims: rendered first, so the index knows whether they exist.
+  std::vector<std::pair<std::filesystem::path, std::string>> section6_files;
+  std::string section6;
+  writeSection6Report(results.rows, section6_files, section6, table_figures);
+  const ClaimsSection claims_section = claimsSection(claims, results.rows);
 
   std::string md = "# smoothbench report\n\n";
   md += fmt::format("{} result rows: {} solver{} on {} scenario{}.\n\n", results.rows.size(),
@@ -585,6 +593,8 @@ std::vector<OutputFile> renderReport(const ResultSet& results,
   if (!paper_tables.empty()) md += "- [Tables of the paper](#paper-tables)\n";
   if (solvers.size() > 1) md += "- [Paired comparison](#paired)\n";
   if (!sweeps.empty()) md += "- [Weight sweep](#sweep)\n";
+  if (!section6.empty()) md += "- [Section 6: waypoints, obstacles, RRT*](#section6)\n";
+  if (!claims_section.markdown.empty()) md += "- [The paper's claims](#claims)\n";
   md += "- [Failure rows](#failures)\n\n";
   if (!left_out.empty()) {
     md += fmt::format("Paper tables and sweeps left out: {}.\n\n", fmt::join(left_out, "; "));
@@ -621,14 +631,21 @@ std::vector<OutputFile> renderReport(const ResultSet& results,
       writeSweep(*table, scenarios, results, table_figures, output, md);
     }
   }
+  if (!section6.empty()) md += "<a id=\"section6\"></a>\n\n" + section6;
+  for (auto& [relative, content] : section6_files) output.add(relative, std::move(content));
+  if (!claims_section.markdown.empty()) {
+    md += "<a id=\"claims\"></a>\n\n" + claims_section.markdown;
+  }
+  for (const auto& [name, content] : claims_section.files) output.add(name, content);
   writeFailures(results, output, md);
   output.add("report.md", std::move(md));  // last: it links the others
   return std::move(output.files);
 }
 
 Status writeReport(const ResultSet& results, const std::vector<TableDefinition>& tables,
-                   const std::filesystem::path& out_dir, const ReportOptions& options) {
-  for (const auto& file : renderReport(results, tables, options)) {
+                   const std::filesystem::path& out_dir, const ReportOptions& options,
+                   const std::vector<ClaimDefinition>& claims) {
+  for (const auto& file : renderReport(results, tables, options, claims)) {
     if (auto status = writeFileAtomically(out_dir / file.relative, file.content); !status) {
       return status;
     }

@@ -7,8 +7,9 @@
 // SVG figures (bench/report/svg_figure.hpp) under figures/, as many as ReportOptions says.
 //
 // Files: report.md, <table id>.csv for every table shown (the sweep too), paired.csv (with two
-// solvers or more), failures.csv, figures/*.svg. writeReport writes each atomically (temporary
-// file + rename), report.md last, so an interrupted report never replaces a good one
+// solvers or more), failures.csv, figures/*.svg; with claims, claims.csv and
+// claim_evaluations.csv (bench/report/claims_section.hpp). writeReport writes each atomically
+// (temporary file + rename), report.md last, so an interrupted report never replaces a good one
 // half-written; `run` writes them through bench/io/output_directory.hpp instead, so that the
 // files of an earlier report do not linger.
 //
@@ -31,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/claims/claim_definition.hpp"
 #include "bench/io/output_directory.hpp"
 #include "bench/report/report_options.hpp"
 #include "bench/report/report_text.hpp"
@@ -40,13 +42,16 @@
 
 namespace smoothbench {
 
-/// The report's files (relative paths; report.md last).
+/// The report's files (relative paths; report.md last). `claims` (data/claims.json) give the
+/// claims section (bench/report/claims_section.hpp); none, no section.
 std::vector<OutputFile> renderReport(const ResultSet& results,
                                      const std::vector<TableDefinition>& tables,
-                                     const ReportOptions& options = {});
+                                     const ReportOptions& options = {},
+                                     const std::vector<ClaimDefinition>& claims = {});
 
 /// renderReport written into `out_dir`, file by file, atomically.
 Status writeReport(const ResultSet& results, const std::vector<TableDefinition>& tables,
-                   const std::filesystem::path& out_dir, const ReportOptions& options = {});
+                   const std::filesystem::path& out_dir, const ReportOptions& options = {},
+                   const std::vector<ClaimDefinition>& claims = {});
 
 }  // namespace smoothbench

@@ -14,22 +14,27 @@ namespace smoothbench {
 /// tags) and nothing else.
 ResultRow identityRow(const Solver& solver, const Problem& problem, std::string params,
                       std::string setting_label);
+/// The same for a path that no registered solver made (`smoothbench measure`): `solver_name` is
+/// whatever names its origin.
+ResultRow identityRow(std::string_view solver_name, const Problem& problem, std::string params,
+                      std::string setting_label);
 
 /// Why `path` cannot be measured as an answer to `problem` (no segment, a wrong dimension, fewer
-/// than 2 control points, a non-finite value, a radius <= 0), or "" when it can.
+/// than 2 control points or more than kMaxDegree + 1, a non-finite value, a radius <= 0), or ""
+/// when it can.
 std::string pathDefect(const Path& path, const Problem& problem);
 
 /// Fills `row` from the solver's result: status, message, summary, diagnostics and path as
 /// returned. When the status is ok the path is checked (pathDefect) and measured
-/// (computeMetrics); a defect, a metric that the schema says must not be NaN (failedMetric), or a
-/// metric computation that throws makes the row status "error" with a message saying what
-/// happened, and the row then has no metrics. A measured path that misses a constraint of the
-/// scenario (bench/measure/constraint_check.hpp: poses, waypoints, explicit control points when
-/// `capabilities` says the solver honours them; what the summary declares free is not checked)
-/// gets status "constraint_violation", its metrics kept and the message listing the errors
-/// (then the solver's message). Otherwise a metric not computed to its accuracy gives
-/// "inaccurate_metric". A constraint left unchecked because the answer declares it free is
-/// stated at the end of the message. Never throws.
+/// (computeMetrics); a defect (the path is then dropped: path_kind none), a metric that the schema
+/// says must not be NaN (failedMetric), or a metric computation that throws makes the row status
+/// "error" with a message saying what happened, and the row then has no metrics. A measured path
+/// that misses a constraint of the scenario (bench/measure/constraint_check.hpp: poses,
+/// waypoints, explicit control points when `capabilities` says the solver honours them; what the
+/// summary declares free is not checked) gets status "constraint_violation", its metrics kept and
+/// the message listing the errors (then the solver's message). Otherwise a metric not computed to
+/// its accuracy gives "inaccurate_metric". A constraint left unchecked because the answer
+/// declares it free is stated at the end of the message. Never throws.
 ///
 /// Until every solver fills Result::summary, a summary field it leaves empty is taken from the
 /// diagnostics key of the same name ("iterations", "evaluations", "objective").

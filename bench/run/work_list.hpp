@@ -1,14 +1,16 @@
 // The work list of a run (deterministic): for each scenario (sorted by name) in this shard, for
 // each selected solver (registration order): one item per solver->scenarioSettings(problem)
-// (setting label "scenario[i]"), then one item per row of every table that covers the scenario
-// and uses that solver (label "<table id>:<row label>"). Items are ordered by (scenario, solver,
-// dependency level, creation order); a table row whose parameters derive from another row's result
-// has a later level than the rows it depends on, and its setting is known only when they are done.
-// Identical (scenario, solver, params) items give one row: the first keeps its label, later ones
-// are dropped (claim()).
+// (setting label "scenario[i]"), then one item per value of each --sweep of that solver (label
+// "sweep:PARAM=VALUE", see bench/run/param_overrides.hpp), then one item per row of every table
+// that covers the scenario and uses that solver (label "<table id>:<row label>"). Items are ordered
+// by (scenario, solver, dependency level, creation order); a table row whose parameters derive from
+// another row's result has a later level than the rows it depends on, and its setting is known only
+// when they are done. Identical (scenario, solver, params) items give one row: the first keeps its
+// label, later ones are dropped (claim()).
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -44,6 +46,9 @@ struct WorkList {
   std::vector<const Solver*> solvers;     // the registry's, in registration order
   std::vector<const Problem*> scenarios;  // in name order (the shard is taken on this order)
   std::vector<WorkItem> items;            // in work-list order
+  /// Parallel to `scenarios` (or empty: none): why no solver may run on a scenario, e.g. its plan
+  /// failed; "" where it may. Its items become rows with status "planning_failed".
+  std::vector<std::string> scenario_errors;
   int max_level = 0;
   /// Things the user should know that are not errors (a table's scenario absent from the corpus,
   /// a table row not run because its solver is not selected).
@@ -58,9 +63,23 @@ struct WorkList {
   std::set<std::string> claimed_;
 };
 
+/// Rows of a resumed run (RunOptions::resumed) by (scenario, solver, setting label), the key that
+/// names a work item before its derived parameters are known.
+class ResumedRowIndex {
+ public:
+  /// `rows` (may be null: none) must outlive the index.
+  explicit ResumedRowIndex(const std::vector<ResultRow>* rows);
+  /// The row made for `item` before, or nullptr.
+  const ResultRow* find(const WorkItem& item, const WorkList& work) const;
+
+ private:
+  std::map<std::string, const ResultRow*> rows_;
+};
+
 /// Builds the work list of `options` (solvers, shard, tables) over `scenarios`; level-0
-/// duplicates are already dropped. Errors: an unknown solver name, a table that fails
-/// validateTableDefinition.
+/// duplicates are already dropped; the --set values are applied to the scenario settings and
+/// sweep rows (not to table rows). Errors: an unknown solver name,
+/// a --set or --sweep of a solver not selected, a table that fails validateTableDefinition.
 Expected<WorkList> buildWorkList(const SolverRegistry& registry,
                                  const std::vector<Problem>& scenarios, const RunOptions& options);
 

@@ -1,4 +1,5 @@
-// Conformance tests run over every registered solver (builtinSolvers()), so a new baseline is
+// Conformance tests run over every registered solver (builtinSolvers(), plus the example external
+// solver baselines/external/hermite-cubic.json through its process), so a new baseline is
 // picked up with no test edits: declared defaults inside their ranges and a capabilities
 // description, poses met to 1e-9, status ok ⇔ a path, a summary that agrees with status and path,
 // finite metrics, determinism, and a bad problem gives an error status instead of a crash.
@@ -17,6 +18,7 @@
 #include "bench/measure/metrics.hpp"
 #include "solvers/solver_registry.hpp"
 #include "support/conformance_checks.hpp"
+#include "support/conformance_registry.hpp"
 #include "support/optimizing_baselines.hpp"
 #include "support/points.hpp"
 
@@ -24,6 +26,8 @@ namespace smoothbench {
 namespace {
 
 using testing::point;
+
+using testing::conformanceRegistry;
 
 Problem planarProblem(std::string name, Point goal, double goal_yaw_deg, int degree) {
   Problem problem;
@@ -58,7 +62,7 @@ std::vector<Problem> conformanceProblems() {
 
 class SolverConformance : public ::testing::TestWithParam<std::string> {
  protected:
-  const Solver& solver() const { return *builtinSolvers().find(GetParam()); }
+  const Solver& solver() const { return *conformanceRegistry().find(GetParam()); }
 
   Result solveDefault(const Problem& problem) const {
     const auto settings = solver().scenarioSettings(problem);
@@ -196,7 +200,7 @@ TEST_P(SolverConformance, BadProblemGivesErrorNotCrash) {
 
 std::vector<std::string> registeredSolverNames() {
   std::vector<std::string> names;
-  for (auto name : builtinSolvers().names()) names.emplace_back(name);
+  for (auto name : conformanceRegistry().names()) names.emplace_back(name);
   return names;
 }
 

@@ -202,6 +202,11 @@ Result solveAvoidingObstacles(const Problem& problem, const SplitSettings& setti
   for (;;) {
     if (clearance.clearance >= required) {
       addDiagnostics(result, junctions, clearance);
+      // A default end speed (the adjacent chord) follows the split polyline, by construction (see
+      // the header): the answer then declares its end speeds free of the unsplit chord.
+      if (!junctions.empty() && (!problem.start.speed || !problem.goal.speed)) {
+        result.summary.free_end_speed = true;
+      }
       return result;
     }
     const std::string after = " after " + std::to_string(junctions.size()) + " split(s)";

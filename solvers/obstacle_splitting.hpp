@@ -20,7 +20,9 @@
 // two chords, the sequential joining's free headings to the bisector of the adjacent legs) follows
 // the new polyline, as it would for a scenario given with that waypoint. (Keeping the unsplit
 // values was tried and is worse: a start speed of the whole chord on a short first segment makes
-// it overshoot, and further splits chase the overshoot.)
+// it overshoot, and further splits chase the overshoot.) So an accepted split answer whose start
+// or goal speed was a default declares summary.free_end_speed (the harness then does not hold it
+// to the unsplit chord).
 //
 // Acceptance: a path is accepted when its clearance is at least ε/2 (half the margin: the junction
 // itself has ε, the curve between junctions may come somewhat closer). Obstacles are split one at

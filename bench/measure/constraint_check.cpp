@@ -203,7 +203,9 @@ std::vector<std::string> constraintViolations(const Path& path, const Problem& p
   } else {
     checker.ends(path);
   }
-  if (!problem.waypoints.empty()) checker.waypoints(path);
+  // Waypoints of a plan block are the planner's polyline, a means and not the scenario's
+  // constraint: a smoother may leave them (ompl-smoothing shortcuts them by design).
+  if (!problem.waypoints.empty() && !problem.plan) checker.waypoints(path);
   return checker.take();
 }
 

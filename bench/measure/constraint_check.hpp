@@ -11,9 +11,10 @@
 //  - end speeds |P'| at a Bézier end (arcs and lines have no parameter speed): relative error to
 //    startSpeed / goalSpeed (the pose's speed or the chord, solvers/problem.hpp) ≤
 //    kSpeedToleranceRelative, unless free_end_speed;
-//  - waypoints, in order: each is a join of the path (a segment boundary within the position
-//    tolerance; extra joins, e.g. inserted to avoid obstacles, are allowed); a given heading is
-//    met on both sides of the join, a given speed on both Bézier sides;
+//  - waypoints, in order (not those a plan block made: the planner's polyline is a means, not
+//    a constraint of the scenario): each is a join of the path (a segment boundary within the
+//    position tolerance; extra joins, e.g. inserted to avoid obstacles, are allowed); a given
+//    heading is met on both sides of the join, a given speed on both Bézier sides;
 //  - explicit control points (only with fixed_control_points, a solver that honours them): the
 //    path is one Bézier curve of the scenario's degree whose fixed control points are the given
 //    ones within the position tolerance. The poses are then not checked: the control points

@@ -111,6 +111,16 @@ TEST_F(ExternalCliTest, RunMeasuresAndTimesExternalRowsAndACrashIsOneFailureRow)
       EXPECT_FALSE(row.time_median_us.has_value());
       continue;
     }
+    if (row.solver == "test-misbehaving") {
+      // Its ok answer is the straight line start-goal, which misses the scenario's headings: the
+      // harness says so, keeps the metrics and does not time it.
+      EXPECT_EQ(row.status, "constraint_violation");
+      EXPECT_NE(row.message.find("heading misses"), std::string::npos) << row.message;
+      ASSERT_TRUE(row.metrics.has_value());
+      EXPECT_GT(row.metrics->length, 0.0);
+      EXPECT_FALSE(row.time_median_us.has_value());
+      continue;
+    }
     ASSERT_EQ(row.status, "ok") << row.message;
     ASSERT_TRUE(row.metrics.has_value());
     EXPECT_GT(row.metrics->length, 0.0);

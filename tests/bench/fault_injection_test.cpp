@@ -2,6 +2,7 @@
 // abort, exit, hang, allocate without bound, throw, return NaN or a path of the wrong dimension.
 // An isolated run over a small corpus survives each with the expected status row, and every other
 // row is the row an in-process run gives; a crash while a row is timed changes only that row.
+#include <cmath>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/mman.h>
@@ -139,6 +140,17 @@ std::vector<Problem> smallCorpus() {
     const auto scenario = generateScenario(family, 7, index);
     auto problem = parseScenario(scenario->json_text, scenario->name);
     EXPECT_TRUE(problem.ok()) << problem.error();
+    // Headings along the chord, so that the straight line of lineResult meets the poses (the
+    // harness checks them: bench/measure/constraint_check.hpp).
+    const Point chord = problem->goal.position - problem->start.position;
+    const double yaw = std::atan2(chord(1), chord(0)) * 180.0 / M_PI;
+    const double pitch =
+        problem->dim == 3 ? std::atan2(chord(2), std::hypot(chord(0), chord(1))) * 180.0 / M_PI
+                          : 0.0;
+    for (Pose* pose : {&problem->start, &problem->goal}) {
+      pose->yaw_deg = yaw;
+      pose->pitch_deg = pitch;
+    }
     problems.push_back(std::move(*problem));
   }
   return problems;

@@ -46,11 +46,16 @@ TEST_F(MeasureCliTest, MeasuringThePathSolvePrintedGivesSolvesMetrics) {
     const char* scenario;
     const char* solver;
     const char* sets;
+    const char* status;  // measure's: it knows nothing of what the solver's answer left free
   };
-  for (const Case& c : {Case{"ex-basic-2d-deg6", "composite", ""},
-                        Case{"ex-basic-3d-deg7", "dubins", " --set end_pitch=path"},
-                        Case{"ex-basic-2d-deg6", "ph-quintic", ""},
-                        Case{"ex-control-points-2d-deg5", "composite", ""}}) {
+  for (const Case& c :
+       {Case{"ex-basic-2d-deg6", "composite", "", "ok"},
+        // Dubins declares the end pitch free (end_pitch=path); a path of unknown origin is held
+        // to the scenario's pitch, so measure finds the headings missed (exit 2).
+        Case{"ex-basic-3d-deg7", "dubins", " --set end_pitch=path", "constraint_violation"},
+        // The optimized PH quintic declares its end speeds free: the same.
+        Case{"ex-basic-2d-deg6", "ph-quintic", "", "constraint_violation"},
+        Case{"ex-control-points-2d-deg5", "composite", "", "ok"}}) {
     SCOPED_TRACE(std::string(c.scenario) + " " + c.solver);
     const std::string scenario = scenarioFile(c.scenario);
     ASSERT_EQ(smoothbench("solve --scenario " + scenario + " --solver " + c.solver + c.sets), 0)
@@ -59,14 +64,14 @@ TEST_F(MeasureCliTest, MeasuringThePathSolvePrintedGivesSolvesMetrics) {
     ASSERT_TRUE(writeFileAtomically(temp_ / "path.json", out()).ok());
     ASSERT_EQ(
         smoothbench("measure --scenario " + scenario + " --path " + (temp_ / "path.json").string()),
-        0)
+        std::string(c.status) == "ok" ? 0 : 2)
         << err();
     const nlohmann::json measured = outJson();
     ASSERT_FALSE(solved["metrics"].is_null());
     EXPECT_EQ(measured["metrics"], solved["metrics"]);  // every key, bit for bit
     EXPECT_EQ(measured["segments"], solved["segments"]);
     EXPECT_EQ(measured["solver"], c.solver);  // the file's "solver" names the path
-    EXPECT_EQ(measured["status"], "ok");
+    EXPECT_EQ(measured["status"], c.status);
     EXPECT_TRUE(measured["time_us"].is_null());
     EXPECT_EQ(measured["summary"]["path_kind"], "answer");
     // Same shape as solve's output: the same keys in the same order.

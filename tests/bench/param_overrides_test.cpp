@@ -80,7 +80,16 @@ TEST_F(ParamOverridesTest, SetReplacesTheParameterInTheScenarioRowsOfItsSolverNo
   TableDefinition table;
   table.id = "t";
   table.title = "test table";
-  const auto problems = scenarios(2);
+  auto problems = scenarios(2);
+  // Scenario 0 made to be met by the radius-2 arc of row A (the harness checks the poses, and
+  // row B derives from A only when A is ok); the other rows keep their metrics whatever the poses.
+  problems[0].start.yaw_deg = 0.0;
+  problems[0].goal.position = problems[0].start.position;
+  problems[0].goal.position[0] += 2.0;
+  problems[0].goal.position[1] += 2.0;
+  problems[0].goal.yaw_deg = 90.0;
+  problems[0].goal.speed.reset();
+  problems[0].waypoints.clear();
   table.scenarios = {problems[0].name};
   table.columns = {"max_curvature"};
   TableRowDefinition a;

@@ -113,8 +113,9 @@ TEST_F(UserCorpusTest, TwoScenariosGiveTheirNumbersAndFiguresAndNoPaperTables) {
   // No paper table, no sweep, one line saying why; no table CSV.
   EXPECT_EQ(md.find("Tables 1–4"), std::string::npos);
   EXPECT_EQ(md.find("## Weight sweep"), std::string::npos);
-  EXPECT_NE(md.find("Paper tables and sweeps left out: table1 (its scenario paper-ex4 not in the "
-                    "results); "),
+  EXPECT_NE(md.find("Paper tables and sweeps left out: fig14 (its scenarios paper-fig14-deg7, "
+                    "paper-fig14-deg8 not in the results); table1 (its scenario paper-ex4 not in "
+                    "the results); "),
             std::string::npos)
       << md;
   EXPECT_FALSE(fs::exists(out / "table1.csv"));

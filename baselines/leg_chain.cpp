@@ -120,6 +120,9 @@ Result solveLegByLeg(const Problem& problem,
     for (auto& segment : result.path.segments) chain.path.segments.push_back(std::move(segment));
     addOptional(chain.summary.iterations, result.summary.iterations);
     addOptional(chain.summary.evaluations, result.summary.evaluations);
+    // What a leg leaves free by design, the chain does too (the harness then does not check it).
+    chain.summary.free_end_pitch = chain.summary.free_end_pitch || result.summary.free_end_pitch;
+    chain.summary.free_end_speed = chain.summary.free_end_speed || result.summary.free_end_speed;
     if (result.summary.objective) {
       objective += *result.summary.objective;
     } else {

@@ -108,7 +108,9 @@ void addMeasureCommand(CLI::App& app, int& exit_code) {
       "path is checked and measured exactly as run and solve measure an answer. time_us is null.\n"
       "Exit codes: 0 ok; 1 bad command line, scenario or path file, or a path that cannot be "
       "measured (status \"error\", still printed); 2 a metric could not be computed to its stated "
-      "accuracy (status inaccurate_metric, printed).");
+      "accuracy (status inaccurate_metric, printed), or the path misses an end pose or a waypoint "
+      "of the scenario (status constraint_violation, printed; explicit control points are not "
+      "checked, as for a solver that does not honour them).");
   command
       ->add_option("--scenario", options->scenario_file, "Scenario file (JSON, see data/README.md)")
       ->required();

@@ -24,6 +24,7 @@
 #include "bench/cli/progress_line.hpp"
 #include "bench/cli/run_output.hpp"
 #include "bench/cli/solver_options.hpp"
+#include "bench/report/report_options.hpp"
 #include "bench/run/param_overrides.hpp"
 #include "bench/run/run_header.hpp"
 #include "bench/run/run_journal.hpp"
@@ -49,6 +50,7 @@ struct RunCommandOptions {
   double min_time_ms = 2.0;
   int jobs = 1;
   std::string shard;
+  std::string figures = std::to_string(kDefaultScenarioFigures);
   std::string progress = "auto";
   std::vector<std::string> assignments;  // --set SOLVER.PARAM=VALUE
   std::vector<std::string> sweeps;       // --sweep SOLVER.PARAM=a,b,c
@@ -165,6 +167,17 @@ int runRun(const RunCommandOptions& options) {
   if (corpus_arguments.empty()) corpus_arguments.push_back(defaultCorpusDirectory());
   const Corpus corpus = loadCorpus(corpus_arguments);
   for (const auto& bad : corpus.bad_files) reportError(kCommand, "skipped " + bad);
+  // A mistyped --corpus must not replace a good output directory with an empty run.
+  if (corpus.scenarios.empty()) {
+    reportError(kCommand,
+                "no scenario could be loaded from the corpus; nothing was run or written");
+    return kExitInputError;
+  }
+  auto report_options = parseFiguresOption(options.figures);
+  if (!report_options) {
+    reportError(kCommand, report_options.error());
+    return kExitInputError;
+  }
 
   const std::filesystem::path out_dir =
       options.out.empty() ? defaultOutputDirectory() : std::filesystem::path(options.out);
@@ -229,11 +242,13 @@ int runRun(const RunCommandOptions& options) {
                                                            formatNumber(run.min_time_ms) + " ms"
                                                      : "none (--repetitions 0: quality only)";
   if (!options.shard.empty()) results.header.shard = options.shard;
+  results.header.skipped_files = corpus.bad_files;
+  results.header.solvers = selectedSolverEntries(registry, run.solvers);
   results.rows = std::move(output->rows);
 
   // A shard holds part of the corpus: its report would be partial, so merge writes it.
   const bool with_report = !options.no_report && options.shard.empty();
-  auto summary = writeRunOutputs(results, run.tables, out_dir, with_report);
+  auto summary = writeRunOutputs(results, run.tables, out_dir, with_report, *report_options);
   if (!summary) {
     reportError(kCommand, summary.error());
     return kExitInternalError;
@@ -298,6 +313,7 @@ void addRunCommand(CLI::App& app, int& exit_code) {
                    "Progress line on stderr: auto (in place on a terminal, a line every 10 s "
                    "otherwise), always (lines), never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
+  command->add_option("--figures", options->figures, figuresOptionHelp());
   command
       ->add_option("--isolate", options->isolate,
                    "on (default): each solve in a worker process, so a crash, hang or memory "

@@ -123,6 +123,12 @@ void printSolveText(const ResultRow& row, const ParamSettings& setting,
       text += fmt::format("discrete κmax   {} 1/m (polyline: three-point circle at the vertices)\n",
                           formatNumber(*metrics->discrete_max_curvature));
     }
+    text +=
+        fmt::format("start error     {} m, {} deg\n", formatNumber(metrics->start_position_error),
+                    formatNumber(metrics->start_heading_error_deg));
+    text +=
+        fmt::format("goal error      {} m, {} deg\n", formatNumber(metrics->goal_position_error),
+                    formatNumber(metrics->goal_heading_error_deg));
     if (!metrics->inaccuracy.empty()) {
       text += fmt::format("inaccuracy      {}\n", metrics->inaccuracy);
     }
@@ -196,7 +202,7 @@ int runSolve(const SolveOptions& options) {
   const double time_us = std::chrono::duration<double, std::micro>(stop - start).count();
 
   // Measured exactly as `run` measures a row (path checks, NaN checks, metrics).
-  ResultRow row = measureResult(*problem, std::move(result),
+  ResultRow row = measureResult(*problem, solver->capabilities(), std::move(result),
                                 identityRow(*solver, *problem, formatParams(setting), ""));
   if (plan) {
     row.planning_time_us = plan->planning_time_us;
@@ -234,9 +240,10 @@ void addSolveCommand(CLI::App& app, int& exit_code) {
       "Without --set the solver runs with the scenario's first setting (composite: the first "
       "'weights' entry); each --set overrides one parameter of it.\n"
       "Exit codes: 0 ok; 1 bad command line, scenario, solver name or parameter; 2 the solver's "
-      "status is not ok, or a metric could not be computed to its stated accuracy (status "
-      "inaccurate_metric, metrics.inaccuracy says which; the result, with status and message, is "
-      "still printed on stdout); "
+      "status is not ok, its path misses a constraint of the scenario (status "
+      "constraint_violation, the message lists the errors), or a metric could not be computed to "
+      "its stated accuracy (status inaccurate_metric, metrics.inaccuracy says which; the result, "
+      "with status and message, is still printed on stdout); "
       "3 internal error, e.g. the solver said ok but its path cannot be measured (status "
       "\"error\", also printed). Errors are one line on stderr.\n"
       "The result is measured exactly as `run` measures a row (path checks, NaN checks, "

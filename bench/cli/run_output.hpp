@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bench/claims/claim_definition.hpp"
+#include "bench/report/report_options.hpp"
 #include "bench/results/results.hpp"
 #include "bench/tables/table_definition.hpp"
 #include "solvers/expected.hpp"
@@ -28,10 +29,15 @@ Expected<std::vector<TableDefinition>> loadTablesOrNone(const std::filesystem::p
 /// The claims of `file`; an empty path, or the default file when it does not exist, means none.
 Expected<std::vector<ClaimDefinition>> loadClaimsOrNone(const std::filesystem::path& file);
 
-/// Writes results.csv and results.json into `out_dir`, then (with `with_report`) report.md and its
-/// files (with the claims of defaultClaimsFile()). Returns a one-line summary of what was written.
+/// Writes results.csv and results.json into `out_dir`, then (with `with_report`) the report's
+/// files (with the claims of defaultClaimsFile()), report.md last, through writeOutputDirectory
+/// (bench/io/output_directory.hpp): the files an earlier run wrote there and this one does not are
+/// removed, nothing else is touched. When the claims cannot be read, the results are still
+/// written (without a report) and the error says so. Returns a one-line summary of what was
+/// written.
 Expected<std::string> writeRunOutputs(const ResultSet& results,
                                       const std::vector<TableDefinition>& tables,
-                                      const std::filesystem::path& out_dir, bool with_report);
+                                      const std::filesystem::path& out_dir, bool with_report,
+                                      const ReportOptions& report_options = {});
 
 }  // namespace smoothbench

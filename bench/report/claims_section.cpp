@@ -4,7 +4,7 @@
 
 #include "bench/claims/claim_summary.hpp"
 #include "bench/io/csv.hpp"
-#include "bench/report/reporter.hpp"
+#include "bench/report/report_text.hpp"
 #include "solvers/parameters.hpp"
 
 namespace smoothbench {

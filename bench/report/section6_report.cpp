@@ -11,7 +11,7 @@
 #include <set>
 #include <sstream>
 
-#include "bench/report/reporter.hpp"
+#include "bench/report/report_text.hpp"
 #include "bench/report/svg_figure.hpp"
 
 namespace smoothbench {
@@ -119,7 +119,8 @@ std::string sceneFigure(const std::string& title, const std::vector<const Result
   return figure.render();
 }
 
-std::string fileStem(const std::string& text) {
+// The scene's figure names keep their own spelling (non-alphanumerics become '-').
+std::string sceneFileStem(const std::string& text) {
   std::string out;
   for (char c : text) {
     out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-') ? c : '-';
@@ -131,7 +132,7 @@ std::string fileStem(const std::string& text) {
 
 void writeSection6Report(const std::vector<ResultRow>& rows,
                          std::vector<std::pair<std::filesystem::path, std::string>>& files,
-                         std::string& md) {
+                         std::string& md, bool figures) {
   std::vector<std::string> order;
   std::map<std::string, std::vector<const ResultRow*>> by_scenario;
   for (const ResultRow& row : rows) {
@@ -182,7 +183,8 @@ void writeSection6Report(const std::vector<ResultRow>& rows,
       if (measured && !row->path.empty()) drawn.push_back(row);
     }
     md += "\n";
-    const std::string stem = "section6-" + fileStem(scenario);
+    if (!figures) continue;
+    const std::string stem = "section6-" + sceneFileStem(scenario);
     files.emplace_back("figures/" + stem + "-xy.svg",
                        sceneFigure(scenario + ": paths, obstacles" +
                                        (first.planned_path.empty() ? "" : ", RRT* polyline") +

@@ -23,10 +23,11 @@
 namespace smoothbench {
 
 /// Appends the section to `md` ("## Section 6: ..." and one subsection per scenario; nothing when
-/// no row belongs to it) and its figures to `files` (path relative to the report directory,
-/// content). Deterministic: the same rows give the same text.
+/// no row belongs to it) and, when `figures` (not `--figures none`), its figures to `files` (path
+/// relative to the report directory, content) with their links in `md`. Deterministic: the same
+/// rows give the same text.
 void writeSection6Report(const std::vector<ResultRow>& rows,
                          std::vector<std::pair<std::filesystem::path, std::string>>& files,
-                         std::string& md);
+                         std::string& md, bool figures = true);
 
 }  // namespace smoothbench

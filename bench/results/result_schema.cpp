@@ -365,6 +365,10 @@ const std::vector<StatusMeaning>& resultStatuses() {
       {"inaccurate_metric",
        "the path is the solver's answer, but a metric could not be computed to its stated "
        "accuracy (the message says which and why); the values are kept, not vouched for"},
+      {"constraint_violation",
+       "the solver said ok but its path misses a constraint of the scenario (an end position, "
+       "heading or speed, a waypoint, a fixed control point) beyond the tolerances of "
+       "data/README.md; the message lists the errors; the metrics are kept"},
       {"crashed",
        "isolated run: the worker process solving or measuring this row died (a signal such as "
        "SIGSEGV or SIGABRT, or an exit); the message names the signal or the exit code"},

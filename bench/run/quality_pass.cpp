@@ -93,7 +93,8 @@ void solveItem(WorkItem& item, const WorkList& work) {
     item.row = std::move(row);
     return;
   }
-  item.row = measureResult(problem, solver.solve(problem, *item.values), std::move(row));
+  item.row = measureResult(problem, solver.capabilities(), solver.solve(problem, *item.values),
+                           std::move(row));
 }
 
 bool stopRequested(const RunOptions& options) {

@@ -39,13 +39,16 @@ ResultRow measured(const std::string& solver_name, const Problem& problem,
   }
   auto params = resolveParams(solver.parameters(), testing::withoutTimeLimit(solver, effective));
   if (!params) throw std::runtime_error(params.error());
-  return measureResult(problem, solver.solve(problem, *params),
+  // As `run` measures it: with the solver's capabilities (which constraints it honours).
+  return measureResult(problem, solver.capabilities(), solver.solve(problem, *params),
                        identityRow(solver, problem, "", ""));
 }
 
-// The invariant: no NaN anywhere in a measured row, a message for every failure.
+// The invariant: no NaN anywhere in a measured row, a message for every failure. A row whose
+// path was measured (ok, inaccurate_metric, constraint_violation) keeps its metrics.
 void expectNeverSilentlyWrong(const ResultRow& row) {
-  if (row.status != "ok" && row.status != "inaccurate_metric") {
+  if (row.status != "ok" && row.status != "inaccurate_metric" &&
+      row.status != "constraint_violation") {
     EXPECT_FALSE(row.message.empty()) << row.status;
     EXPECT_FALSE(row.metrics.has_value());
     return;

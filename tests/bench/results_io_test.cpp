@@ -472,7 +472,10 @@ TEST(ResultsJson, ReadsTheCommittedReference) {
   ASSERT_TRUE(reference.ok()) << reference.error();
   ASSERT_FALSE(reference->rows.empty());
   for (const auto& row : reference->rows) {
-    EXPECT_EQ(row.metrics.has_value(), row.status == "ok") << row.scenario << " " << row.solver;
+    // Measured rows: ok, and the not-ok statuses that keep the measured values.
+    const bool measured = row.status == "ok" || row.status == "inaccurate_metric" ||
+                          row.status == "constraint_violation";
+    EXPECT_EQ(row.metrics.has_value(), measured) << row.scenario << " " << row.solver;
     if (!row.metrics) continue;
     EXPECT_GT(row.metrics->length, 0.0);
     EXPECT_FALSE(row.path.empty());

@@ -54,12 +54,19 @@ void writeScenarioSection(const ScenarioRows& scenario, bool with_figures,
       "jumps | position error (m) | heading error (°) | time (µs, median) |\n"
       "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
   std::vector<LabelledPath> paths;
+  // Rows whose answer leaves a pose quantity free (e.g. the Dubins airplane's end pitch is its
+  // climb angle): their status is marked and their message quoted under the table, so a pose
+  // error in the table is read with its reason beside it.
+  std::vector<const ResultRow*> noted;
   for (const ResultRow* row : scenario.rows) {
     const auto& m = row->metrics;
+    const bool leaves_free = row->message.find(kLeftFreeClause) != std::string::npos;
+    if (leaves_free) noted.push_back(row);
     md += fmt::format(
         "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", markdownCell(row->solver),
         markdownCell(row->setting), row->params.empty() ? "—" : markdownCell(row->params),
-        markdownCell(row->status), formatReportNumber(m ? std::optional(m->length) : std::nullopt),
+        markdownCell(row->status) + (leaves_free ? " †" : ""),
+        formatReportNumber(m ? std::optional(m->length) : std::nullopt),
         formatReportNumber(m ? std::optional(m->max_curvature) : std::nullopt),
         formatReportNumber(m ? std::optional(m->bending_energy) : std::nullopt),
         m ? std::to_string(m->curvature_jumps) : "—",
@@ -71,6 +78,11 @@ void writeScenarioSection(const ScenarioRows& scenario, bool with_figures,
     if (m && !row->path.empty()) paths.push_back({rowLabel(*row), row->path});
   }
   md += "\n";
+  for (const ResultRow* row : noted) {
+    md += fmt::format("† {} ({}): {}\n\n", markdownCell(row->solver),
+                      row->params.empty() ? markdownCell(row->setting) : markdownCell(row->params),
+                      markdownCell(row->message));
+  }
   if (!with_figures || paths.empty()) return;
   const std::string stem = "figures/scenario-" + fileStem(scenario.name);
   const std::string title = scenario.name + ": paths, control polygons (dashed), curvature combs";

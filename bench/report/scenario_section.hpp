@@ -30,7 +30,9 @@ std::string scenarioAnchor(const std::string& name);
 /// of start and goal), median time; metric cells "—" for a row without metrics). With
 /// `with_figures` and at least one measured path (a row with metrics: ok, inaccurate_metric,
 /// constraint_violation), adds figures/scenario-<stem>-paths.svg (xy), for a 3D scenario also
-/// -paths-xz.svg, and -curvature.svg to `files` and links them.
+/// -paths-xz.svg, and -curvature.svg to `files` and links them. A row whose message carries
+/// kLeftFreeClause (a pose quantity the answer leaves free, e.g. the Dubins airplane's end pitch)
+/// has its status marked "†" and its message quoted under the table.
 void writeScenarioSection(const ScenarioRows& scenario, bool with_figures,
                           std::vector<OutputFile>& files, std::string& md);
 

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bench/measure/metrics.hpp"
@@ -13,6 +14,11 @@
 #include "solvers/solver.hpp"
 
 namespace smoothbench {
+
+/// The clause a row's message ends with when the answer leaves a pose quantity free (the
+/// solver's summary declares it: e.g. the Dubins airplane's end pitch, optimized PH end speeds);
+/// measureResult writes it, the report marks such rows.
+inline constexpr std::string_view kLeftFreeClause = "not checked, left free by the solver: ";
 
 struct ResultRow {
   // Run identity.

@@ -76,7 +76,7 @@ std::string uncheckedClause(const SolveSummary& summary, const Problem& problem)
   if (summary.free_end_pitch && problem.dim == 3) free.emplace_back("end pitch");
   if (summary.free_end_speed) free.emplace_back("end speeds");
   if (free.empty()) return "";
-  return fmt::format("not checked, left free by the solver: {}", fmt::join(free, ", "));
+  return fmt::format("{}{}", kLeftFreeClause, fmt::join(free, ", "));
 }
 
 }  // namespace

@@ -87,7 +87,8 @@ TEST_F(UserCorpusTest, TwoScenariosGiveTheirNumbersAndFiguresAndNoPaperTables) {
   EXPECT_NE(md.find("| composite | scenario[0] | w1=0;w2=1 | ok | 10 | 0 | 0 | 0 | "),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| dubins | scenario[0] | end_pitch=path;max_climb_deg=15;radius=1 | ok | 10 | "
+  // (3D: the Dubins airplane leaves the end pitch free, so its row is marked †.)
+  EXPECT_NE(md.find("| dubins | scenario[0] | end_pitch=path;max_climb_deg=15;radius=1 | ok † | 10 | "
                     "0 | 0 | 0 | "),
             std::string::npos)
       << md;

@@ -10,20 +10,6 @@
 namespace smoothbench {
 namespace {
 
-std::string cell(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '|') {
-      out += "\\|";
-    } else if (c == '\n' || c == '\r') {
-      out += ' ';
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
 std::string csvNumber(const std::optional<double>& value) {
   return value ? formatNumber(*value) : std::string();
 }
@@ -83,11 +69,12 @@ ClaimsSection claimsSection(const std::vector<ClaimDefinition>& claims,
       "\"corpus\". Every verdict with its numbers: "
       "[claim_evaluations.csv](claim_evaluations.csv); summary: [claims.csv](claims.csv).\n\n";
   for (const auto& claim : claims) {
-    md += fmt::format("- **{}** (section {}): \"{}\"", claim.id, cell(claim.section),
-                      cell(claim.paper_words));
+    md += fmt::format("- **{}** (section {}): \"{}\"", claim.id, markdownCell(claim.section),
+                      markdownCell(claim.paper_words));
     // fmt rather than operator+ on temporaries: GCC 12 warns falsely (-Wrestrict) on the latter.
-    if (!claim.notes.empty()) md += fmt::format(" {}", cell(claim.notes));
-    if (!claim.needs.empty()) md += fmt::format(" **Not evaluated: needs {}.**", cell(claim.needs));
+    if (!claim.notes.empty()) md += fmt::format(" {}", markdownCell(claim.notes));
+    if (!claim.needs.empty())
+      md += fmt::format(" **Not evaluated: needs {}.**", markdownCell(claim.needs));
     md += "\n";
   }
   md += "\n";
@@ -111,7 +98,7 @@ ClaimsSection claimsSection(const std::vector<ClaimDefinition>& claims,
         for (const auto& evaluation : evaluated.evaluations) {
           if (evaluation.claim != summary.claim->id || evaluation.scenario != scenario) continue;
           failures += fmt::format("| {} | `{}` | {} |\n", summary.claim->id, scenario,
-                                  cell(evaluation.evaluation.detail));
+                                  markdownCell(evaluation.evaluation.detail));
         }
       }
     }

@@ -69,12 +69,7 @@ class FamilyConformance : public ::testing::TestWithParam<std::string> {
   const Solver& solver() const { return *testing::conformanceRegistry().find(GetParam()); }
 
   Result solveDefault(const Problem& problem) const {
-    const auto settings = solver().scenarioSettings(problem);
-    if (settings.empty()) return Result::failure(SolveStatus::kInvalidInput, "no settings");
-    auto params =
-        resolveParams(solver().parameters(), testing::withoutTimeLimit(solver(), settings.front()));
-    if (!params.ok()) return Result::failure(SolveStatus::kInvalidInput, params.error());
-    return solver().solve(problem, *params);
+    return testing::solveWithScenarioSetting(solver(), problem);
   }
 
   int problemCount() const {
@@ -113,20 +108,9 @@ TEST_P(FamilyConformance, EveryGeneratedProblemIsSolvedMeetsItsPosesAndRepeats) 
   }
 }
 
-std::vector<std::string> registeredSolverNames() {
-  std::vector<std::string> names;
-  for (auto name : testing::conformanceRegistry().names()) names.emplace_back(name);
-  return names;
-}
-
 INSTANTIATE_TEST_SUITE_P(AllSolvers, FamilyConformance,
-                         ::testing::ValuesIn(registeredSolverNames()), [](const auto& info) {
-                           std::string name = info.param;
-                           for (char& c : name) {
-                             if (c == '-') c = '_';
-                           }
-                           return name;
-                         });
+                         ::testing::ValuesIn(testing::conformanceSolverNames()),
+                         testing::solverTestName);
 
 }  // namespace
 }  // namespace smoothbench

@@ -65,12 +65,7 @@ class SolverConformance : public ::testing::TestWithParam<std::string> {
   const Solver& solver() const { return *conformanceRegistry().find(GetParam()); }
 
   Result solveDefault(const Problem& problem) const {
-    const auto settings = solver().scenarioSettings(problem);
-    if (settings.empty()) return Result::failure(SolveStatus::kInvalidInput, "no settings");
-    auto params =
-        resolveParams(solver().parameters(), testing::withoutTimeLimit(solver(), settings.front()));
-    if (!params.ok()) return Result::failure(SolveStatus::kInvalidInput, params.error());
-    return solver().solve(problem, *params);
+    return testing::solveWithScenarioSetting(solver(), problem);
   }
 };
 
@@ -198,20 +193,9 @@ TEST_P(SolverConformance, BadProblemGivesErrorNotCrash) {
   }
 }
 
-std::vector<std::string> registeredSolverNames() {
-  std::vector<std::string> names;
-  for (auto name : conformanceRegistry().names()) names.emplace_back(name);
-  return names;
-}
-
 INSTANTIATE_TEST_SUITE_P(AllSolvers, SolverConformance,
-                         ::testing::ValuesIn(registeredSolverNames()), [](const auto& info) {
-                           std::string name = info.param;
-                           for (char& c : name) {
-                             if (c == '-') c = '_';
-                           }
-                           return name;
-                         });
+                         ::testing::ValuesIn(testing::conformanceSolverNames()),
+                         testing::solverTestName);
 
 }  // namespace
 }  // namespace smoothbench

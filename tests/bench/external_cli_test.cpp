@@ -15,6 +15,7 @@
 
 #include "bench/io/atomic_write.hpp"
 #include "bench/results/results_io.hpp"
+#include "support/cli_fixture.hpp"
 #include "support/temp_dir.hpp"
 
 namespace smoothbench {
@@ -27,18 +28,9 @@ const std::string kExample = " --external " + kSource + "/baselines/external/her
 const std::string kMisbehaving =
     " --external " + kSource + "/tests/bench/external/misbehaving.json";
 
-class ExternalCliTest : public ::testing::Test {
+class ExternalCliTest : public testing::CliFixture {
  protected:
-  int smoothbench(const std::string& arguments) {
-    const std::string command = std::string(SMOOTHBENCH_CLI) + " " + arguments + " > " +
-                                (temp_ / "out.txt").string() + " 2> " +
-                                (temp_ / "err.txt").string();
-    return WEXITSTATUS(std::system(command.c_str()));
-  }
-  std::string out() { return readWholeFile(temp_ / "out.txt").value(); }
-  std::string err() { return readWholeFile(temp_ / "err.txt").value(); }
-
-  testing::ScopedTempDir temp_{"external-cli"};
+  ExternalCliTest() : CliFixture("external-cli") {}
 };
 
 TEST_F(ExternalCliTest, ListShowsTheExternalSolverWithItsParameters) {

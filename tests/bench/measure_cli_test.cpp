@@ -14,6 +14,7 @@
 
 #include "bench/io/atomic_write.hpp"
 #include "bench/results/results_io.hpp"
+#include "support/cli_fixture.hpp"
 #include "support/temp_dir.hpp"
 
 namespace smoothbench {
@@ -21,20 +22,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class MeasureCliTest : public ::testing::Test {
+class MeasureCliTest : public testing::CliFixture {
  protected:
-  // Exit code of `smoothbench <arguments>`; stdout to out.txt, stderr to err.txt.
-  int smoothbench(const std::string& arguments) {
-    const std::string command = std::string(SMOOTHBENCH_CLI) + " " + arguments + " > " +
-                                (temp_ / "out.txt").string() + " 2> " +
-                                (temp_ / "err.txt").string();
-    return WEXITSTATUS(std::system(command.c_str()));
-  }
-  std::string out() { return readWholeFile(temp_ / "out.txt").value(); }
-  std::string err() { return readWholeFile(temp_ / "err.txt").value(); }
+  MeasureCliTest() : CliFixture("measure-cli") {}
   nlohmann::json outJson() { return nlohmann::json::parse(out()); }
-
-  testing::ScopedTempDir temp_{"measure-cli"};
 };
 
 std::string scenarioFile(const std::string& name) {

@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "baselines/builtin_solvers.hpp"
 #include "bench/external/external_solver.hpp"
 #include "solvers/solver_registry.hpp"
+#include "support/optimizing_baselines.hpp"
 
 namespace smoothbench::testing {
 
@@ -23,6 +25,32 @@ inline const SolverRegistry& conformanceRegistry() {
     return r;
   }();
   return registry;
+}
+
+/// The names of conformanceRegistry(), in registration order (the parameters of the suites).
+inline std::vector<std::string> conformanceSolverNames() {
+  std::vector<std::string> names;
+  for (auto name : conformanceRegistry().names()) names.emplace_back(name);
+  return names;
+}
+
+/// A test-name suffix for a solver name ('-' is not allowed in gtest names).
+inline std::string solverTestName(const ::testing::TestParamInfo<std::string>& info) {
+  std::string name = info.param;
+  for (char& c : name) {
+    if (c == '-') c = '_';
+  }
+  return name;
+}
+
+/// Solves `problem` with the scenario's first setting for `solver`, without a time limit
+/// (withoutTimeLimit); a setting the solver rejects is an invalid_input result.
+inline Result solveWithScenarioSetting(const Solver& solver, const Problem& problem) {
+  const auto settings = solver.scenarioSettings(problem);
+  if (settings.empty()) return Result::failure(SolveStatus::kInvalidInput, "no settings");
+  auto params = resolveParams(solver.parameters(), withoutTimeLimit(solver, settings.front()));
+  if (!params.ok()) return Result::failure(SolveStatus::kInvalidInput, params.error());
+  return solver.solve(problem, *params);
 }
 
 }  // namespace smoothbench::testing

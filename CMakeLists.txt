@@ -27,6 +27,16 @@ endif()
 option(SMOOTHBENCH_WERROR "Treat warnings as errors" OFF)
 option(SMOOTHBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SMOOTHBENCH_BUILD_MICROBENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
+option(SMOOTHBENCH_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+if(SMOOTHBENCH_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SMOOTHBENCH_BUILD_FUZZERS needs clang++ (libFuzzer); the compiler is "
+                        "${CMAKE_CXX_COMPILER_ID}: use the `sanitize` preset")
+  endif()
+  # Coverage feedback for libFuzzer in every library the targets reach (the tests of the same
+  # build carry the counters too; they cost little next to the sanitizers).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 add_library(smoothbench_warnings INTERFACE)
 target_compile_options(smoothbench_warnings INTERFACE -Wall -Wextra -Wpedantic)

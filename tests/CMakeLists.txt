@@ -35,3 +35,7 @@ add_test(NAME ReferenceReport.DefaultCorpusMatchesCommittedReference
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reference-check
           -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/reference_check.cmake)
 set_tests_properties(ReferenceReport.DefaultCorpusMatchesCommittedReference PROPERTIES TIMEOUT 300)
+
+if(SMOOTHBENCH_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

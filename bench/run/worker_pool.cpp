@@ -191,6 +191,8 @@ std::optional<WorkerProcess> forkWorker(const WorkerLimits& limits,
       const rlimit address_space{bytes, bytes};
       ::setrlimit(RLIMIT_AS, &address_space);
     }
+#else
+    static_cast<void>(limits);  // the parent's watch of the resident size is the limit
 #endif
     std::set_new_handler(exitOutOfMemory);
     try {

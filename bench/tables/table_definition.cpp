@@ -348,7 +348,7 @@ Status validateTableDefinition(const TableDefinition& table, const SolverRegistr
     for (const auto& [name, derived] : row.derived) {
       const std::string param_field = field + ".params." + name;
       const auto spec = std::find_if(specs.begin(), specs.end(),
-                                     [&](const ParamSpec& s) { return s.name == name; });
+                                     [&name = name](const ParamSpec& s) { return s.name == name; });
       if (spec == specs.end()) {
         return Error{where + ": field '" + param_field + "': solver '" + row.solver +
                      "' has no parameter '" + name + "'"};

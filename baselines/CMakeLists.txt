@@ -3,6 +3,7 @@
 # smoothbench_baselines_internals).
 add_library(smoothbench_baselines STATIC
   arc_length_hessian.cpp
+  bezier_variables.cpp
   bounded_curvature.cpp
   cubic_spline.cpp
   curvature_bound_constraint.cpp
@@ -21,6 +22,7 @@ add_library(smoothbench_baselines STATIC
   ompl_smoothing.cpp
   ph_hermite.cpp
   ph_quintic.cpp
+  smoothed_length_model.cpp
   solver_list.cpp)
 smoothbench_expose(smoothbench_baselines PUBLIC baselines/builtin_solvers.hpp)
 add_library(smoothbench_baselines_internals INTERFACE)

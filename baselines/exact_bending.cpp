@@ -1,5 +1,7 @@
 // exact-bending: minimizes the exact bending energy ∫κ² ds = ∫0^1 |P'×P''|² / |P'|⁵ dt over the
-// same movable control points as the composite solver, with NLopt.
+// same movable control points as the composite solver, with NLopt. Through waypoints it minimizes
+// the sum of the segments' ∫κ² ds over the free points z of the same C2 chain parametrization as
+// the composite joint solve (baselines/bezier_variables.hpp), gradients by the chain rule.
 //
 // The objective is bendingEnergyFixed on the fixed, end-graded Gauss–Legendre rule of
 // baselines/graded_rule.hpp (smooth and differentiable, so gradient-based methods see one
@@ -9,11 +11,13 @@
 //
 // Near-cusps: a candidate whose exact minimum speed (minSpeed, root-found) is below a tenth of its
 // mean speed can hide a curvature spike between the nodes; such a candidate is valued by the
-// adaptive bendingEnergy (the true, large value, so line searches back off). Runaway: ∫κ²ds
-// scales like 1/size, and on some problems (the U-turn corpus-3d-descent-deg8) it decreases
-// towards 0 as the interior points run off: a candidate reaching 1e3 fixed-point scales stops
-// the run with status not_converged ("no minimizer"). Diagnostics add near_cusp_evaluations,
-// runaway (yes/no), adaptive_objective and fine_rule.
+// adaptive bendingEnergy (the true, large value, so line searches back off); in a chain this is
+// decided segment by segment. Runaway: ∫κ²ds scales like 1/size, and on some problems (the U-turn
+// corpus-3d-descent-deg8) it decreases towards 0 as the interior points run off: a candidate
+// reaching 1e3 fixed-point scales (from the path's first point) stops the run with status
+// not_converged ("no minimizer"); in a chain such a candidate is rejected instead and the run
+// stops so only when an improving point reaches 1e2 scales (see kRunawayBestExtent). Diagnostics
+// add near_cusp_evaluations, runaway (yes/no), adaptive_objective and fine_rule.
 //
 // Parameters: algorithm, rel_tolerance, gradient_tolerance, max_evaluations, max_time_s (wall
 // clock: our steady_clock budget over all restarts, each run given what is left as NLopt's
@@ -23,9 +27,11 @@
 // Summary: evaluations (objective evaluations over all restarts), objective (final fixed-rule
 // ∫κ²ds); iterations empty: NLopt counts evaluations only, not iterations of its algorithms.
 // Diagnostics: nlopt_result, restarts, gradient_norm (Euclidean norm over the movable
-// coordinates), relative_gradient_norm (gradient_norm · scale / max(objective, 1/scale), scale =
-// fixedPointScale), init. On a status other than ok the path holds the best iterate found (the
-// message says so; summary.path_kind = kLastIterate).
+// coordinates, or over z for a chain), relative_gradient_norm (gradient_norm · scale /
+// max(objective, 1/scale), scale = BezierVariables::scale), init; for a chain also segments,
+// movable_unknowns (the size of z) and far_trials (candidates rejected beyond 1e3 scales). On a
+// status other than ok the path holds the best iterate found (the message says so;
+// summary.path_kind = kLastIterate).
 #include <nlopt.hpp>
 
 #include <algorithm>
@@ -38,9 +44,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "baselines/bezier_variables.hpp"
 #include "baselines/graded_rule.hpp"
 #include "baselines/initial_guess.hpp"
-#include "baselines/movable_coordinates.hpp"
 #include "baselines/nlopt_result_name.hpp"
 #include "solvers/curve_geometry.hpp"
 #include "solvers/exact_functionals.hpp"
@@ -68,6 +74,12 @@ constexpr double kNearCuspSpeedRelative = 0.1;
 // grows without bound, and has no minimizer. A candidate whose control points reach farther than
 // this many fixed-point scales from the first point stops the run (status not_converged).
 constexpr double kRunawayExtent = 1e3;
+// A chain's start can have near-cusps (uneven RRT* legs), whose huge gradients send the first
+// line-search trials far out although the descent itself does not run away. So in a chain a
+// candidate beyond kRunawayExtent is valued kNonFiniteSubstitute (the line search backs off), and
+// the run stops as a runaway only when a point that lowered the best value lies beyond
+// kRunawayBestExtent fixed-point scales. (One curve keeps the rule above.)
+constexpr double kRunawayBestExtent = 1e2;
 
 const std::vector<std::string>& algorithmNames() {
   static const std::vector<std::string> names{"LD_LBFGS", "LD_SLSQP", "LN_BOBYQA", "LN_SBPLX"};
@@ -87,48 +99,53 @@ nlopt::algorithm algorithmFromName(const std::string& name) {
 // Remembers the best finite point (true units) so that any stop, including an exception out of
 // optimize(), can report it.
 struct BendingObjective {
-  const MovableCoordinates* layout = nullptr;
+  const BezierVariables* variables = nullptr;
   const QuadratureRule* rule = nullptr;
   const QuadratureRule* fine_rule = nullptr;  // gradient of a near-cusp candidate
   double x_scale = 1.0;
   double value_scale = 1.0;
-  ControlPoints points;  // fixed rows set; movable rows overwritten per evaluation
-  ControlPoints gradient;
+  std::vector<ControlPoints> segments;  // overwritten per evaluation
+  std::vector<ControlPoints> gradients;
   std::vector<double> x;  // true units
   long evaluations = 0;
   long non_finite = 0;
-  long near_cusp = 0;    // evaluations valued by the adaptive bendingEnergy
-  bool runaway = false;  // a candidate reached kRunawayExtent
+  long near_cusp = 0;    // segment evaluations valued by the adaptive bendingEnergy
+  bool runaway = false;  // a candidate reached kRunawayExtent (chain: the best point kRunawayBestExtent)
+  bool reject_far_trials = false;  // a chain: see kRunawayBestExtent
+  long far_trials = 0;             // candidates rejected for reaching kRunawayExtent
   std::vector<double> best_x;
   double best_value = std::numeric_limits<double>::infinity();
 
   double evaluate(const double* scaled_x, double* scaled_grad) {
     ++evaluations;
-    const int size = layout->size();
+    const int size = variables->size();
     x.resize(static_cast<size_t>(size));
     for (int k = 0; k < size; ++k) x[static_cast<size_t>(k)] = scaled_x[k] * x_scale;
-    layout->scatter(x.data(), points);
+    variables->scatter(x.data(), segments);
+    gradients.resize(segments.size());
     double extent = 0.0;
-    for (Eigen::Index i = 1; i < points.rows(); ++i) {
-      extent = std::max(extent, (points.row(i) - points.row(0)).norm());
+    const auto origin = segments.front().row(0);
+    for (size_t s = 0; s < segments.size(); ++s) {
+      for (Eigen::Index i = s == 0 ? 1 : 0; i < segments[s].rows(); ++i) {
+        extent = std::max(extent, (segments[s].row(i) - origin).norm());
+      }
     }
     if (extent > kRunawayExtent * x_scale) {
-      runaway = true;
-      throw nlopt::forced_stop();
+      if (!reject_far_trials) {
+        runaway = true;
+        throw nlopt::forced_stop();
+      }
+      ++far_trials;
+      if (scaled_grad) std::fill(scaled_grad, scaled_grad + size, 0.0);
+      return kNonFiniteSubstitute;
     }
-    double value = bendingEnergyFixed(points, *rule, scaled_grad ? &gradient : nullptr);
-    const BezierCurve curve(points);
-    if (std::isfinite(value) &&
-        minSpeed(curve).value < kNearCuspSpeedRelative * arcLengthFixed(points, *rule, nullptr)) {
-      // The true value (huge near a cusp), so that line searches back off; the gradient from a
-      // finer rule (only its direction matters there).
-      ++near_cusp;
-      value = bendingEnergy(curve).value;
-      if (scaled_grad) bendingEnergyFixed(points, *fine_rule, &gradient);
+    double value = 0.0;
+    for (size_t s = 0; s < segments.size(); ++s) {
+      value += segmentValue(segments[s], scaled_grad ? &gradients[s] : nullptr);
     }
     bool finite = std::isfinite(value);
     if (scaled_grad && finite) {
-      layout->gatherGradient(gradient, scaled_grad);
+      variables->gatherGradient(gradients, scaled_grad);
       for (int k = 0; k < size; ++k) {
         scaled_grad[k] *= x_scale * value_scale;
         finite = finite && std::isfinite(scaled_grad[k]);
@@ -142,8 +159,27 @@ struct BendingObjective {
     if (value < best_value) {
       best_value = value;
       best_x = x;
+      if (reject_far_trials && extent > kRunawayBestExtent * x_scale) {
+        runaway = true;
+        throw nlopt::forced_stop();
+      }
     }
     return value * value_scale;
+  }
+
+  // One segment's ∫κ²ds on the rule, or on the adaptive quadrature for a near-cusp.
+  double segmentValue(const ControlPoints& points, ControlPoints* gradient) {
+    double value = bendingEnergyFixed(points, *rule, gradient);
+    const BezierCurve curve(points);
+    if (std::isfinite(value) &&
+        minSpeed(curve).value < kNearCuspSpeedRelative * arcLengthFixed(points, *rule, nullptr)) {
+      // The true value (huge near a cusp), so that line searches back off; the gradient from a
+      // finer rule (only its direction matters there).
+      ++near_cusp;
+      value = bendingEnergy(curve).value;
+      if (gradient) bendingEnergyFixed(points, *fine_rule, gradient);
+    }
+    return value;
   }
 
   static double call(unsigned, const double* x, double* grad, void* data) {
@@ -162,20 +198,34 @@ struct Stationarity {
   double relative_gradient = 0.0;  // gradient_norm · scale / max(value, 1/scale)
 };
 
-Stationarity measure(const MovableCoordinates& layout, const QuadratureRule& rule,
-                     ControlPoints points, const std::vector<double>& x, double scale) {
-  layout.scatter(x.data(), points);
-  ControlPoints gradient = ControlPoints::Zero(points.rows(), points.cols());
+Stationarity measure(const BezierVariables& variables, const QuadratureRule& rule,
+                     const std::vector<double>& x, double scale) {
+  const std::vector<ControlPoints> segments = variables.segmentsAt(x.data());
+  std::vector<ControlPoints> gradients(segments.size());
   Stationarity state;
-  state.value = bendingEnergyFixed(points, rule, &gradient);
-  std::vector<double> movable_gradient(static_cast<size_t>(layout.size()));
-  layout.gatherGradient(gradient, movable_gradient.data());
+  for (size_t s = 0; s < segments.size(); ++s) {
+    state.value += bendingEnergyFixed(segments[s], rule, &gradients[s]);
+  }
+  std::vector<double> movable_gradient(static_cast<size_t>(variables.size()));
+  variables.gatherGradient(gradients, movable_gradient.data());
   double sum = 0.0;
   for (double g : movable_gradient) sum += g * g;
   state.gradient_norm = std::sqrt(sum);
   state.relative_gradient =
       state.gradient_norm * scale / std::max(std::abs(state.value), 1.0 / scale);
   return state;
+}
+
+// Σ_s ∫κ²ds by the adaptive quadrature (the harness's value), and on a fixed rule.
+double adaptiveBending(const std::vector<ControlPoints>& segments) {
+  double value = 0.0;
+  for (const ControlPoints& points : segments) value += bendingEnergy(BezierCurve(points)).value;
+  return value;
+}
+double fixedRuleBending(const std::vector<ControlPoints>& segments, const QuadratureRule& rule) {
+  double value = 0.0;
+  for (const ControlPoints& points : segments) value += bendingEnergyFixed(points, rule, nullptr);
+  return value;
 }
 
 // Runs NLopt once from `x` (true units); turns its exceptions into result codes. The caller
@@ -241,13 +291,15 @@ class ExactBendingSolver final : public Solver {
     SolverCapabilities can;
     can.minimizes =
         "the exact bending energy ∫κ² ds over the same movable control points as the composite "
-        "solver (NLopt, gradient-based by default)";
+        "solver (through waypoints: Σ over the segments, over the free points of its joint C2 "
+        "chain) (NLopt, gradient-based by default)";
     can.method = SolverCapabilities::Method::kIterative;
     can.thread_safe = true;  // NLopt keeps no global state for these algorithms
     can.planar = true;
     can.spatial = true;
     can.explicit_control_points = true;
     can.zero_curvature_ends = true;
+    can.waypoints = true;  // the composite joint solve's C2 chain (bezier_variables.hpp)
     return can;
   }
 
@@ -256,27 +308,24 @@ class ExactBendingSolver final : public Solver {
     const std::string& init = params.choice("init");
     CompositeWeights bending_weights;
     bending_weights.w = {0.0, 1.0, 0.0, 0.0};
-    auto bezier_or = startingTemplate(problem, init, bending_weights);
-    if (!bezier_or) return Result::failure(SolveStatus::kInvalidInput, bezier_or.error());
-    BezierTemplate bezier = std::move(bezier_or).value();
+    auto variables_or = startingVariables(problem, init, bending_weights);
+    if (!variables_or) return Result::failure(SolveStatus::kInvalidInput, variables_or.error());
+    const BezierVariables variables = std::move(variables_or).value();
 
-    const MovableCoordinates layout(bezier.degree(), bezier.dim(), bezier.movable);
     const QuadratureRule& rule = endGradedGaussLegendreRule();
     BendingObjective objective;
-    objective.layout = &layout;
+    objective.variables = &variables;
     objective.rule = &rule;
-    objective.points = bezier.points;
-    objective.gradient = ControlPoints::Zero(bezier.points.rows(), bezier.points.cols());
-    const double scale = fixedPointScale(bezier);
+    const double scale = variables.scale();
     objective.x_scale = scale;
+    objective.reject_far_trials = variables.isChain();
     const QuadratureRule& fine_rule = gaussLegendreRule(kFineRulePoints, kFineRuleIntervals);
     objective.fine_rule = &fine_rule;
-    // Does the fixed rule integrate the curve at x as the adaptive metric does?
+    // Does the fixed rule integrate the path at x as the adaptive metric does?
     auto ruleResolves = [&](const QuadratureRule& fixed_rule, const std::vector<double>& at) {
-      ControlPoints p = bezier.points;
-      layout.scatter(at.data(), p);
-      const double adaptive = bendingEnergy(BezierCurve(p)).value;
-      return std::abs(bendingEnergyFixed(p, fixed_rule, nullptr) - adaptive) <=
+      const std::vector<ControlPoints> segments = variables.segmentsAt(at.data());
+      const double adaptive = adaptiveBending(segments);
+      return std::abs(fixedRuleBending(segments, fixed_rule) - adaptive) <=
              kRuleAgreement * std::max(adaptive, 1.0 / scale);
     };
 
@@ -288,12 +337,12 @@ class ExactBendingSolver final : public Solver {
     const double gradient_tolerance = params.real("gradient_tolerance");
     const long max_evaluations = params.integer("max_evaluations");
     const double max_time = params.real("max_time_s");
-    std::vector<double> x = layout.gather(bezier.points);
+    std::vector<double> x = variables.start();
     nlopt::result code = nlopt::SUCCESS;
     std::string library_error;
-    Stationarity state = measure(layout, rule, bezier.points, x, scale);
+    Stationarity state = measure(variables, rule, x, scale);
     int restarts = 0;
-    while (layout.size() > 0) {
+    while (variables.size() > 0) {
       const double elapsed =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       const long evaluations_left = max_evaluations - objective.evaluations;
@@ -309,14 +358,14 @@ class ExactBendingSolver final : public Solver {
       code = runNlopt(params, evaluations_left, max_time - elapsed, objective, x, library_error);
       // The best finite point seen (NLopt's own x may be a rejected trial after a throw).
       if (!objective.best_x.empty()) x = objective.best_x;
-      state = measure(layout, *objective.rule, bezier.points, x, scale);
+      state = measure(variables, *objective.rule, x, scale);
       if (isStall(code) && objective.rule != &fine_rule && !ruleResolves(*objective.rule, x)) {
         // The optimizer found a curve whose curvature spikes between the nodes (a near-cusp
         // the graded rule cannot see): continue on the fine rule, where the spike is visible.
         objective.rule = &fine_rule;
         objective.best_x.clear();
         objective.best_value = std::numeric_limits<double>::infinity();
-        state = measure(layout, *objective.rule, bezier.points, x, scale);
+        state = measure(variables, *objective.rule, x, scale);
         ++restarts;
         continue;
       }
@@ -324,18 +373,11 @@ class ExactBendingSolver final : public Solver {
       if (restarts == kMaxRestarts) break;
       ++restarts;
     }
-    const double adaptive_value = bendingEnergy(BezierCurve([&] {
-                                    ControlPoints p = bezier.points;
-                                    layout.scatter(x.data(), p);
-                                    return p;
-                                  }()))
-                                      .value;
+    const std::vector<ControlPoints> final_segments = variables.segmentsAt(x.data());
+    const double adaptive_value = adaptiveBending(final_segments);
 
     Result result;
-    ControlPoints final_points = bezier.points;
-    layout.scatter(x.data(), final_points);
-    result.path.dim = bezier.dim();
-    result.path.segments.push_back(BezierSegment{BezierCurve(final_points)});
+    result.path = chainPath(final_segments);
     result.summary.evaluations = objective.evaluations;
     result.summary.objective = state.value;
     // Every return below keeps this path: the best iterate, or the answer when ok.
@@ -347,6 +389,11 @@ class ExactBendingSolver final : public Solver {
     result.diagnostics.set("gradient_norm", state.gradient_norm);
     result.diagnostics.set("relative_gradient_norm", state.relative_gradient);
     result.diagnostics.set("init", init);
+    if (variables.isChain()) {
+      result.diagnostics.set("segments", static_cast<std::int64_t>(variables.segmentCount()));
+      result.diagnostics.set("movable_unknowns", static_cast<std::int64_t>(variables.size()));
+      result.diagnostics.set("far_trials", static_cast<std::int64_t>(objective.far_trials));
+    }
 
     const std::string facts =
         " (" + nloptResultName(code) + ", " + std::to_string(objective.evaluations) +
@@ -364,8 +411,9 @@ class ExactBendingSolver final : public Solver {
     if (objective.runaway) {
       result.status = SolveStatus::kNotConverged;
       result.message =
-          "no minimizer: ∫κ²ds keeps decreasing as the curve grows (a candidate reached " +
-          formatNumber(kRunawayExtent) +
+          "no minimizer: ∫κ²ds keeps decreasing as the curve grows (" +
+          (objective.reject_far_trials ? "a descent step reached " + formatNumber(kRunawayBestExtent)
+                                       : "a candidate reached " + formatNumber(kRunawayExtent)) +
           " fixed-point scales; ∫κ²ds scales like 1/size, its infimum here is not attained)" +
           facts + holds_iterate;
       return result;
@@ -380,7 +428,7 @@ class ExactBendingSolver final : public Solver {
           "): the curvature spikes between nodes" + facts + holds_iterate;
       return result;
     }
-    if (layout.size() == 0) {
+    if (variables.size() == 0) {
       result.status = SolveStatus::kOk;
       result.summary.path_kind = PathKind::kAnswer;
       result.message = "no movable control point: the curve is fixed";

@@ -1,5 +1,8 @@
 // exact-length: minimizes the arc length L = ∫0^1 |P'| dt over the same movable control points
 // as the composite solver, with Ipopt 3.11 through its C++ TNLP interface (no constraints).
+// Through waypoints it minimizes the sum of the segments' lengths over the free points z of the
+// same C2 chain parametrization as the composite joint solve (baselines/bezier_variables.hpp;
+// gradient and banded Hessian by the chain rule, baselines/smoothed_length_model.hpp).
 //
 // Why a continuation: L is convex in the control points (the integral of a norm of a linear
 // map), so every stationary point is a global minimizer; but its minimizers typically make the
@@ -9,11 +12,11 @@
 //   L_ε = ∫0^1 √(|P'|² + ε²) dt,  L ≤ L_ε ≤ L + ε,
 // smooth and convex (exact Hessian in baselines/arc_length_hessian.hpp), for
 // ε = 10⁻² · scale, 10⁻³ · scale, ..., kFinalSmoothingRelative · scale (scale =
-// fixedPointScale), each stage warm-started from the previous one. If the last stage is solved,
+// BezierVariables::scale, fixedPointScale for one curve), each stage warm-started from the previous one. If the last stage is solved,
 // its point x_ε satisfies L(x_ε) ≤ L_ε(x_ε) ≤ L_ε(x*) ≤ L* + ε: within ε of the minimum length.
 //
-// Quadrature: a fixed rule per stage, adapted to the speed of the stage's start curve
-// (baselines/graded_rule.hpp: pieces bisected until each is integrated to 1e−15 · L; a kink of
+// Quadrature: a fixed rule per stage and segment, adapted to the speed of the stage's start curve
+// (smoothed_length_model.hpp: pieces bisected until each is integrated to 1e−15 · L; a kink of
 // |P'| and the fast, wild parts of high-degree minimizers need it); the last stage is repeated
 // while the rule adapted to its result measures a different L. The reported objective is the
 // unsmoothed L on the final rule, checked against the harness's adaptive arcLength: if they
@@ -27,8 +30,9 @@
 // stages), objective (final fixed-rule L).
 // Diagnostics: ipopt_status (of the last stage run), stages, stage_summary
 // ("ε:status:iterations" per stage), final_smoothing (ε of the last stage, metres), rule_nodes
-// (nodes of the final rule), adaptive_objective (the harness's L), gradient_norm and
-// relative_gradient_norm (of L_ε at the last stage; ∂L/∂p is dimensionless), init.
+// (nodes of the final rules, over the segments), adaptive_objective (the harness's L), gradient_norm and
+// relative_gradient_norm (of L_ε at the last stage; ∂L/∂p is dimensionless), init; for a chain
+// also segments and movable_unknowns (the size of z).
 // On a status other than ok the path holds Ipopt's last iterate (the message says so;
 // summary.path_kind = kLastIterate).
 #include <coin/IpIpoptApplication.hpp>
@@ -44,12 +48,11 @@
 #include <utility>
 #include <vector>
 
-#include "baselines/arc_length_hessian.hpp"
-#include "baselines/graded_rule.hpp"
+#include "baselines/bezier_variables.hpp"
 #include "baselines/initial_guess.hpp"
 #include "baselines/ipopt_mutex.hpp"
 #include "baselines/ipopt_status_name.hpp"
-#include "baselines/movable_coordinates.hpp"
+#include "baselines/smoothed_length_model.hpp"
 #include "solvers/bezier.hpp"
 #include "solvers/exact_functionals.hpp"
 #include "solvers/solver.hpp"
@@ -66,29 +69,23 @@ constexpr double kFirstSmoothingRelative = 1e-2;
 constexpr double kFinalSmoothingRelative = kSpeedFloorRelative;
 // Ipopt's tol on the stages before the last (their minimizers are only way points).
 constexpr double kStageTolerance = 1e-8;
-// After each stage the rule is rebuilt for the current curve: pieces bisected until each is
-// integrated to kRuleTolerance · L (absolute), at most kMaxRulePieces pieces. The last stage is
-// repeated (at most kMaxRuleUpdates times) while its result changes the rule's value of L by
-// more than kRuleAgreement (the kink, or a fast part of the curve, moved).
-constexpr double kRuleTolerance = 1e-15;
-constexpr int kMaxRulePieces = 4000;
+// After each stage the rules are rebuilt for the current curve (SmoothedLengthModel::adaptRules).
+// The last stage is repeated (at most kMaxRuleUpdates times) while its result changes the rules'
+// value of L by more than kRuleAgreement (the kink, or a fast part of the curve, moved).
 constexpr int kMaxRuleUpdates = 4;
 // The fixed-rule L must agree with the adaptive arcLength to this (relative).
 constexpr double kRuleAgreement = 1e-11;
 
 using Clock = std::chrono::steady_clock;
 
-// The smoothed arc-length problem of one stage as Ipopt sees it: variables = movable
-// coordinates, no constraints. Stops Ipopt (User_Requested_Stop) once `deadline` has passed.
+// The smoothed arc-length problem of one stage as Ipopt sees it: variables = the model's x, no
+// constraints. Stops Ipopt (User_Requested_Stop) once `deadline` has passed.
 class SmoothedLengthNlp final : public Ipopt::TNLP {
  public:
-  SmoothedLengthNlp(const ControlPoints& points, const MovableCoordinates& layout,
-                    const ArcLengthHessian& length, double epsilon, std::vector<double> start,
+  SmoothedLengthNlp(SmoothedLengthModel& model, double epsilon, std::vector<double> start,
                     Clock::time_point deadline)
-      : layout_(layout),
-        length_(length),
+      : model_(model),
         epsilon_(epsilon),
-        points_(points),
         start_(std::move(start)),
         final_x_(start_),
         deadline_(deadline) {}
@@ -101,10 +98,10 @@ class SmoothedLengthNlp final : public Ipopt::TNLP {
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
-    n = layout_.size();
+    n = model_.size();
     m = 0;
     nnz_jac_g = 0;
-    nnz_h_lag = n * (n + 1) / 2;
+    nnz_h_lag = model_.hessianNonzeros();
     index_style = C_STYLE;
     return true;
   }
@@ -128,14 +125,12 @@ class SmoothedLengthNlp final : public Ipopt::TNLP {
 
   bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) override {
     ++evaluations_;
-    layout_.scatter(x, points_);
-    obj_value = length_.smoothedLength(points_, layout_, epsilon_, nullptr, nullptr);
+    obj_value = model_.smoothedLength(x, epsilon_, nullptr, nullptr);
     return std::isfinite(obj_value);  // false makes Ipopt back off the step
   }
 
   bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) override {
-    layout_.scatter(x, points_);
-    const double value = length_.smoothedLength(points_, layout_, epsilon_, grad_f, nullptr);
+    const double value = model_.smoothedLength(x, epsilon_, grad_f, nullptr);
     bool finite = std::isfinite(value);
     for (Ipopt::Index k = 0; k < n; ++k) finite = finite && std::isfinite(grad_f[k]);
     return finite;
@@ -150,27 +145,19 @@ class SmoothedLengthNlp final : public Ipopt::TNLP {
     return true;  // no constraints: an empty Jacobian
   }
 
-  bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
-              const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
-              Ipopt::Number* values) override {
-    if (values == nullptr) {  // structure: dense lower triangle, row by row
-      Ipopt::Index entry = 0;
-      for (Ipopt::Index r = 0; r < n; ++r) {
-        for (Ipopt::Index c = 0; c <= r; ++c) {
-          iRow[entry] = r;
-          jCol[entry] = c;
-          ++entry;
-        }
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor,
+              Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index nele_hess, Ipopt::Index* iRow,
+              Ipopt::Index* jCol, Ipopt::Number* values) override {
+    if (values == nullptr) {  // structure: the model's lower triangle
+      for (Ipopt::Index k = 0; k < nele_hess; ++k) {
+        iRow[k] = model_.hessianRows()[static_cast<size_t>(k)];
+        jCol[k] = model_.hessianColumns()[static_cast<size_t>(k)];
       }
       return true;
     }
-    layout_.scatter(x, points_);
-    length_.smoothedLength(points_, layout_, epsilon_, nullptr, &hessian_);
-    Ipopt::Index entry = 0;
-    for (Ipopt::Index r = 0; r < n; ++r) {
-      for (Ipopt::Index c = 0; c <= r; ++c) values[entry++] = obj_factor * hessian_(r, c);
-    }
-    for (Ipopt::Index k = 0; k < n * (n + 1) / 2; ++k) {
+    model_.smoothedLength(x, epsilon_, nullptr, values);
+    for (Ipopt::Index k = 0; k < nele_hess; ++k) {
+      values[k] = obj_factor * values[k];
       if (!std::isfinite(values[k])) return false;
     }
     return true;
@@ -196,11 +183,8 @@ class SmoothedLengthNlp final : public Ipopt::TNLP {
   }
 
  private:
-  const MovableCoordinates& layout_;
-  const ArcLengthHessian& length_;
+  SmoothedLengthModel& model_;
   double epsilon_;
-  ControlPoints points_;
-  Eigen::MatrixXd hessian_;
   std::vector<double> start_;
   std::vector<double> final_x_;
   Clock::time_point deadline_;
@@ -220,24 +204,6 @@ bool stopsTheContinuation(Ipopt::ApplicationReturnStatus status) {
   return !isConvergedStatus(status) && status != Ipopt::Search_Direction_Becomes_Too_Small;
 }
 
-// The fixed quadrature rule with its cached basis derivatives, adapted to a curve's speed.
-struct StageRule {
-  std::unique_ptr<QuadratureRule> rule;
-  std::unique_ptr<ArcLengthHessian> length;
-
-  StageRule(int degree, QuadratureRule adapted)
-      : rule(std::make_unique<QuadratureRule>(std::move(adapted))),
-        length(std::make_unique<ArcLengthHessian>(degree, *rule)) {}
-};
-
-// A rule on which the speed of `points` integrates to kRuleTolerance · L.
-QuadratureRule ruleFor(const ControlPoints& points) {
-  const BezierCurve velocity = BezierCurve(points).hodograph(1);
-  auto speed = [&](double t) { return velocity.evaluate(t).norm(); };
-  const double length = arcLengthFixed(points, endGradedGaussLegendreRule(), nullptr);
-  return curveAdaptedGaussLegendreRule(speed, kRuleTolerance * length, kMaxRulePieces);
-}
-
 double norm(const std::vector<double>& v) {
   double sum = 0.0;
   for (double x : v) sum += x * x;
@@ -254,7 +220,8 @@ class ExactLengthSolver final : public Solver {
     SolverCapabilities can;
     can.minimizes =
         "the exact arc length ∫|P'| dt over the same movable control points as the composite "
-        "solver (Ipopt, Newton's method on a smoothed length, within ε of the minimum)";
+        "solver (through waypoints: Σ over the segments, over the free points of its joint C2 "
+        "chain) (Ipopt, Newton's method on a smoothed length, within ε of the minimum)";
     can.method = SolverCapabilities::Method::kIterative;
     // Ipopt 3.11's MUMPS linear solver keeps global state: two solves at once crash (seen with
     // the runner's --jobs 2), so the runner must serialize this solver.
@@ -263,6 +230,7 @@ class ExactLengthSolver final : public Solver {
     can.spatial = true;
     can.explicit_control_points = true;
     can.zero_curvature_ends = true;
+    can.waypoints = true;  // the composite joint solve's C2 chain (bezier_variables.hpp)
     return can;
   }
   const std::vector<ParamSpec>& parameters() const override {
@@ -286,20 +254,13 @@ class ExactLengthSolver final : public Solver {
     const std::string& init = params.choice("init");
     CompositeWeights stretch_weights;
     stretch_weights.w = {1.0, 0.0, 0.0, 0.0};
-    auto bezier_or = startingTemplate(problem, init, stretch_weights);
-    if (!bezier_or) return Result::failure(SolveStatus::kInvalidInput, bezier_or.error());
-    BezierTemplate bezier = std::move(bezier_or).value();
+    auto variables_or = startingVariables(problem, init, stretch_weights);
+    if (!variables_or) return Result::failure(SolveStatus::kInvalidInput, variables_or.error());
+    const BezierVariables variables = std::move(variables_or).value();
+    const double scale = variables.scale();
 
-    const MovableCoordinates layout(bezier.degree(), bezier.dim(), bezier.movable);
-    const double scale = fixedPointScale(bezier);
-    auto curveAt = [&](const std::vector<double>& at) {
-      ControlPoints p = bezier.points;
-      layout.scatter(at.data(), p);
-      return p;
-    };
-
-    std::vector<double> x = layout.gather(bezier.points);
-    StageRule stage_rule(bezier.degree(), ruleFor(bezier.points));
+    std::vector<double> x = variables.start();
+    SmoothedLengthModel model(variables);
     std::string status_text = "no movable control point";
     Ipopt::ApplicationReturnStatus status = Ipopt::Solve_Succeeded;
     long iterations = 0;
@@ -316,8 +277,8 @@ class ExactLengthSolver final : public Solver {
 
     // One Ipopt run on L_ε from x; false when the continuation must stop.
     auto runStage = [&](double stage_epsilon, double tolerance) {
-      Ipopt::SmartPtr<SmoothedLengthNlp> nlp = new SmoothedLengthNlp(
-          bezier.points, layout, *stage_rule.length, stage_epsilon, x, deadline);
+      Ipopt::SmartPtr<SmoothedLengthNlp> nlp =
+          new SmoothedLengthNlp(model, stage_epsilon, x, deadline);
       status = runIpopt(params, nlp, tolerance, std::max(max_iterations - iterations, 0L));
       status_text = ipoptStatusName(status);
       timed_out = nlp->timedOut();
@@ -331,7 +292,7 @@ class ExactLengthSolver final : public Solver {
                        status_text + ":" + std::to_string(nlp->iterations());
       return !stopsTheContinuation(status);
     };
-    if (layout.size() > 0) {
+    if (variables.size() > 0) {
       bool running = true;
       const double tolerance = params.real("tolerance");
       for (double relative = kFirstSmoothingRelative;
@@ -340,31 +301,28 @@ class ExactLengthSolver final : public Solver {
         running =
             runStage(relative * scale, last ? tolerance : std::max(tolerance, kStageTolerance));
         if (!running) break;
-        stage_rule = StageRule(bezier.degree(), ruleFor(curveAt(x)));
+        model.adaptRules(x.data());
       }
-      // The last stage ran on a rule adapted to its start; repeat it while the rule adapted to
-      // its result measures a different length.
+      // The last stage ran on rules adapted to its start; repeat it while the rules adapted to
+      // its result measure a different length.
       for (int update = 0; running && update < kMaxRuleUpdates; ++update) {
-        const ControlPoints current = curveAt(x);
-        StageRule next(bezier.degree(), ruleFor(current));
-        const double old_value =
-            stage_rule.length->smoothedLength(current, layout, 0.0, nullptr, nullptr);
-        const double new_value =
-            next.length->smoothedLength(current, layout, 0.0, nullptr, nullptr);
-        stage_rule = std::move(next);
+        const double old_value = model.smoothedLength(x.data(), 0.0, nullptr, nullptr);
+        model.adaptRules(x.data());
+        const double new_value = model.smoothedLength(x.data(), 0.0, nullptr, nullptr);
         if (std::abs(old_value - new_value) <= kRuleAgreement * new_value) break;
         running = runStage(epsilon, tolerance);
       }
     }
 
-    const ControlPoints final_points = curveAt(x);
-    // L on the final rule, evaluated with the basis derivatives (stable, unlike a power-form
+    const std::vector<ControlPoints> final_segments = variables.segmentsAt(x.data());
+    // L on the final rules, evaluated with the basis derivatives (stable, unlike a power-form
     // evaluation, when a high-degree minimizer has huge alternating control points).
-    const double value =
-        stage_rule.length->smoothedLength(final_points, layout, 0.0, nullptr, nullptr);
-    const double adaptive_value = arcLength(BezierCurve(final_points)).value;
-    std::vector<double> gradient(static_cast<size_t>(layout.size()));
-    stage_rule.length->smoothedLength(final_points, layout, epsilon, gradient.data(), nullptr);
+    const double value = model.smoothedLength(x.data(), 0.0, nullptr, nullptr);
+    double adaptive_value = 0.0;
+    for (const ControlPoints& points : final_segments)
+      adaptive_value += arcLength(BezierCurve(points)).value;
+    std::vector<double> gradient(static_cast<size_t>(variables.size()));
+    model.smoothedLength(x.data(), epsilon, gradient.data(), nullptr);
     const double gradient_norm = norm(gradient);
 
     Result result;
@@ -377,12 +335,15 @@ class ExactLengthSolver final : public Solver {
     result.diagnostics.set("stages", static_cast<std::int64_t>(stages));
     result.diagnostics.set("stage_summary", stage_summary);
     result.diagnostics.set("final_smoothing", epsilon);
-    result.diagnostics.set("rule_nodes", static_cast<std::int64_t>(stage_rule.rule->nodes.size()));
+    result.diagnostics.set("rule_nodes", static_cast<std::int64_t>(model.ruleNodes()));
     result.diagnostics.set("adaptive_objective", adaptive_value);
     result.diagnostics.set("gradient_norm", gradient_norm);
     result.diagnostics.set("relative_gradient_norm", gradient_norm);
-    result.path.dim = bezier.dim();
-    result.path.segments.push_back(BezierSegment{BezierCurve(final_points)});
+    if (variables.isChain()) {
+      result.diagnostics.set("segments", static_cast<std::int64_t>(variables.segmentCount()));
+      result.diagnostics.set("movable_unknowns", static_cast<std::int64_t>(variables.size()));
+    }
+    result.path = chainPath(final_segments);
 
     const std::string facts = " (" + status_text + ", " + std::to_string(stages) + " stages, " +
                               std::to_string(iterations) +
@@ -396,7 +357,7 @@ class ExactLengthSolver final : public Solver {
       result.message = "the arc length is not finite at the final iterate" + facts;
       return result;
     }
-    if (layout.size() == 0) {
+    if (variables.size() == 0) {
       result.status = SolveStatus::kOk;
       result.summary.path_kind = PathKind::kAnswer;
       result.message = "no movable control point: the curve is fixed";

@@ -80,6 +80,10 @@ constexpr double kRunawayExtent = 1e3;
 // the run stops as a runaway only when a point that lowered the best value lies beyond
 // kRunawayBestExtent fixed-point scales. (One curve keeps the rule above.)
 constexpr double kRunawayBestExtent = 1e2;
+// In a chain a candidate farther than this many fixed-point scales from the best point so far
+// (Euclidean norm over z) is rejected the same way: a trust radius, so that the huge first steps
+// out of a near-cusp start are cut back by the line search instead of leaping to a far region.
+constexpr double kChainTrialRadius = 1.0;
 
 const std::vector<std::string>& algorithmNames() {
   static const std::vector<std::string> names{"LD_LBFGS", "LD_SLSQP", "LN_BOBYQA", "LN_SBPLX"};
@@ -110,9 +114,11 @@ struct BendingObjective {
   long evaluations = 0;
   long non_finite = 0;
   long near_cusp = 0;    // segment evaluations valued by the adaptive bendingEnergy
-  bool runaway = false;  // a candidate reached kRunawayExtent (chain: the best point kRunawayBestExtent)
-  bool reject_far_trials = false;  // a chain: see kRunawayBestExtent
-  long far_trials = 0;             // candidates rejected for reaching kRunawayExtent
+  bool runaway = false;  // a candidate reached kRunawayExtent (chain: kRunawayBestExtent)
+  // A chain: far trials are rejected (kRunawayBestExtent) and slow segments are valued on the
+  // fine rule (chainSegmentValue).
+  bool chain = false;
+  long far_trials = 0;  // chain: candidates rejected (kRunawayExtent, kChainTrialRadius)
   std::vector<double> best_x;
   double best_value = std::numeric_limits<double>::infinity();
 
@@ -130,8 +136,17 @@ struct BendingObjective {
         extent = std::max(extent, (segments[s].row(i) - origin).norm());
       }
     }
-    if (extent > kRunawayExtent * x_scale) {
-      if (!reject_far_trials) {
+    bool beyond_radius = false;
+    if (chain && !best_x.empty()) {
+      double distance_squared = 0.0;
+      for (size_t k = 0; k < x.size(); ++k) {
+        const double d = x[k] - best_x[k];
+        distance_squared += d * d;
+      }
+      beyond_radius = distance_squared > kChainTrialRadius * kChainTrialRadius * x_scale * x_scale;
+    }
+    if (extent > kRunawayExtent * x_scale || beyond_radius) {
+      if (!chain) {
         runaway = true;
         throw nlopt::forced_stop();
       }
@@ -141,7 +156,8 @@ struct BendingObjective {
     }
     double value = 0.0;
     for (size_t s = 0; s < segments.size(); ++s) {
-      value += segmentValue(segments[s], scaled_grad ? &gradients[s] : nullptr);
+      ControlPoints* gradient = scaled_grad ? &gradients[s] : nullptr;
+      value += chain ? chainSegmentValue(segments[s], gradient) : segmentValue(segments[s], gradient);
     }
     bool finite = std::isfinite(value);
     if (scaled_grad && finite) {
@@ -159,7 +175,7 @@ struct BendingObjective {
     if (value < best_value) {
       best_value = value;
       best_x = x;
-      if (reject_far_trials && extent > kRunawayBestExtent * x_scale) {
+      if (chain && extent > kRunawayBestExtent * x_scale) {
         runaway = true;
         throw nlopt::forced_stop();
       }
@@ -182,6 +198,26 @@ struct BendingObjective {
     return value;
   }
 
+  // A segment of a chain: on the rule, or if it is slow (the near-cusp test above) on the fine
+  // rule, value and gradient alike. Why not the adaptive value as for one curve: the minimizer of
+  // a chain can have a genuinely slow segment (a near-stop on a nearly straight stretch, where
+  // ∫κ²ds stays small; C2 in the segments' own parameters ties their speeds), and there a value
+  // from one rule and a gradient from another keep the optimizer from converging. The adaptive
+  // value (so that line searches back off) only where even the fine rule misses the spike.
+  double chainSegmentValue(const ControlPoints& points, ControlPoints* gradient) {
+    const BezierCurve curve(points);
+    const bool slow =
+        minSpeed(curve).value < kNearCuspSpeedRelative * arcLengthFixed(points, *rule, nullptr);
+    double value = bendingEnergyFixed(points, slow ? *fine_rule : *rule, gradient);
+    if (slow && std::isfinite(value)) {
+      ++near_cusp;
+      const double adaptive = bendingEnergy(curve).value;
+      if (!(std::abs(value - adaptive) <= kRuleAgreement * std::max(adaptive, 1.0 / x_scale)))
+        value = adaptive;
+    }
+    return value;
+  }
+
   static double call(unsigned, const double* x, double* grad, void* data) {
     return static_cast<BendingObjective*>(data)->evaluate(x, grad);
   }
@@ -198,14 +234,19 @@ struct Stationarity {
   double relative_gradient = 0.0;  // gradient_norm · scale / max(value, 1/scale)
 };
 
-Stationarity measure(const BezierVariables& variables, const QuadratureRule& rule,
+// At x on the objective's rule; for a chain on the objective itself (slow segments on the fine
+// rule), so that the stationarity test judges the function that was minimized.
+Stationarity measure(const BezierVariables& variables, BendingObjective& objective,
                      const std::vector<double>& x, double scale) {
   const std::vector<ControlPoints> segments = variables.segmentsAt(x.data());
   std::vector<ControlPoints> gradients(segments.size());
   Stationarity state;
+  const long near_cusp = objective.near_cusp;
   for (size_t s = 0; s < segments.size(); ++s) {
-    state.value += bendingEnergyFixed(segments[s], rule, &gradients[s]);
+    state.value += objective.chain ? objective.chainSegmentValue(segments[s], &gradients[s])
+                                   : bendingEnergyFixed(segments[s], *objective.rule, &gradients[s]);
   }
+  objective.near_cusp = near_cusp;  // counts the optimizer's evaluations only
   std::vector<double> movable_gradient(static_cast<size_t>(variables.size()));
   variables.gatherGradient(gradients, movable_gradient.data());
   double sum = 0.0;
@@ -225,6 +266,15 @@ double adaptiveBending(const std::vector<ControlPoints>& segments) {
 double fixedRuleBending(const std::vector<ControlPoints>& segments, const QuadratureRule& rule) {
   double value = 0.0;
   for (const ControlPoints& points : segments) value += bendingEnergyFixed(points, rule, nullptr);
+  return value;
+}
+// The objective's value at `segments` without a gradient (a chain: chainSegmentValue).
+double objectiveBending(const std::vector<ControlPoints>& segments, BendingObjective& objective) {
+  if (!objective.chain) return fixedRuleBending(segments, *objective.rule);
+  const long near_cusp = objective.near_cusp;
+  double value = 0.0;
+  for (const ControlPoints& points : segments) value += objective.chainSegmentValue(points, nullptr);
+  objective.near_cusp = near_cusp;
   return value;
 }
 
@@ -318,14 +368,15 @@ class ExactBendingSolver final : public Solver {
     objective.rule = &rule;
     const double scale = variables.scale();
     objective.x_scale = scale;
-    objective.reject_far_trials = variables.isChain();
+    objective.chain = variables.isChain();
     const QuadratureRule& fine_rule = gaussLegendreRule(kFineRulePoints, kFineRuleIntervals);
     objective.fine_rule = &fine_rule;
     // Does the fixed rule integrate the path at x as the adaptive metric does?
-    auto ruleResolves = [&](const QuadratureRule& fixed_rule, const std::vector<double>& at) {
+    // (For a chain: does the objective, whose slow segments are on the fine rule?)
+    auto ruleResolves = [&](const std::vector<double>& at) {
       const std::vector<ControlPoints> segments = variables.segmentsAt(at.data());
       const double adaptive = adaptiveBending(segments);
-      return std::abs(fixedRuleBending(segments, fixed_rule) - adaptive) <=
+      return std::abs(objectiveBending(segments, objective) - adaptive) <=
              kRuleAgreement * std::max(adaptive, 1.0 / scale);
     };
 
@@ -340,7 +391,7 @@ class ExactBendingSolver final : public Solver {
     std::vector<double> x = variables.start();
     nlopt::result code = nlopt::SUCCESS;
     std::string library_error;
-    Stationarity state = measure(variables, rule, x, scale);
+    Stationarity state = measure(variables, objective, x, scale);
     int restarts = 0;
     while (variables.size() > 0) {
       const double elapsed =
@@ -358,14 +409,14 @@ class ExactBendingSolver final : public Solver {
       code = runNlopt(params, evaluations_left, max_time - elapsed, objective, x, library_error);
       // The best finite point seen (NLopt's own x may be a rejected trial after a throw).
       if (!objective.best_x.empty()) x = objective.best_x;
-      state = measure(variables, *objective.rule, x, scale);
-      if (isStall(code) && objective.rule != &fine_rule && !ruleResolves(*objective.rule, x)) {
+      state = measure(variables, objective, x, scale);
+      if (isStall(code) && objective.rule != &fine_rule && !ruleResolves(x)) {
         // The optimizer found a curve whose curvature spikes between the nodes (a near-cusp
         // the graded rule cannot see): continue on the fine rule, where the spike is visible.
         objective.rule = &fine_rule;
         objective.best_x.clear();
         objective.best_value = std::numeric_limits<double>::infinity();
-        state = measure(variables, *objective.rule, x, scale);
+        state = measure(variables, objective, x, scale);
         ++restarts;
         continue;
       }
@@ -412,7 +463,7 @@ class ExactBendingSolver final : public Solver {
       result.status = SolveStatus::kNotConverged;
       result.message =
           "no minimizer: ∫κ²ds keeps decreasing as the curve grows (" +
-          (objective.reject_far_trials ? "a descent step reached " + formatNumber(kRunawayBestExtent)
+          (objective.chain ? "a descent step reached " + formatNumber(kRunawayBestExtent)
                                        : "a candidate reached " + formatNumber(kRunawayExtent)) +
           " fixed-point scales; ∫κ²ds scales like 1/size, its infimum here is not attained)" +
           facts + holds_iterate;

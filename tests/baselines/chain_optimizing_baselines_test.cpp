@@ -49,9 +49,9 @@ Problem chain2d() {
   problem.dim = 2;
   problem.degree = 6;
   problem.start = Pose{point(0, 0), 0.0, 0.0, std::nullopt};
-  problem.waypoints = {Waypoint{point(4, 3), std::nullopt, std::nullopt},
-                       Waypoint{point(8, -1), Heading{0.0, 0.0}, std::nullopt}};
-  problem.goal = Pose{point(12, 0), 20.0, 0.0, std::nullopt};
+  problem.waypoints = {Waypoint{point(5, 2), std::nullopt, std::nullopt},
+                       Waypoint{point(10, 2), Heading{-10.0, 0.0}, std::nullopt}};
+  problem.goal = Pose{point(15, 0), -20.0, 0.0, std::nullopt};
   return problem;
 }
 
@@ -148,11 +148,11 @@ void expectChainOfTheFamily(const Problem& problem, const Result& result) {
   testing::expectPosesMetAndFiniteMetrics(problem, result);
 }
 
-// Central differences of F(apply(z)) over every coordinate of z, made dimensionless:
-// |∇F| · scale / F.
+// Central differences of F(apply(z)) over every coordinate of z, step h_relative · scale, made
+// dimensionless: |∇F| · scale / F.
 double relativeFdGradient(const ChainParametrization& chain, const FreePoints& z, Functional f,
-                          double scale) {
-  const double h = 1e-5 * scale;
+                          double scale, double h_relative) {
+  const double h = h_relative * scale;
   double sum = 0.0;
   for (int k = 0; k < z.rows(); ++k) {
     for (int c = 0; c < z.cols(); ++c) {
@@ -204,7 +204,8 @@ TEST(ChainExactBending, IsAStationaryMinimumOverTheChainNoWorseThanComposite) {
       EXPECT_LE(energy, composite * (1 + 1e-12));
       EXPECT_NEAR(result.summary.objective.value(), energy, 1e-11 * energy);
       const double scale = scaleOf(problem);
-      EXPECT_LT(relativeFdGradient(chain, z, chainBending, scale), 1e-5);
+      // (The differences' truncation error goes like h²: ~4e−5 at h = 1e−5 · scale, ~1e−7 here.)
+      EXPECT_LT(relativeFdGradient(chain, z, chainBending, scale, 1e-6), 1e-5);
       expectNoRandomStepDecreases(chain, z, chainBending, scale, {1e-4, 1e-3, 1e-2}, 1e-10,
                                   "bending");
     }
@@ -231,9 +232,9 @@ TEST(ChainExactBending, BothStartsReachTheSameChain) {
 TEST(ChainExactLength, IsTheMinimumOverTheChainNoLongerThanComposite) {
   const Solver& solver = builtinSolver("exact-length");
   for (const Problem& problem : chainProblems()) {
-    for (const char* hessian : {"exact", "limited-memory"}) {
-      SCOPED_TRACE(problem.name + " hessian=" + hessian);
-      const Result result = solveWith(solver, problem, {{"hessian", std::string(hessian)}});
+    for (const char* init : {"linear", "composite"}) {
+      SCOPED_TRACE(problem.name + " init=" + init);
+      const Result result = solveWith(solver, problem, {{"init", std::string(init)}});
       ASSERT_TRUE(result.ok()) << result.message;
       expectChainOfTheFamily(problem, result);
       EXPECT_EQ(diagnosticNumber(result, "segments"), segmentCount(problem));
@@ -247,11 +248,33 @@ TEST(ChainExactLength, IsTheMinimumOverTheChainNoLongerThanComposite) {
       }
       EXPECT_NEAR(result.summary.objective.value(), length, 1e-11 * length);
       const double scale = scaleOf(problem);
-      EXPECT_LT(relativeFdGradient(chain, z, chainLength, scale), 1e-5);
+      // Length minimizers slow down almost to a stop (min speed ~1e−2 of the mean here), where L
+      // has third derivatives ~ 1/speed²: a small step keeps the differences' error below 1e−7.
+      EXPECT_LT(relativeFdGradient(chain, z, chainLength, scale, 1e-7), 1e-6);
       // L is convex in z: no step of any size decreases it (the answer is within ε = 1e−9 · scale
       // of the minimum).
       expectNoRandomStepDecreases(chain, z, chainLength, scale, {1e-6, 1e-3, 1e-1}, 1e-9,
                                   "length");
+    }
+  }
+}
+
+TEST(ChainExactLength, LimitedMemoryHessianNeverClaimsAWorseAnswer) {
+  // Ipopt's L-BFGS is slow on chains (the length has flat directions: points sliding along the
+  // curve); whatever it reaches, ok must mean the minimum and anything else a limit.
+  const Solver& solver = builtinSolver("exact-length");
+  for (const Problem& problem : chainProblems()) {
+    SCOPED_TRACE(problem.name);
+    const Result exact = solveWith(solver, problem);
+    const Result quasi =
+        solveWith(solver, problem, {{"hessian", std::string("limited-memory")}});
+    ASSERT_TRUE(exact.ok()) << exact.message;
+    if (quasi.ok()) {
+      EXPECT_NEAR(chainLength(resultSegments(quasi)), chainLength(resultSegments(exact)),
+                  1e-9 * chainLength(resultSegments(exact)));
+    } else {
+      EXPECT_EQ(quasi.status, SolveStatus::kIterationLimit) << quasi.message;
+      EXPECT_EQ(quasi.summary.path_kind, PathKind::kLastIterate);
     }
   }
 }

@@ -223,9 +223,13 @@ struct BendingObjective {
   }
 };
 
-bool isStall(nlopt::result code) {
+// A stop that the gradient test decides (restart or converged). In a chain also LBFGS's generic
+// FAILURE: it is how its line search ends when no step makes progress any more, which at the
+// minimizer of a chain (tens to hundreds of unknowns) is rounding.
+bool isStall(nlopt::result code, bool chain) {
   return code == nlopt::SUCCESS || code == nlopt::STOPVAL_REACHED || code == nlopt::FTOL_REACHED ||
-         code == nlopt::XTOL_REACHED || code == nlopt::ROUNDOFF_LIMITED;
+         code == nlopt::XTOL_REACHED || code == nlopt::ROUNDOFF_LIMITED ||
+         (chain && code == nlopt::FAILURE);
 }
 
 struct Stationarity {
@@ -410,7 +414,7 @@ class ExactBendingSolver final : public Solver {
       // The best finite point seen (NLopt's own x may be a rejected trial after a throw).
       if (!objective.best_x.empty()) x = objective.best_x;
       state = measure(variables, objective, x, scale);
-      if (isStall(code) && objective.rule != &fine_rule && !ruleResolves(x)) {
+      if (isStall(code, objective.chain) && objective.rule != &fine_rule && !ruleResolves(x)) {
         // The optimizer found a curve whose curvature spikes between the nodes (a near-cusp
         // the graded rule cannot see): continue on the fine rule, where the spike is visible.
         objective.rule = &fine_rule;
@@ -420,7 +424,7 @@ class ExactBendingSolver final : public Solver {
         ++restarts;
         continue;
       }
-      if (!isStall(code) || state.relative_gradient <= gradient_tolerance) break;
+      if (!isStall(code, objective.chain) || state.relative_gradient <= gradient_tolerance) break;
       if (restarts == kMaxRestarts) break;
       ++restarts;
     }
@@ -485,7 +489,7 @@ class ExactBendingSolver final : public Solver {
       result.message = "no movable control point: the curve is fixed";
       return result;
     }
-    if (isStall(code)) {
+    if (isStall(code, objective.chain)) {
       // Includes ROUNDOFF_LIMITED (rounding prevents progress, typically at the optimum to
       // machine precision): for every stop of this kind the gradient decides.
       if (state.relative_gradient <= gradient_tolerance) {

@@ -267,7 +267,7 @@ TEST(ChainExactLength, LimitedMemoryHessianNeverClaimsAWorseAnswer) {
     SCOPED_TRACE(problem.name);
     const Result exact = solveWith(solver, problem);
     const Result quasi =
-        solveWith(solver, problem, {{"hessian", std::string("limited-memory")}});
+        solveWith(solver, problem, {{"hessian", std::string("limited-memory")}, {"max_iterations", 300.0}});
     ASSERT_TRUE(exact.ok()) << exact.message;
     if (quasi.ok()) {
       EXPECT_NEAR(chainLength(resultSegments(quasi)), chainLength(resultSegments(exact)),

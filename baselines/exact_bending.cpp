@@ -157,7 +157,8 @@ struct BendingObjective {
     double value = 0.0;
     for (size_t s = 0; s < segments.size(); ++s) {
       ControlPoints* gradient = scaled_grad ? &gradients[s] : nullptr;
-      value += chain ? chainSegmentValue(segments[s], gradient) : segmentValue(segments[s], gradient);
+      value +=
+          chain ? chainSegmentValue(segments[s], gradient) : segmentValue(segments[s], gradient);
     }
     bool finite = std::isfinite(value);
     if (scaled_grad && finite) {
@@ -247,8 +248,9 @@ Stationarity measure(const BezierVariables& variables, BendingObjective& objecti
   Stationarity state;
   const long near_cusp = objective.near_cusp;
   for (size_t s = 0; s < segments.size(); ++s) {
-    state.value += objective.chain ? objective.chainSegmentValue(segments[s], &gradients[s])
-                                   : bendingEnergyFixed(segments[s], *objective.rule, &gradients[s]);
+    state.value += objective.chain
+                       ? objective.chainSegmentValue(segments[s], &gradients[s])
+                       : bendingEnergyFixed(segments[s], *objective.rule, &gradients[s]);
   }
   objective.near_cusp = near_cusp;  // counts the optimizer's evaluations only
   std::vector<double> movable_gradient(static_cast<size_t>(variables.size()));
@@ -277,7 +279,8 @@ double objectiveBending(const std::vector<ControlPoints>& segments, BendingObjec
   if (!objective.chain) return fixedRuleBending(segments, *objective.rule);
   const long near_cusp = objective.near_cusp;
   double value = 0.0;
-  for (const ControlPoints& points : segments) value += objective.chainSegmentValue(points, nullptr);
+  for (const ControlPoints& points : segments)
+    value += objective.chainSegmentValue(points, nullptr);
   objective.near_cusp = near_cusp;
   return value;
 }
@@ -468,7 +471,7 @@ class ExactBendingSolver final : public Solver {
       result.message =
           "no minimizer: ∫κ²ds keeps decreasing as the curve grows (" +
           (objective.chain ? "a descent step reached " + formatNumber(kRunawayBestExtent)
-                                       : "a candidate reached " + formatNumber(kRunawayExtent)) +
+                           : "a candidate reached " + formatNumber(kRunawayExtent)) +
           " fixed-point scales; ∫κ²ds scales like 1/size, its infimum here is not attained)" +
           facts + holds_iterate;
       return result;

@@ -12,8 +12,9 @@
 //   L_ε = ∫0^1 √(|P'|² + ε²) dt,  L ≤ L_ε ≤ L + ε,
 // smooth and convex (exact Hessian in baselines/arc_length_hessian.hpp), for
 // ε = 10⁻² · scale, 10⁻³ · scale, ..., kFinalSmoothingRelative · scale (scale =
-// BezierVariables::scale, fixedPointScale for one curve), each stage warm-started from the previous one. If the last stage is solved,
-// its point x_ε satisfies L(x_ε) ≤ L_ε(x_ε) ≤ L_ε(x*) ≤ L* + ε: within ε of the minimum length.
+// BezierVariables::scale, fixedPointScale for one curve), each stage warm-started from the previous
+// one. If the last stage is solved, its point x_ε satisfies L(x_ε) ≤ L_ε(x_ε) ≤ L_ε(x*) ≤ L* + ε:
+// within ε of the minimum length.
 //
 // Quadrature: a fixed rule per stage and segment, adapted to the speed of the stage's start curve
 // (smoothed_length_model.hpp: pieces bisected until each is integrated to 1e−15 · L; a kink of
@@ -30,11 +31,10 @@
 // stages), objective (final fixed-rule L).
 // Diagnostics: ipopt_status (of the last stage run), stages, stage_summary
 // ("ε:status:iterations" per stage), final_smoothing (ε of the last stage, metres), rule_nodes
-// (nodes of the final rules, over the segments), adaptive_objective (the harness's L), gradient_norm and
-// relative_gradient_norm (of L_ε at the last stage; ∂L/∂p is dimensionless), init; for a chain
-// also segments and movable_unknowns (the size of z).
-// On a status other than ok the path holds Ipopt's last iterate (the message says so;
-// summary.path_kind = kLastIterate).
+// (nodes of the final rules, over the segments), adaptive_objective (the harness's L),
+// gradient_norm and relative_gradient_norm (of L_ε at the last stage; ∂L/∂p is dimensionless),
+// init; for a chain also segments and movable_unknowns (the size of z). On a status other than ok
+// the path holds Ipopt's last iterate (the message says so; summary.path_kind = kLastIterate).
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpTNLP.hpp>
 
@@ -145,8 +145,8 @@ class SmoothedLengthNlp final : public Ipopt::TNLP {
     return true;  // no constraints: an empty Jacobian
   }
 
-  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor,
-              Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index nele_hess, Ipopt::Index* iRow,
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
+              const Ipopt::Number*, bool, Ipopt::Index nele_hess, Ipopt::Index* iRow,
               Ipopt::Index* jCol, Ipopt::Number* values) override {
     if (values == nullptr) {  // structure: the model's lower triangle
       for (Ipopt::Index k = 0; k < nele_hess; ++k) {

@@ -171,7 +171,7 @@ double relativeFdGradient(const ChainParametrization& chain, const FreePoints& z
 // `slack` (relative).
 void expectNoRandomStepDecreases(const ChainParametrization& chain, const FreePoints& z,
                                  Functional f, double scale, const std::vector<double>& steps,
-                                 double slack, const std::string& what) {
+                                 double slack) {
   std::mt19937 generator(20261223u);
   std::normal_distribution<double> normal;
   const double value = f(chain.apply(z));
@@ -181,9 +181,40 @@ void expectNoRandomStepDecreases(const ChainParametrization& chain, const FreePo
     direction /= direction.norm();
     for (double step : steps) {
       const double moved = f(chain.apply(z + (step * scale) * direction));
-      EXPECT_GE(moved, value * (1.0 - slack)) << what << ": trial " << trial << " step " << step;
+      EXPECT_GE(moved, value * (1.0 - slack)) << "trial " << trial << " step " << step;
     }
   }
+}
+
+// What a minimum over the chain must satisfy, for one functional.
+struct MinimumCheck {
+  Functional functional;
+  // Composite joint chains (weights) of the family that the answer must not be worse than.
+  std::vector<std::array<double, 4>> composite_weights;
+  double fd_step_relative;  // central differences over z, step · scale
+  double fd_bound;          // bound on |∇F| · scale / F
+  std::vector<double> random_steps;
+  double random_slack;  // relative decrease allowed for a random step (rounding)
+};
+
+// The answer is a chain of the family, no worse than the composite chains, reports the harness's
+// value as its objective, is stationary by central differences and no random step decreases it.
+void expectChainMinimum(const Problem& problem, const Result& result, const MinimumCheck& check) {
+  ASSERT_TRUE(result.ok()) << result.message;
+  expectChainOfTheFamily(problem, result);
+  EXPECT_EQ(diagnosticNumber(result, "segments"), segmentCount(problem));
+  const ChainParametrization chain = chainOf(problem);
+  const FreePoints z = freePointsOf(chain, resultSegments(result));
+  const double value = check.functional(chain.apply(z));
+  for (const std::array<double, 4>& weights : check.composite_weights) {
+    EXPECT_LE(value, check.functional(compositeChain(chain, weights)) * (1 + 1e-12));
+  }
+  EXPECT_NEAR(result.summary.objective.value(), value, 1e-11 * value);
+  const double scale = scaleOf(problem);
+  EXPECT_LT(relativeFdGradient(chain, z, check.functional, scale, check.fd_step_relative),
+            check.fd_bound);
+  expectNoRandomStepDecreases(chain, z, check.functional, scale, check.random_steps,
+                              check.random_slack);
 }
 
 TEST(ChainExactBending, IsAStationaryMinimumOverTheChainNoWorseThanComposite) {
@@ -192,22 +223,11 @@ TEST(ChainExactBending, IsAStationaryMinimumOverTheChainNoWorseThanComposite) {
     for (const char* init : {"composite", "linear"}) {
       SCOPED_TRACE(problem.name + " init=" + init);
       const Result result = solveWith(solver, problem, {{"init", std::string(init)}});
-      ASSERT_TRUE(result.ok()) << result.message;
-      expectChainOfTheFamily(problem, result);
-      EXPECT_EQ(diagnosticNumber(result, "segments"), segmentCount(problem));
-
-      const ChainParametrization chain = chainOf(problem);
-      const FreePoints z = freePointsOf(chain, resultSegments(result));
-      const double energy = chainBending(chain.apply(z));
-      // The composite joint chain (w1 = 0, w2 = 1, the start for init=composite) is in the family.
-      const double composite = chainBending(compositeChain(chain, {0, 1, 0, 0}));
-      EXPECT_LE(energy, composite * (1 + 1e-12));
-      EXPECT_NEAR(result.summary.objective.value(), energy, 1e-11 * energy);
-      const double scale = scaleOf(problem);
-      // (The differences' truncation error goes like h²: ~4e−5 at h = 1e−5 · scale, ~1e−7 here.)
-      EXPECT_LT(relativeFdGradient(chain, z, chainBending, scale, 1e-6), 1e-5);
-      expectNoRandomStepDecreases(chain, z, chainBending, scale, {1e-4, 1e-3, 1e-2}, 1e-10,
-                                  "bending");
+      // The composite joint chain (w1 = 0, w2 = 1, the start for init=composite) is in the
+      // family. The differences' truncation error goes like h²: ~4e−5 at h = 1e−5 · scale, ~1e−7
+      // at the step used. ∫κ²ds is not convex: small random steps only.
+      expectChainMinimum(problem, result,
+                         {chainBending, {{0, 1, 0, 0}}, 1e-6, 1e-5, {1e-4, 1e-3, 1e-2}, 1e-10});
     }
   }
 }
@@ -219,8 +239,8 @@ TEST(ChainExactBending, BothStartsReachTheSameChain) {
   for (const Problem& problem : chainProblems()) {
     SCOPED_TRACE(problem.name);
     const Result composite = solveWith(solver, problem, {{"init", std::string("composite")}});
-    const Result linear =
-        solveWith(solver, problem, {{"init", std::string("linear")}, {"algorithm", std::string("LD_SLSQP")}});
+    const Result linear = solveWith(
+        solver, problem, {{"init", std::string("linear")}, {"algorithm", std::string("LD_SLSQP")}});
     ASSERT_TRUE(composite.ok()) << composite.message;
     ASSERT_TRUE(linear.ok()) << linear.message;
     const double a = chainBending(resultSegments(composite));
@@ -229,32 +249,49 @@ TEST(ChainExactBending, BothStartsReachTheSameChain) {
   }
 }
 
+// A U-turn leg (heading reversed at the waypoint) lets ∫κ²ds decrease as the chain grows, as the
+// U-turn of one curve does: never ok. SLSQP's descent walks out and is stopped as a runaway;
+// LBFGS stalls on the near-cusps on the way (not converged). Both keep the best iterate.
+TEST(ChainExactBending, UTurnChainIsNeverOk) {
+  Problem problem;
+  problem.name = "chain-u-turn";
+  problem.dim = 2;
+  problem.degree = 8;
+  problem.start = Pose{point(0, 0), 0.0, 0.0, std::nullopt};
+  problem.waypoints = {Waypoint{point(0, 4), Heading{180.0, 0.0}, std::nullopt}};
+  problem.goal = Pose{point(-6, 4), 180.0, 0.0, std::nullopt};
+  const Solver& solver = builtinSolver("exact-bending");
+  const Result slsqp = solveWith(solver, problem, {{"algorithm", std::string("LD_SLSQP")}});
+  EXPECT_EQ(slsqp.status, SolveStatus::kNotConverged) << slsqp.message;
+  EXPECT_NE(slsqp.message.find("no minimizer"), std::string::npos) << slsqp.message;
+  EXPECT_EQ(testing::diagnosticText(slsqp, "runaway"), "yes");
+  const Result lbfgs = solveWith(solver, problem);
+  EXPECT_FALSE(lbfgs.ok()) << lbfgs.message;
+  EXPECT_FALSE(lbfgs.message.empty());
+  for (const Result* result : {&slsqp, &lbfgs}) {
+    EXPECT_EQ(result->summary.path_kind, PathKind::kLastIterate);
+    ASSERT_EQ(result->path.segments.size(), 2u);
+  }
+  // The runaway's chain is far lower in ∫κ²ds and far longer than the composite one.
+  const ChainParametrization chain = chainOf(problem);
+  const Segments composite = compositeChain(chain, {0, 1, 0, 0});
+  EXPECT_LT(chainBending(resultSegments(slsqp)), 0.5 * chainBending(composite));
+  EXPECT_GT(chainLength(resultSegments(slsqp)), 10 * chainLength(composite));
+}
+
 TEST(ChainExactLength, IsTheMinimumOverTheChainNoLongerThanComposite) {
   const Solver& solver = builtinSolver("exact-length");
   for (const Problem& problem : chainProblems()) {
     for (const char* init : {"linear", "composite"}) {
       SCOPED_TRACE(problem.name + " init=" + init);
       const Result result = solveWith(solver, problem, {{"init", std::string(init)}});
-      ASSERT_TRUE(result.ok()) << result.message;
-      expectChainOfTheFamily(problem, result);
-      EXPECT_EQ(diagnosticNumber(result, "segments"), segmentCount(problem));
-
-      const ChainParametrization chain = chainOf(problem);
-      const FreePoints z = freePointsOf(chain, resultSegments(result));
-      const double length = chainLength(chain.apply(z));
-      for (const std::array<double, 4>& weights :
-           {std::array<double, 4>{1, 0, 0, 0}, std::array<double, 4>{0, 1, 0, 0}}) {
-        EXPECT_LE(length, chainLength(compositeChain(chain, weights)) * (1 + 1e-12));
-      }
-      EXPECT_NEAR(result.summary.objective.value(), length, 1e-11 * length);
-      const double scale = scaleOf(problem);
       // Length minimizers slow down almost to a stop (min speed ~1e−2 of the mean here), where L
       // has third derivatives ~ 1/speed²: a small step keeps the differences' error below 1e−7.
-      EXPECT_LT(relativeFdGradient(chain, z, chainLength, scale, 1e-7), 1e-6);
       // L is convex in z: no step of any size decreases it (the answer is within ε = 1e−9 · scale
       // of the minimum).
-      expectNoRandomStepDecreases(chain, z, chainLength, scale, {1e-6, 1e-3, 1e-1}, 1e-9,
-                                  "length");
+      expectChainMinimum(
+          problem, result,
+          {chainLength, {{1, 0, 0, 0}, {0, 1, 0, 0}}, 1e-7, 1e-6, {1e-6, 1e-3, 1e-1}, 1e-9});
     }
   }
 }
@@ -266,8 +303,8 @@ TEST(ChainExactLength, LimitedMemoryHessianNeverClaimsAWorseAnswer) {
   for (const Problem& problem : chainProblems()) {
     SCOPED_TRACE(problem.name);
     const Result exact = solveWith(solver, problem);
-    const Result quasi =
-        solveWith(solver, problem, {{"hessian", std::string("limited-memory")}, {"max_iterations", 300.0}});
+    const Result quasi = solveWith(
+        solver, problem, {{"hessian", std::string("limited-memory")}, {"max_iterations", 300.0}});
     ASSERT_TRUE(exact.ok()) << exact.message;
     if (quasi.ok()) {
       EXPECT_NEAR(chainLength(resultSegments(quasi)), chainLength(resultSegments(exact)),
@@ -284,8 +321,7 @@ TEST(ChainSmoothedLength, GradientAndBandedHessianMatchFiniteDifferences) {
     SCOPED_TRACE(problem.name);
     const ChainParametrization chain = chainOf(problem);
     const Segments start = compositeChain(chain, {0, 1, 0, 0});
-    const BezierVariables variables =
-        BezierVariables::chain(chain, freePointsOf(chain, start));
+    const BezierVariables variables = BezierVariables::chain(chain, freePointsOf(chain, start));
     SmoothedLengthModel model(variables);
     const int n = model.size();
     ASSERT_EQ(n, chain.freePointCount() * chain.dim());

@@ -14,7 +14,7 @@
 // ε = 10⁻² · scale, 10⁻³ · scale, ..., kFinalSmoothingRelative · scale (scale =
 // BezierVariables::scale, fixedPointScale for one curve), each stage warm-started from the previous
 // one. If the last stage is solved, its point x_ε satisfies L(x_ε) ≤ L_ε(x_ε) ≤ L_ε(x*) ≤ L* + ε:
-// within ε of the minimum length.
+// within ε of the minimum length (a chain of S segments: L_ε ≤ L + S·ε, within S·ε).
 //
 // Quadrature: a fixed rule per stage and segment, adapted to the speed of the stage's start curve
 // (smoothed_length_model.hpp: pieces bisected until each is integrated to 1e−15 · L; a kink of
@@ -391,11 +391,15 @@ class ExactLengthSolver final : public Solver {
         } else {
           result.status = SolveStatus::kOk;
           result.summary.path_kind = PathKind::kAnswer;
-          result.message = std::string(status == Ipopt::Solved_To_Acceptable_Level
-                                           ? "converged to Ipopt's acceptable level, not to "
-                                             "'tolerance'"
-                                           : "converged") +
-                           "; within ε of the minimum length" + facts;
+          result.message =
+              std::string(status == Ipopt::Solved_To_Acceptable_Level
+                              ? "converged to Ipopt's acceptable level, not to "
+                                "'tolerance'"
+                              : "converged") +
+              (variables.isChain() ? "; within " + std::to_string(variables.segmentCount()) +
+                                         "·ε of the minimum length (ε per segment)"
+                                   : std::string("; within ε of the minimum length")) +
+              facts;
         }
         break;
       case Ipopt::Maximum_Iterations_Exceeded:

@@ -11,13 +11,19 @@
 //
 // Near-cusps: a candidate whose exact minimum speed (minSpeed, root-found) is below a tenth of its
 // mean speed can hide a curvature spike between the nodes; such a candidate is valued by the
-// adaptive bendingEnergy (the true, large value, so line searches back off); in a chain this is
-// decided segment by segment. Runaway: ∫κ²ds scales like 1/size, and on some problems (the U-turn
-// corpus-3d-descent-deg8) it decreases towards 0 as the interior points run off: a candidate
-// reaching 1e3 fixed-point scales (from the path's first point) stops the run with status
-// not_converged ("no minimizer"); in a chain such a candidate is rejected instead and the run
-// stops so only when an improving point reaches 1e2 scales (see kRunawayBestExtent). Diagnostics
-// add near_cusp_evaluations, runaway (yes/no), adaptive_objective and fine_rule.
+// adaptive bendingEnergy (the true, large value, so line searches back off). Runaway: ∫κ²ds
+// scales like 1/size, and on some problems (the U-turn corpus-3d-descent-deg8) it decreases
+// towards 0 as the interior points run off: a candidate reaching 1e3 fixed-point scales (from the
+// path's first point) stops the run with status not_converged ("no minimizer"). Diagnostics add
+// near_cusp_evaluations, runaway (yes/no), adaptive_objective and fine_rule.
+//
+// A chain differs in three rules (one curve keeps the ones above, so its results are unchanged):
+// the near-cusp test is made segment by segment and a slow segment is valued on the fine rule,
+// value and gradient (chainSegmentValue; the adaptive value only where that rule misses the
+// spike); a candidate beyond 1e3 scales or farther than one scale from the best point is rejected
+// (valued like a non-finite one) and the run is a runaway only when an improving point reaches
+// 1e2 scales (kRunawayBestExtent, kChainTrialRadius); LBFGS's FAILURE stop is decided by the
+// gradient test like the other stalls (isStall).
 //
 // Parameters: algorithm, rel_tolerance, gradient_tolerance, max_evaluations, max_time_s (wall
 // clock: our steady_clock budget over all restarts, each run given what is left as NLopt's
@@ -115,8 +121,8 @@ struct BendingObjective {
   long non_finite = 0;
   long near_cusp = 0;    // segment evaluations valued by the adaptive bendingEnergy
   bool runaway = false;  // a candidate reached kRunawayExtent (chain: kRunawayBestExtent)
-  // A chain: far trials are rejected (kRunawayBestExtent) and slow segments are valued on the
-  // fine rule (chainSegmentValue).
+  // A chain: far trials are rejected (kRunawayBestExtent, kChainTrialRadius) and slow segments
+  // are valued on the fine rule (chainSegmentValue).
   bool chain = false;
   long far_trials = 0;  // chain: candidates rejected (kRunawayExtent, kChainTrialRadius)
   std::vector<double> best_x;

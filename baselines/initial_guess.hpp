@@ -3,6 +3,9 @@
 //    fixed neighbours (by index), so a comparison with the composite method does not start from
 //    the composite answer. A movable point with a fixed neighbour on one side only copies it.
 //  - kComposite: the composite-energy minimizer for the given weights (solvers/composite_energy).
+// Through waypoints the start is over the chain's free points instead (startingVariables in
+// baselines/bezier_variables.hpp: linear = points on their segments' chords, composite = the
+// joint chain solve).
 #pragma once
 
 #include <string_view>

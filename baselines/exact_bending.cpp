@@ -1,5 +1,7 @@
 // exact-bending: minimizes the exact bending energy ∫κ² ds = ∫0^1 |P'×P''|² / |P'|⁵ dt over the
-// same movable control points as the composite solver, with NLopt.
+// same movable control points as the composite solver, with NLopt. Through waypoints it minimizes
+// the sum of the segments' ∫κ² ds over the free points z of the same C2 chain parametrization as
+// the composite joint solve (baselines/bezier_variables.hpp), gradients by the chain rule.
 //
 // The objective is bendingEnergyFixed on the fixed, end-graded Gauss–Legendre rule of
 // baselines/graded_rule.hpp (smooth and differentiable, so gradient-based methods see one
@@ -11,9 +13,17 @@
 // mean speed can hide a curvature spike between the nodes; such a candidate is valued by the
 // adaptive bendingEnergy (the true, large value, so line searches back off). Runaway: ∫κ²ds
 // scales like 1/size, and on some problems (the U-turn corpus-3d-descent-deg8) it decreases
-// towards 0 as the interior points run off: a candidate reaching 1e3 fixed-point scales stops
-// the run with status not_converged ("no minimizer"). Diagnostics add near_cusp_evaluations,
-// runaway (yes/no), adaptive_objective and fine_rule.
+// towards 0 as the interior points run off: a candidate reaching 1e3 fixed-point scales (from the
+// path's first point) stops the run with status not_converged ("no minimizer"). Diagnostics add
+// near_cusp_evaluations, runaway (yes/no), adaptive_objective and fine_rule.
+//
+// A chain differs in three rules (one curve keeps the ones above, so its results are unchanged):
+// the near-cusp test is made segment by segment and a slow segment is valued on the fine rule,
+// value and gradient (chainSegmentValue; the adaptive value only where that rule misses the
+// spike); a candidate beyond 1e3 scales or farther than one scale from the best point is rejected
+// (valued like a non-finite one) and the run is a runaway only when an improving point reaches
+// 1e2 scales (kRunawayBestExtent, kChainTrialRadius); LBFGS's FAILURE stop is decided by the
+// gradient test like the other stalls (isStall).
 //
 // Parameters: algorithm, rel_tolerance, gradient_tolerance, max_evaluations, max_time_s (wall
 // clock: our steady_clock budget over all restarts, each run given what is left as NLopt's
@@ -23,9 +33,11 @@
 // Summary: evaluations (objective evaluations over all restarts), objective (final fixed-rule
 // ∫κ²ds); iterations empty: NLopt counts evaluations only, not iterations of its algorithms.
 // Diagnostics: nlopt_result, restarts, gradient_norm (Euclidean norm over the movable
-// coordinates), relative_gradient_norm (gradient_norm · scale / max(objective, 1/scale), scale =
-// fixedPointScale), init. On a status other than ok the path holds the best iterate found (the
-// message says so; summary.path_kind = kLastIterate).
+// coordinates, or over z for a chain), relative_gradient_norm (gradient_norm · scale /
+// max(objective, 1/scale), scale = BezierVariables::scale), init; for a chain also segments,
+// movable_unknowns (the size of z) and far_trials (candidates rejected beyond 1e3 scales). On a
+// status other than ok the path holds the best iterate found (the message says so;
+// summary.path_kind = kLastIterate).
 #include <nlopt.hpp>
 
 #include <algorithm>
@@ -38,9 +50,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "baselines/bezier_variables.hpp"
 #include "baselines/graded_rule.hpp"
 #include "baselines/initial_guess.hpp"
-#include "baselines/movable_coordinates.hpp"
 #include "baselines/nlopt_result_name.hpp"
 #include "solvers/curve_geometry.hpp"
 #include "solvers/exact_functionals.hpp"
@@ -68,6 +80,16 @@ constexpr double kNearCuspSpeedRelative = 0.1;
 // grows without bound, and has no minimizer. A candidate whose control points reach farther than
 // this many fixed-point scales from the first point stops the run (status not_converged).
 constexpr double kRunawayExtent = 1e3;
+// A chain's start can have near-cusps (uneven RRT* legs), whose huge gradients send the first
+// line-search trials far out although the descent itself does not run away. So in a chain a
+// candidate beyond kRunawayExtent is valued kNonFiniteSubstitute (the line search backs off), and
+// the run stops as a runaway only when a point that lowered the best value lies beyond
+// kRunawayBestExtent fixed-point scales. (One curve keeps the rule above.)
+constexpr double kRunawayBestExtent = 1e2;
+// In a chain a candidate farther than this many fixed-point scales from the best point so far
+// (Euclidean norm over z) is rejected the same way: a trust radius, so that the huge first steps
+// out of a near-cusp start are cut back by the line search instead of leaping to a far region.
+constexpr double kChainTrialRadius = 1.0;
 
 const std::vector<std::string>& algorithmNames() {
   static const std::vector<std::string> names{"LD_LBFGS", "LD_SLSQP", "LN_BOBYQA", "LN_SBPLX"};
@@ -87,48 +109,66 @@ nlopt::algorithm algorithmFromName(const std::string& name) {
 // Remembers the best finite point (true units) so that any stop, including an exception out of
 // optimize(), can report it.
 struct BendingObjective {
-  const MovableCoordinates* layout = nullptr;
+  const BezierVariables* variables = nullptr;
   const QuadratureRule* rule = nullptr;
   const QuadratureRule* fine_rule = nullptr;  // gradient of a near-cusp candidate
   double x_scale = 1.0;
   double value_scale = 1.0;
-  ControlPoints points;  // fixed rows set; movable rows overwritten per evaluation
-  ControlPoints gradient;
+  std::vector<ControlPoints> segments;  // overwritten per evaluation
+  std::vector<ControlPoints> gradients;
   std::vector<double> x;  // true units
   long evaluations = 0;
   long non_finite = 0;
-  long near_cusp = 0;    // evaluations valued by the adaptive bendingEnergy
-  bool runaway = false;  // a candidate reached kRunawayExtent
+  long near_cusp = 0;    // segment evaluations valued by the adaptive bendingEnergy
+  bool runaway = false;  // a candidate reached kRunawayExtent (chain: kRunawayBestExtent)
+  // A chain: far trials are rejected (kRunawayBestExtent, kChainTrialRadius) and slow segments
+  // are valued on the fine rule (chainSegmentValue).
+  bool chain = false;
+  long far_trials = 0;  // chain: candidates rejected (kRunawayExtent, kChainTrialRadius)
   std::vector<double> best_x;
   double best_value = std::numeric_limits<double>::infinity();
 
   double evaluate(const double* scaled_x, double* scaled_grad) {
     ++evaluations;
-    const int size = layout->size();
+    const int size = variables->size();
     x.resize(static_cast<size_t>(size));
     for (int k = 0; k < size; ++k) x[static_cast<size_t>(k)] = scaled_x[k] * x_scale;
-    layout->scatter(x.data(), points);
+    variables->scatter(x.data(), segments);
+    gradients.resize(segments.size());
     double extent = 0.0;
-    for (Eigen::Index i = 1; i < points.rows(); ++i) {
-      extent = std::max(extent, (points.row(i) - points.row(0)).norm());
+    const auto origin = segments.front().row(0);
+    for (size_t s = 0; s < segments.size(); ++s) {
+      for (Eigen::Index i = s == 0 ? 1 : 0; i < segments[s].rows(); ++i) {
+        extent = std::max(extent, (segments[s].row(i) - origin).norm());
+      }
     }
-    if (extent > kRunawayExtent * x_scale) {
-      runaway = true;
-      throw nlopt::forced_stop();
+    bool beyond_radius = false;
+    if (chain && !best_x.empty()) {
+      double distance_squared = 0.0;
+      for (size_t k = 0; k < x.size(); ++k) {
+        const double d = x[k] - best_x[k];
+        distance_squared += d * d;
+      }
+      beyond_radius = distance_squared > kChainTrialRadius * kChainTrialRadius * x_scale * x_scale;
     }
-    double value = bendingEnergyFixed(points, *rule, scaled_grad ? &gradient : nullptr);
-    const BezierCurve curve(points);
-    if (std::isfinite(value) &&
-        minSpeed(curve).value < kNearCuspSpeedRelative * arcLengthFixed(points, *rule, nullptr)) {
-      // The true value (huge near a cusp), so that line searches back off; the gradient from a
-      // finer rule (only its direction matters there).
-      ++near_cusp;
-      value = bendingEnergy(curve).value;
-      if (scaled_grad) bendingEnergyFixed(points, *fine_rule, &gradient);
+    if (extent > kRunawayExtent * x_scale || beyond_radius) {
+      if (!chain) {
+        runaway = true;
+        throw nlopt::forced_stop();
+      }
+      ++far_trials;
+      if (scaled_grad) std::fill(scaled_grad, scaled_grad + size, 0.0);
+      return kNonFiniteSubstitute;
+    }
+    double value = 0.0;
+    for (size_t s = 0; s < segments.size(); ++s) {
+      ControlPoints* gradient = scaled_grad ? &gradients[s] : nullptr;
+      value +=
+          chain ? chainSegmentValue(segments[s], gradient) : segmentValue(segments[s], gradient);
     }
     bool finite = std::isfinite(value);
     if (scaled_grad && finite) {
-      layout->gatherGradient(gradient, scaled_grad);
+      variables->gatherGradient(gradients, scaled_grad);
       for (int k = 0; k < size; ++k) {
         scaled_grad[k] *= x_scale * value_scale;
         finite = finite && std::isfinite(scaled_grad[k]);
@@ -142,8 +182,47 @@ struct BendingObjective {
     if (value < best_value) {
       best_value = value;
       best_x = x;
+      if (chain && extent > kRunawayBestExtent * x_scale) {
+        runaway = true;
+        throw nlopt::forced_stop();
+      }
     }
     return value * value_scale;
+  }
+
+  // One segment's ∫κ²ds on the rule, or on the adaptive quadrature for a near-cusp.
+  double segmentValue(const ControlPoints& points, ControlPoints* gradient) {
+    double value = bendingEnergyFixed(points, *rule, gradient);
+    const BezierCurve curve(points);
+    if (std::isfinite(value) &&
+        minSpeed(curve).value < kNearCuspSpeedRelative * arcLengthFixed(points, *rule, nullptr)) {
+      // The true value (huge near a cusp), so that line searches back off; the gradient from a
+      // finer rule (only its direction matters there).
+      ++near_cusp;
+      value = bendingEnergy(curve).value;
+      if (gradient) bendingEnergyFixed(points, *fine_rule, gradient);
+    }
+    return value;
+  }
+
+  // A segment of a chain: on the rule, or if it is slow (the near-cusp test above) on the fine
+  // rule, value and gradient alike. Why not the adaptive value as for one curve: the minimizer of
+  // a chain can have a genuinely slow segment (a near-stop on a nearly straight stretch, where
+  // ∫κ²ds stays small; C2 in the segments' own parameters ties their speeds), and there a value
+  // from one rule and a gradient from another keep the optimizer from converging. The adaptive
+  // value (so that line searches back off) only where even the fine rule misses the spike.
+  double chainSegmentValue(const ControlPoints& points, ControlPoints* gradient) {
+    const BezierCurve curve(points);
+    const bool slow =
+        minSpeed(curve).value < kNearCuspSpeedRelative * arcLengthFixed(points, *rule, nullptr);
+    double value = bendingEnergyFixed(points, slow ? *fine_rule : *rule, gradient);
+    if (slow && std::isfinite(value)) {
+      ++near_cusp;
+      const double adaptive = bendingEnergy(curve).value;
+      if (!(std::abs(value - adaptive) <= kRuleAgreement * std::max(adaptive, 1.0 / x_scale)))
+        value = adaptive;
+    }
+    return value;
   }
 
   static double call(unsigned, const double* x, double* grad, void* data) {
@@ -151,9 +230,13 @@ struct BendingObjective {
   }
 };
 
-bool isStall(nlopt::result code) {
+// A stop that the gradient test decides (restart or converged). In a chain also LBFGS's generic
+// FAILURE: it is how its line search ends when no step makes progress any more, which at the
+// minimizer of a chain (tens to hundreds of unknowns) is rounding.
+bool isStall(nlopt::result code, bool chain) {
   return code == nlopt::SUCCESS || code == nlopt::STOPVAL_REACHED || code == nlopt::FTOL_REACHED ||
-         code == nlopt::XTOL_REACHED || code == nlopt::ROUNDOFF_LIMITED;
+         code == nlopt::XTOL_REACHED || code == nlopt::ROUNDOFF_LIMITED ||
+         (chain && code == nlopt::FAILURE);
 }
 
 struct Stationarity {
@@ -162,20 +245,50 @@ struct Stationarity {
   double relative_gradient = 0.0;  // gradient_norm · scale / max(value, 1/scale)
 };
 
-Stationarity measure(const MovableCoordinates& layout, const QuadratureRule& rule,
-                     ControlPoints points, const std::vector<double>& x, double scale) {
-  layout.scatter(x.data(), points);
-  ControlPoints gradient = ControlPoints::Zero(points.rows(), points.cols());
+// At x on the objective's rule; for a chain on the objective itself (slow segments on the fine
+// rule), so that the stationarity test judges the function that was minimized.
+Stationarity measure(const BezierVariables& variables, BendingObjective& objective,
+                     const std::vector<double>& x, double scale) {
+  const std::vector<ControlPoints> segments = variables.segmentsAt(x.data());
+  std::vector<ControlPoints> gradients(segments.size());
   Stationarity state;
-  state.value = bendingEnergyFixed(points, rule, &gradient);
-  std::vector<double> movable_gradient(static_cast<size_t>(layout.size()));
-  layout.gatherGradient(gradient, movable_gradient.data());
+  const long near_cusp = objective.near_cusp;
+  for (size_t s = 0; s < segments.size(); ++s) {
+    state.value += objective.chain
+                       ? objective.chainSegmentValue(segments[s], &gradients[s])
+                       : bendingEnergyFixed(segments[s], *objective.rule, &gradients[s]);
+  }
+  objective.near_cusp = near_cusp;  // counts the optimizer's evaluations only
+  std::vector<double> movable_gradient(static_cast<size_t>(variables.size()));
+  variables.gatherGradient(gradients, movable_gradient.data());
   double sum = 0.0;
   for (double g : movable_gradient) sum += g * g;
   state.gradient_norm = std::sqrt(sum);
   state.relative_gradient =
       state.gradient_norm * scale / std::max(std::abs(state.value), 1.0 / scale);
   return state;
+}
+
+// Σ_s ∫κ²ds by the adaptive quadrature (the harness's value), and on a fixed rule.
+double adaptiveBending(const std::vector<ControlPoints>& segments) {
+  double value = 0.0;
+  for (const ControlPoints& points : segments) value += bendingEnergy(BezierCurve(points)).value;
+  return value;
+}
+double fixedRuleBending(const std::vector<ControlPoints>& segments, const QuadratureRule& rule) {
+  double value = 0.0;
+  for (const ControlPoints& points : segments) value += bendingEnergyFixed(points, rule, nullptr);
+  return value;
+}
+// The objective's value at `segments` without a gradient (a chain: chainSegmentValue).
+double objectiveBending(const std::vector<ControlPoints>& segments, BendingObjective& objective) {
+  if (!objective.chain) return fixedRuleBending(segments, *objective.rule);
+  const long near_cusp = objective.near_cusp;
+  double value = 0.0;
+  for (const ControlPoints& points : segments)
+    value += objective.chainSegmentValue(points, nullptr);
+  objective.near_cusp = near_cusp;
+  return value;
 }
 
 // Runs NLopt once from `x` (true units); turns its exceptions into result codes. The caller
@@ -241,13 +354,15 @@ class ExactBendingSolver final : public Solver {
     SolverCapabilities can;
     can.minimizes =
         "the exact bending energy ∫κ² ds over the same movable control points as the composite "
-        "solver (NLopt, gradient-based by default)";
+        "solver (through waypoints: Σ over the segments, over the free points of its joint C2 "
+        "chain) (NLopt, gradient-based by default)";
     can.method = SolverCapabilities::Method::kIterative;
     can.thread_safe = true;  // NLopt keeps no global state for these algorithms
     can.planar = true;
     can.spatial = true;
     can.explicit_control_points = true;
     can.zero_curvature_ends = true;
+    can.waypoints = true;  // the composite joint solve's C2 chain (bezier_variables.hpp)
     return can;
   }
 
@@ -256,27 +371,25 @@ class ExactBendingSolver final : public Solver {
     const std::string& init = params.choice("init");
     CompositeWeights bending_weights;
     bending_weights.w = {0.0, 1.0, 0.0, 0.0};
-    auto bezier_or = startingTemplate(problem, init, bending_weights);
-    if (!bezier_or) return Result::failure(SolveStatus::kInvalidInput, bezier_or.error());
-    BezierTemplate bezier = std::move(bezier_or).value();
+    auto variables_or = startingVariables(problem, init, bending_weights);
+    if (!variables_or) return Result::failure(SolveStatus::kInvalidInput, variables_or.error());
+    const BezierVariables variables = std::move(variables_or).value();
 
-    const MovableCoordinates layout(bezier.degree(), bezier.dim(), bezier.movable);
     const QuadratureRule& rule = endGradedGaussLegendreRule();
     BendingObjective objective;
-    objective.layout = &layout;
+    objective.variables = &variables;
     objective.rule = &rule;
-    objective.points = bezier.points;
-    objective.gradient = ControlPoints::Zero(bezier.points.rows(), bezier.points.cols());
-    const double scale = fixedPointScale(bezier);
+    const double scale = variables.scale();
     objective.x_scale = scale;
+    objective.chain = variables.isChain();
     const QuadratureRule& fine_rule = gaussLegendreRule(kFineRulePoints, kFineRuleIntervals);
     objective.fine_rule = &fine_rule;
-    // Does the fixed rule integrate the curve at x as the adaptive metric does?
-    auto ruleResolves = [&](const QuadratureRule& fixed_rule, const std::vector<double>& at) {
-      ControlPoints p = bezier.points;
-      layout.scatter(at.data(), p);
-      const double adaptive = bendingEnergy(BezierCurve(p)).value;
-      return std::abs(bendingEnergyFixed(p, fixed_rule, nullptr) - adaptive) <=
+    // Does the fixed rule integrate the path at x as the adaptive metric does?
+    // (For a chain: does the objective, whose slow segments are on the fine rule?)
+    auto ruleResolves = [&](const std::vector<double>& at) {
+      const std::vector<ControlPoints> segments = variables.segmentsAt(at.data());
+      const double adaptive = adaptiveBending(segments);
+      return std::abs(objectiveBending(segments, objective) - adaptive) <=
              kRuleAgreement * std::max(adaptive, 1.0 / scale);
     };
 
@@ -288,12 +401,12 @@ class ExactBendingSolver final : public Solver {
     const double gradient_tolerance = params.real("gradient_tolerance");
     const long max_evaluations = params.integer("max_evaluations");
     const double max_time = params.real("max_time_s");
-    std::vector<double> x = layout.gather(bezier.points);
+    std::vector<double> x = variables.start();
     nlopt::result code = nlopt::SUCCESS;
     std::string library_error;
-    Stationarity state = measure(layout, rule, bezier.points, x, scale);
+    Stationarity state = measure(variables, objective, x, scale);
     int restarts = 0;
-    while (layout.size() > 0) {
+    while (variables.size() > 0) {
       const double elapsed =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       const long evaluations_left = max_evaluations - objective.evaluations;
@@ -309,33 +422,26 @@ class ExactBendingSolver final : public Solver {
       code = runNlopt(params, evaluations_left, max_time - elapsed, objective, x, library_error);
       // The best finite point seen (NLopt's own x may be a rejected trial after a throw).
       if (!objective.best_x.empty()) x = objective.best_x;
-      state = measure(layout, *objective.rule, bezier.points, x, scale);
-      if (isStall(code) && objective.rule != &fine_rule && !ruleResolves(*objective.rule, x)) {
+      state = measure(variables, objective, x, scale);
+      if (isStall(code, objective.chain) && objective.rule != &fine_rule && !ruleResolves(x)) {
         // The optimizer found a curve whose curvature spikes between the nodes (a near-cusp
         // the graded rule cannot see): continue on the fine rule, where the spike is visible.
         objective.rule = &fine_rule;
         objective.best_x.clear();
         objective.best_value = std::numeric_limits<double>::infinity();
-        state = measure(layout, *objective.rule, bezier.points, x, scale);
+        state = measure(variables, objective, x, scale);
         ++restarts;
         continue;
       }
-      if (!isStall(code) || state.relative_gradient <= gradient_tolerance) break;
+      if (!isStall(code, objective.chain) || state.relative_gradient <= gradient_tolerance) break;
       if (restarts == kMaxRestarts) break;
       ++restarts;
     }
-    const double adaptive_value = bendingEnergy(BezierCurve([&] {
-                                    ControlPoints p = bezier.points;
-                                    layout.scatter(x.data(), p);
-                                    return p;
-                                  }()))
-                                      .value;
+    const std::vector<ControlPoints> final_segments = variables.segmentsAt(x.data());
+    const double adaptive_value = adaptiveBending(final_segments);
 
     Result result;
-    ControlPoints final_points = bezier.points;
-    layout.scatter(x.data(), final_points);
-    result.path.dim = bezier.dim();
-    result.path.segments.push_back(BezierSegment{BezierCurve(final_points)});
+    result.path = chainPath(final_segments);
     result.summary.evaluations = objective.evaluations;
     result.summary.objective = state.value;
     // Every return below keeps this path: the best iterate, or the answer when ok.
@@ -347,6 +453,11 @@ class ExactBendingSolver final : public Solver {
     result.diagnostics.set("gradient_norm", state.gradient_norm);
     result.diagnostics.set("relative_gradient_norm", state.relative_gradient);
     result.diagnostics.set("init", init);
+    if (variables.isChain()) {
+      result.diagnostics.set("segments", static_cast<std::int64_t>(variables.segmentCount()));
+      result.diagnostics.set("movable_unknowns", static_cast<std::int64_t>(variables.size()));
+      result.diagnostics.set("far_trials", static_cast<std::int64_t>(objective.far_trials));
+    }
 
     const std::string facts =
         " (" + nloptResultName(code) + ", " + std::to_string(objective.evaluations) +
@@ -364,8 +475,9 @@ class ExactBendingSolver final : public Solver {
     if (objective.runaway) {
       result.status = SolveStatus::kNotConverged;
       result.message =
-          "no minimizer: ∫κ²ds keeps decreasing as the curve grows (a candidate reached " +
-          formatNumber(kRunawayExtent) +
+          "no minimizer: ∫κ²ds keeps decreasing as the curve grows (" +
+          (objective.chain ? "a descent step reached " + formatNumber(kRunawayBestExtent)
+                           : "a candidate reached " + formatNumber(kRunawayExtent)) +
           " fixed-point scales; ∫κ²ds scales like 1/size, its infimum here is not attained)" +
           facts + holds_iterate;
       return result;
@@ -380,13 +492,13 @@ class ExactBendingSolver final : public Solver {
           "): the curvature spikes between nodes" + facts + holds_iterate;
       return result;
     }
-    if (layout.size() == 0) {
+    if (variables.size() == 0) {
       result.status = SolveStatus::kOk;
       result.summary.path_kind = PathKind::kAnswer;
       result.message = "no movable control point: the curve is fixed";
       return result;
     }
-    if (isStall(code)) {
+    if (isStall(code, objective.chain)) {
       // Includes ROUNDOFF_LIMITED (rounding prevents progress, typically at the optimum to
       // machine precision): for every stop of this kind the gradient decides.
       if (state.relative_gradient <= gradient_tolerance) {

@@ -91,17 +91,21 @@ SegmentClosestPoint closestOnLine(const LineSegment& line, const Point& target) 
   return best;
 }
 
-// Parameters s ∈ [0, 1] where the arc's angle θ(s) = θ0 + s·w equals `angle` modulo 2π.
+// Parameters s ∈ [0, 1] where the arc's angle θ(s) = θ0 + s·w equals `angle` modulo 2π. The
+// offset of `angle` from θ0 is reduced to [0, 2π) first, in the sweep's direction: with a start
+// angle of any size (a finite yaw of 1e300 degrees is a valid pose) the turns are then counted
+// from 0 — counting them from (θ0 − angle)/2π made `k += 1` a no-op at that size, an endless loop
+// the fuzzer found. At most kMaxHelixTurns + 2 parameters (a flat arc's later turns revisit the
+// same points; a helix beyond that many turns is refused by its caller).
 void parametersAtAngle(const ArcSegment& arc, double angle, std::vector<double>& out) {
   const double w = arc.sweep;
-  if (w == 0.0) return;
-  const double lo = std::min(arc.start_angle, arc.start_angle + w);
-  const double hi = std::max(arc.start_angle, arc.start_angle + w);
-  const double first = std::ceil((lo - angle) / kTwoPi);
-  const double last = std::floor((hi - angle) / kTwoPi);
-  for (double k = first; k <= last; k += 1.0) {
-    const double s = (angle + k * kTwoPi - arc.start_angle) / w;
-    out.push_back(std::clamp(s, 0.0, 1.0));
+  if (w == 0.0 || !std::isfinite(w)) return;
+  double offset = std::fmod(std::copysign(1.0, w) * (angle - arc.start_angle), kTwoPi);
+  if (offset < 0.0) offset += kTwoPi;
+  for (int k = 0; k <= kMaxHelixTurns + 1; ++k) {
+    const double s = (offset + k * kTwoPi) / std::abs(w);
+    if (!(s <= 1.0)) break;
+    out.push_back(s);
   }
 }
 

@@ -280,7 +280,10 @@ struct BoundaryOptimum {
 // the constrained minimum is the minimum over the ray angle θ of L at the first feasible point
 // (found by a scan in steps of 0.02 m, then bisection). θ on 180 values, then golden section.
 BoundaryOptimum shortestWithBound(double kappa) {
-  const auto [px, py, overall] = shortestOverall();
+  const auto [opt_x, opt_y, overall] = shortestOverall();
+  // Plain copies: lambdas cannot capture structured bindings before C++20's P1091 (clang 14).
+  const double px = opt_x;
+  const double py = opt_y;
   if (quarticWith(px, py).kappaMax(1000) <= kappa) return {overall, px, py};
   // First feasible point on the ray at θ; the scan starts at `from` (stepping back first while
   // that is feasible): neighbouring angles reuse the previous radius.

@@ -252,7 +252,7 @@ TEST_F(RunnerTest, AMetricThatCannotBeResolvedGivesInaccurateMetricWithTheValues
     ASSERT_TRUE(registry_
                     .add(std::make_unique<TestSolver>(
                         name,
-                        [cubic, delta](const Problem&, const ParamValues&) {
+                        [cubic, delta = delta](const Problem&, const ParamValues&) {
                           return okResult(Path{2, {BezierSegment{BezierCurve(cubic(delta))}}});
                         }))
                     .ok());

@@ -153,6 +153,33 @@ TEST(Clearance, FlatArcsHaveClosedForms) {
               std::hypot(3.0 * std::sqrt(2.0) - 2.0, 4.0), 1e-14);
 }
 
+// Fuzzer finding (tests/fuzz/dubins_solver_fuzz): a Dubins path from a pose with a finite but
+// huge yaw has arcs with a start angle of that size, and the closest-point search looped forever
+// (its turn counter started near 1e298, where k += 1 changes nothing). Any start angle must give
+// the brute-force answer, and an arc whose start angle is a multiple of 2π away from another's is
+// the same arc to the precision the angle carries.
+TEST(Clearance, ArcsWithHugeStartAnglesAreSearchedInBoundedTime) {
+  for (const double start : {1e300, -3e200, 1e17, 12345.678}) {
+    for (const double sweep : {kPi / 3, -2.5, 7.0}) {
+      const Segment arc = ArcSegment{point(1, -1), 2.0, start, sweep, 0.0};
+      for (const Point& target : {point(4, 1), point(0.5, -0.5), point(-3, 2)}) {
+        const SegmentClosestPoint got = closestPointOnSegment(arc, target);
+        const testing::BruteForceClosest expected = testing::bruteForceClosest(arc, target);
+        EXPECT_NEAR(got.distance, expected.distance, 1e-9)
+            << "start " << start << ", sweep " << sweep;
+      }
+    }
+  }
+  // Where the angle is still precise: 1000 turns away from angle 0.3, the same closest point.
+  const double turns = 2.0 * kPi * 1000.0;
+  const Segment near = ArcSegment{point(0, 0), 2.0, 0.3, 1.0, 0.0};
+  const Segment far = ArcSegment{point(0, 0), 2.0, 0.3 + turns, 1.0, 0.0};
+  const SegmentClosestPoint a = closestPointOnSegment(near, point(3, 3));
+  const SegmentClosestPoint b = closestPointOnSegment(far, point(3, 3));
+  EXPECT_NEAR(a.distance, b.distance, 1e-11);
+  EXPECT_NEAR(a.parameter, b.parameter, 1e-9);
+}
+
 TEST(Clearance, TangentObstaclesHaveClearanceZero) {
   // Circle of radius 1 at (2, 1) touches the line y = 0 at (2, 0).
   const std::vector<Obstacle> touching{{point(2, 1), 1.0}};

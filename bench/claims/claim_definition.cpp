@@ -95,6 +95,29 @@ Expected<double> numberInRange(const JsonCursor& value, double low, double high,
   return *number;
 }
 
+Expected<RowPairing> parsePairing(const JsonCursor& object) {
+  constexpr std::string_view kRule =
+      "must be {\"a_metric\": column, \"b_param\": name} or {\"a_param\": name, \"b_metric\": "
+      "column}";
+  if (!object.isObject()) return object.error(kRule);
+  if (auto status = object.checkKeys({"a_metric", "b_param", "a_param", "b_metric"}); !status) {
+    return Error{status.error()};
+  }
+  RowPairing pairing;
+  pairing.param_on_a = !object.member("a_param").missing();
+  const JsonCursor param = object.member(pairing.param_on_a ? "a_param" : "b_param");
+  const JsonCursor metric = object.member(pairing.param_on_a ? "b_metric" : "a_metric");
+  if (param.missing() || metric.missing() ||
+      !object.member(pairing.param_on_a ? "a_metric" : "b_param").missing()) {
+    return object.error(kRule);
+  }
+  auto name = param.string("must be a parameter name");
+  if (!name || name->empty()) return param.error("must be a parameter name");
+  pairing.param = *name;
+  if (auto status = checkMetric(metric, pairing.metric); !status) return Error{status.error()};
+  return pairing;
+}
+
 constexpr std::string_view kKindRule =
     "must be \"compare\", \"ratio\", \"maximum_near_end\" or \"shape_sensitivity\"";
 
@@ -109,9 +132,14 @@ Expected<ClaimPredicate> parsePredicate(const JsonCursor& object) {
     const bool compare = *kind == "compare";
     predicate.kind = compare ? PredicateKind::kCompare : PredicateKind::kRatio;
     if (auto status = object.checkKeys(
-            {"kind", "metric", "a", "b", "relation", compare ? "tolerance" : "bound"});
+            {"kind", "metric", "a", "b", "relation", compare ? "tolerance" : "bound", "pair"});
         !status) {
       return Error{status.error()};
+    }
+    if (const JsonCursor pair = object.member("pair"); !pair.missing()) {
+      auto pairing = parsePairing(pair);
+      if (!pairing) return Error{pairing.error()};
+      predicate.pair = *pairing;
     }
     if (auto status = checkMetric(object.member("metric"), predicate.metric); !status) {
       return Error{status.error()};

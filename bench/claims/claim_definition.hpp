@@ -20,6 +20,14 @@
 // {"above": x} (> x) or {"below": x} (< x); params it does not name are free. It can also name the
 // table row label the result came from ("setting").
 //
+// A compare or ratio predicate may pair its rows ("pair"): {"a_metric": M, "b_param": P} (or
+// {"a_param": P, "b_metric": M}) keeps only the pairs where the parameter P of the b row (a row)
+// equals the metric M of the other row to a relative 1e-9; the rows a table derives from another
+// row's result (data/tables: "kappa_max" from "max_curvature", transform identity) are so paired
+// with the row they came from. The parameter is written in round-trip form, so in practice the
+// two are equal exactly. Rows that pair with nothing are not pairs at all (neither counted nor
+// skipped).
+//
 // A claim with "needs" is not evaluated (its data does not exist yet): the report shows "not
 // evaluated: needs ..." and never counts it as holding.
 #pragma once
@@ -47,6 +55,13 @@ struct RowSelector {
   std::string setting;  // "" = any; else the row's setting (table row label) must equal it
 };
 
+/// Pairing of a compare/ratio predicate's rows by a derived parameter (see above).
+struct RowPairing {
+  std::string param;        // parameter name, e.g. "kappa_max"
+  bool param_on_a = false;  // the parameter is on the a row (else on the b row)
+  std::string metric;       // numeric result column of the other row, e.g. "max_curvature"
+};
+
 enum class PredicateKind { kCompare, kRatio, kMaximumNearEnd, kShapeSensitivity };
 
 struct ClaimPredicate {
@@ -57,6 +72,7 @@ struct ClaimPredicate {
   double tolerance = 0;  // compare: relative tolerance, >= 0
   double bound = 0;      // ratio: the bound, > 0 (within: >= 0)
   double within = 0;     // maximum_near_end: distance to an end in parameter units, in [0, 0.5]
+  std::optional<RowPairing> pair;  // compare, ratio: only the pairs it allows count
 };
 
 struct ClaimDefinition {

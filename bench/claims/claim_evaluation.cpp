@@ -79,6 +79,24 @@ bool compareHolds(const std::string& relation, double a, double b, double tolera
   return relation == "less" ? a < b - margin : a > b + margin;
 }
 
+// Whether (a, b) is a pair under the predicate's pairing: the parameter on one row equals the
+// metric of the other (relative 1e-9; a derived parameter is that metric written in round-trip
+// form). No pairing: every pair is one.
+bool paired(const ClaimPredicate& predicate, const ResultRow& a, const ResultRow& b) {
+  if (!predicate.pair) return true;
+  const RowPairing& pairing = *predicate.pair;
+  const ResultRow& with_param = pairing.param_on_a ? a : b;
+  const ResultRow& with_metric = pairing.param_on_a ? b : a;
+  const auto params = parseParams(with_param.params);
+  if (!params) return false;
+  const auto it = params->find(pairing.param);
+  if (it == params->end()) return false;
+  const double* param = std::get_if<double>(&it->second);
+  const auto metric = resultNumber(with_metric, pairing.metric);
+  if (!param || !metric || !std::isfinite(*param) || !std::isfinite(*metric)) return false;
+  return std::abs(*param - *metric) <= 1e-9 * std::max(std::abs(*param), std::abs(*metric));
+}
+
 PredicateResult evaluatePairs(const ClaimPredicate& predicate,
                               const std::vector<const ResultRow*>& rows) {
   const auto as = matching(predicate.a, rows);
@@ -89,7 +107,7 @@ PredicateResult evaluatePairs(const ClaimPredicate& predicate,
   int skipped = 0;
   for (const ResultRow* a : as) {
     for (const ResultRow* b : bs) {
-      if (a == b) continue;
+      if (a == b || !paired(predicate, *a, *b)) continue;
       const auto va = okValue(*a, predicate.metric);
       const auto vb = okValue(*b, predicate.metric);
       const bool ratio = predicate.kind == PredicateKind::kRatio;
@@ -122,6 +140,13 @@ PredicateResult evaluatePairs(const ClaimPredicate& predicate,
       outcome.text += outcome.holds ? " (holds)" : " (fails)";
       outcomes.push_back(std::move(outcome));
     }
+  }
+  if (predicate.pair && outcomes.empty() && skipped == 0) {
+    return {ClaimVerdict::kNotApplicable,
+            fmt::format("{}: no row {} whose {} equals the {} of a row {}", predicate.metric,
+                        selectorText(predicate.pair->param_on_a ? predicate.a : predicate.b),
+                        predicate.pair->param, predicate.pair->metric,
+                        selectorText(predicate.pair->param_on_a ? predicate.b : predicate.a))};
   }
   return conclude(std::move(outcomes), skipped, predicate.metric);
 }

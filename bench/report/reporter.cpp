@@ -11,6 +11,7 @@
 #include "bench/io/csv.hpp"
 #include "bench/io/median.hpp"
 #include "bench/report/claims_section.hpp"
+#include "bench/report/distance_table.hpp"
 #include "bench/report/report_text.hpp"
 #include "bench/report/scenario_section.hpp"
 #include "bench/report/section6_report.hpp"
@@ -254,7 +255,8 @@ std::optional<double> settingNumber(const ResultRow* row, const std::string& nam
 }
 
 // The sweep's solver is the one of its first row (the table definition's data, not a name here);
-// its rows are joined by the trade-off line, every other row is a single point.
+// its rows are joined by the trade-off line; rows with a "series" are drawn as that series' line
+// (in the order of their κmax), every other row is a single point.
 void writeSweep(const TableDefinition& table, const std::vector<std::string>& scenarios,
                 const ResultSet& results, bool with_figures, Output& output, std::string& md) {
   const std::string swept = table.rows.empty() ? std::string() : table.rows.front().solver;
@@ -275,10 +277,11 @@ void writeSweep(const TableDefinition& table, const std::vector<std::string>& sc
     }
     md += " status |\n" + rule + "---|\n";
     std::vector<TradeoffPoint> sweep, others;
+    std::vector<TradeoffSeries> series;
     for (std::size_t i = 0; i < table.rows.size(); ++i) {
       const auto& row = table.rows[i];
       const ResultRow* result = found[i];
-      const bool composite = row.solver == swept;
+      const bool composite = row.solver == swept && row.series.empty();
       const auto w1 = settingNumber(result, "w1");
       const auto w2 = settingNumber(result, "w2");
       md += fmt::format("| {} | {} | {} | {} |", markdownCell(row.label), row.solver,
@@ -303,16 +306,26 @@ void writeSweep(const TableDefinition& table, const std::vector<std::string>& sc
       const auto length = isOk(result) ? resultNumber(*result, "length") : std::nullopt;
       const auto max_curvature =
           isOk(result) ? resultNumber(*result, "max_curvature") : std::nullopt;
-      if (length && max_curvature) {
-        (composite ? sweep : others).push_back({row.label, *max_curvature, *length});
+      if (!length || !max_curvature) continue;
+      const TradeoffPoint point{row.label, *max_curvature, *length};
+      if (!row.series.empty()) {
+        auto line = std::find_if(series.begin(), series.end(),
+                                 [&](const TradeoffSeries& s) { return s.label == row.series; });
+        if (line == series.end()) {
+          series.push_back(TradeoffSeries{row.series, {}});
+          line = series.end() - 1;
+        }
+        line->points.push_back(point);
+      } else {
+        (composite ? sweep : others).push_back(point);
       }
     }
     md += "\n";
-    if (with_figures && (!sweep.empty() || !others.empty())) {
+    if (with_figures && (!sweep.empty() || !others.empty() || !series.empty())) {
       const std::string stem = fileStem(table.id + "-" + scenario);
-      output.add(
-          "figures/" + stem + "-tradeoff.svg",
-          tradeoffFigure(scenario + ": length vs max curvature across weights", sweep, others));
+      output.add("figures/" + stem + "-tradeoff.svg",
+                 tradeoffFigure(scenario + ": length vs max curvature across weights", sweep,
+                                others, series));
       md += fmt::format("![{0} trade-off](figures/{0}-tradeoff.svg)\n\n", stem);
     }
   }
@@ -492,8 +505,8 @@ void writeFailures(const ResultSet& results, Output& output, std::string& md) {
   output.add("failures.csv", csv);
 }
 
-// The tables (kind "table" or "sweep") whose scenarios are in the results, each with the ones
-// that are; the others are named in `left_out` with the reason.
+// The tables (kind "table", "sweep" or "distance") whose scenarios are in the results, each with
+// the ones that are; the others are named in `left_out` with the reason.
 struct PresentTable {
   const TableDefinition* table;
   std::vector<std::string> scenarios;
@@ -570,6 +583,7 @@ std::vector<OutputFile> renderReport(const ResultSet& results,
   std::vector<std::string> left_out;
   const auto paper_tables = presentTables(tables, "table", corpus, left_out);
   const auto sweeps = presentTables(tables, "sweep", corpus, left_out);
+  const auto distances = presentTables(tables, "distance", corpus, left_out);
   const bool table_figures = options.figures != ReportOptions::Figures::kNone;
   // The paper's section 6 and the claims: rendered first, so the index knows whether they exist.
   std::vector<std::pair<std::filesystem::path, std::string>> section6_files;
@@ -593,6 +607,7 @@ std::vector<OutputFile> renderReport(const ResultSet& results,
   if (!paper_tables.empty()) md += "- [Tables of the paper](#paper-tables)\n";
   if (solvers.size() > 1) md += "- [Paired comparison](#paired)\n";
   if (!sweeps.empty()) md += "- [Weight sweep](#sweep)\n";
+  if (!distances.empty()) md += "- [Distance to the frontier](#distance)\n";
   if (!section6.empty()) md += "- [Section 6: waypoints, obstacles, RRT*](#section6)\n";
   if (!claims_section.markdown.empty()) md += "- [The paper's claims](#claims)\n";
   md += "- [Failure rows](#failures)\n\n";
@@ -629,6 +644,16 @@ std::vector<OutputFile> renderReport(const ResultSet& results,
     md += "<a id=\"sweep\"></a>\n\n## Weight sweep\n\n";
     for (const auto& [table, scenarios] : sweeps) {
       writeSweep(*table, scenarios, results, table_figures, output, md);
+    }
+  }
+  if (!distances.empty()) {
+    md += "<a id=\"distance\"></a>\n\n## Distance to the frontier\n\n";
+    md +=
+        "Excess length = 100 (L / L_over − 1) % of a row's curve over another row's on the same "
+        "scenario (both ok). Tables of kind \"distance\" (data/tables) say which rows are "
+        "measured over which.\n\n";
+    for (const auto& [table, scenarios] : distances) {
+      writeDistanceTable(*table, scenarios, results.rows, output.files, md);
     }
   }
   if (!section6.empty()) md += "<a id=\"section6\"></a>\n\n" + section6;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace smoothbench {
 namespace {
@@ -344,7 +345,8 @@ std::string curvatureProfileFigure(const std::string& title,
 }
 
 std::string tradeoffFigure(const std::string& title, const std::vector<TradeoffPoint>& sweep,
-                           const std::vector<TradeoffPoint>& others) {
+                           const std::vector<TradeoffPoint>& others,
+                           const std::vector<TradeoffSeries>& series) {
   SvgFigure figure(title, "max curvature κmax (1/m)", "length L (m)");
   Range xr, yr;
   for (const auto& p : sweep) xr.add(p.max_curvature), yr.add(p.length);
@@ -358,6 +360,25 @@ std::string tradeoffFigure(const std::string& title, const std::vector<TradeoffP
       p.max_curvature = off_scale;
     }
     xr.add(p.max_curvature), yr.add(p.length);
+  }
+  std::vector<std::vector<PlotPoint>> lines;
+  std::vector<std::size_t> left_out;
+  for (const auto& s : series) {
+    std::vector<TradeoffPoint> points = s.points;
+    std::sort(points.begin(), points.end(), [](const TradeoffPoint& a, const TradeoffPoint& b) {
+      return std::tie(a.max_curvature, a.length) < std::tie(b.max_curvature, b.length);
+    });
+    lines.emplace_back();
+    left_out.push_back(0);
+    for (const auto& p : points) {
+      if (!std::isfinite(p.max_curvature) || !std::isfinite(p.length) ||
+          p.max_curvature > off_scale) {
+        ++left_out.back();
+        continue;
+      }
+      lines.back().push_back({p.max_curvature, p.length});
+      xr.add(p.max_curvature), yr.add(p.length);
+    }
   }
   padded(xr, 0.06);
   padded(yr, 0.06);
@@ -374,6 +395,17 @@ std::string tradeoffFigure(const std::string& title, const std::vector<TradeoffP
     const std::string& color = plotColor(k + 1);
     figure.addMarker({shown[k].max_curvature, shown[k].length}, color, shapes[k % 3]);
     figure.addLegendEntry(shown[k].label, color, true, shapes[k % 3]);
+  }
+  for (std::size_t j = 0; j < series.size(); ++j) {
+    const std::string& color = plotColor(shown.size() + 1 + j);
+    figure.addPolyline(lines[j], color, 1.5, true);
+    for (const auto& p : lines[j]) figure.addMarker(p, color, "diamond");
+    std::string label = series[j].label;
+    if (left_out[j] > 0) {
+      label += fmt::format(" ({} point{} beyond κmax {:.3g} not drawn)", left_out[j],
+                           left_out[j] == 1 ? "" : "s", off_scale);
+    }
+    figure.addLegendEntry(label, color, true, "diamond");
   }
   return figure.render();
 }

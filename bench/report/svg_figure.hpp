@@ -8,7 +8,8 @@
 //    segment's control polygon (dashed) and a curvature comb (normals scaled by κ).
 //  - curvatureProfileFigure: κ(s) against arc length s, one line per path.
 //  - tradeoffFigure: length against max curvature for a weight sweep (a line through the sweep
-//    points) with other solvers as single points.
+//    points) with other solvers as single points and series (e.g. the length–curvature frontier
+//    traced by a sweep of the bound K) as dashed lines.
 #pragma once
 
 #include <string>
@@ -79,9 +80,18 @@ struct TradeoffPoint {
   double max_curvature = 0.0;
   double length = 0.0;
 };
-/// sweep: the composite points in sweep order (joined by a line); others: single markers.
+/// A named line of points drawn in κmax order (the caller's order does not matter).
+struct TradeoffSeries {
+  std::string label;
+  std::vector<TradeoffPoint> points;
+};
+/// sweep: the composite points in sweep order (joined by a line); others: single markers;
+/// series: dashed lines through their points sorted by max curvature (ties by length). Points of
+/// a series beyond the figure's off-scale limit (3 × the sweep's largest κmax) are left out of
+/// its line, and its legend entry says how many.
 std::string tradeoffFigure(const std::string& title, const std::vector<TradeoffPoint>& sweep,
-                           const std::vector<TradeoffPoint>& others);
+                           const std::vector<TradeoffPoint>& others,
+                           const std::vector<TradeoffSeries>& series = {});
 
 /// Samples of a path: position (x and the coordinate `vertical_axis`: 1 = y, 2 = z of a 3D path),
 /// arc length from the start, curvature and unit normal in that plane, `per_segment` + 1 samples

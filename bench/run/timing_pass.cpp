@@ -252,6 +252,7 @@ void runTimingPass(WorkList& work, const RunOptions& options, const RunProgress&
   std::vector<TimedRow> rows;
   for (auto& item : work.items) {
     if (item.dropped || !item.row || !item.values || item.row->status != "ok") continue;
+    if (!item.timed) continue;                // a table row kept for its metrics only
     if (item.row->repetitions > 0) continue;  // timed before (a resumed run)
     TimedRow row;
     row.item = &item;

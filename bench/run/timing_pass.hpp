@@ -1,8 +1,8 @@
 // The timing pass: after the quality pass, on one thread with nothing else running, every row
-// whose status is ok is timed around Solver::solve() alone (problem loading, parameter checks and
-// metrics are outside), as kTimingMethod says. The rows are interleaved, so that the times of
-// different rows (the report's speed-up ratios) are taken over the same minutes of a drifting
-// machine, not minutes apart.
+// whose status is ok (and whose work item is timed: not a table row with "timed": false) is timed
+// around Solver::solve() alone (problem loading, parameter checks and metrics are outside), as
+// kTimingMethod says. The rows are interleaved, so that the times of different rows (the report's
+// speed-up ratios) are taken over the same minutes of a drifting machine, not minutes apart.
 #pragma once
 
 #include <string_view>

@@ -201,6 +201,7 @@ Expected<WorkList> buildWorkList(const SolverRegistry& registry,
         item.level = plan.level[r];
         item.label = table.id + ":" + row.label;
         item.setting = row.params;  // a table is a fixed experiment: --set does not touch it
+        item.timed = row.timed;
         if (!row.derived.empty()) {
           item.table = &table;
           item.table_row = &row;

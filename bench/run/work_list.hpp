@@ -36,6 +36,9 @@ struct WorkItem {
   const TableDefinition* table = nullptr;  // derived rows only
   const TableRowDefinition* table_row = nullptr;
   bool dropped = false;  // a duplicate of an earlier item: gives no row
+  /// False for a table row with "timed": false: the timing pass leaves its row untimed (of
+  /// identical items the first one's flag counts, since it is the one that gives the row).
+  bool timed = true;
   /// The row, once the item has run (or could not: an unresolved derived setting).
   std::optional<ResultRow> row;
   /// The resolved parameters the row was solved with (what the timing pass reuses).

@@ -66,7 +66,9 @@ Expected<DerivedParam> parseDerived(const JsonCursor& object) {
 
 Expected<TableRowDefinition> parseRow(const JsonCursor& object) {
   if (!object.isObject()) return object.error("must be an object");
-  if (auto status = object.checkKeys({"label", "solver", "params", "paper"}); !status) {
+  if (auto status = object.checkKeys(
+          {"label", "solver", "params", "paper", "series", "timed", "excess_over"});
+      !status) {
     return Error{status.error()};
   }
   TableRowDefinition row;
@@ -96,6 +98,20 @@ Expected<TableRowDefinition> parseRow(const JsonCursor& object) {
         return param.error("must be a number, a string, or a derived-parameter object");
       }
     }
+  }
+
+  auto series = readString(object.member("series"), false);
+  if (!series) return Error{series.error()};
+  row.series = *series;
+  if (const JsonCursor timed = object.member("timed"); !timed.missing()) {
+    auto value = timed.boolean();
+    if (!value) return Error{value.error()};
+    row.timed = *value;
+  }
+  if (const JsonCursor excess = object.member("excess_over"); !excess.missing()) {
+    auto labels = readStringList(excess);
+    if (!labels) return Error{labels.error()};
+    row.excess_over = *labels;
   }
 
   if (const JsonCursor paper = object.member("paper"); !paper.missing()) {
@@ -243,8 +259,8 @@ Expected<TableDefinition> parseTableDefinition(std::string_view json_text,
   auto kind = readString(root.member("kind"), false);
   if (!kind) return Error{kind.error()};
   table.kind = kind->empty() ? "table" : *kind;
-  if (table.kind != "table" && table.kind != "sweep") {
-    return root.member("kind").error("must be \"table\" or \"sweep\"");
+  if (table.kind != "table" && table.kind != "sweep" && table.kind != "distance") {
+    return root.member("kind").error("must be \"table\", \"sweep\" or \"distance\"");
   }
   for (auto [key, target] :
        {std::pair{"title", &table.title}, std::pair{"paper_reference", &table.paper_reference},
@@ -288,6 +304,20 @@ Expected<TableDefinition> parseTableDefinition(std::string_view json_text,
       }
     }
     table.rows.push_back(std::move(*row));
+  }
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const auto& row = table.rows[i];
+    for (std::size_t k = 0; k < row.excess_over.size(); ++k) {
+      const JsonCursor field = rows.element(i).member("excess_over").element(k);
+      if (table.kind != "distance") {
+        return field.error("is for tables of kind \"distance\" only");
+      }
+      if (row.excess_over[k] == row.label) {
+        return field.error("a row cannot be measured over itself");
+      }
+      if (!findRow(table, row.excess_over[k]))
+        return field.error("no row of this table has that label");
+    }
   }
   return table;
 }

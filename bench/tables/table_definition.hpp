@@ -4,7 +4,8 @@
 //
 // {
 //   "id": "table1",                       // unique, [a-z0-9-]
-//   "kind": "table",                      // "table" (default) or "sweep" (weight sweep figure)
+//   "kind": "table",                      // "table" (default), "sweep" (weight sweep figure) or
+//                                         // "distance" (length excess of rows over other rows)
 //   "title": "Table 1. ...",
 //   "paper_reference": "Cao et al. 2025, Table 1 (Example 4, Fig. 5)",
 //   "notes": "free text shown under the table (e.g. which turning radius Dubins uses)",
@@ -22,6 +23,14 @@
 //
 // A parameter given as an object is derived per scenario from another row's result in the same
 // table (transform "identity" or "reciprocal"); the runner runs rows in dependency order.
+//
+// Optional row fields (data/README.md, "Tables"):
+//   "series": "frontier"   sweep: rows of one series are drawn as one line in the trade-off figure,
+//                          ordered by their max curvature (the frontier traced by a sweep of K);
+//   "timed": false         the row is solved and measured but not timed (its timing columns stay
+//                          empty): rows that exist for their metrics, not their solve time;
+//   "excess_over": [..]    distance: labels of other rows of the table; the report gives this
+//                          row's length excess over each, 100 (L_row / L_other − 1) %.
 #pragma once
 
 #include <filesystem>
@@ -49,6 +58,9 @@ struct TableRowDefinition {
   ParamSettings params;                         // fixed parameter values
   std::map<std::string, DerivedParam> derived;  // parameters taken from another row's result
   std::map<std::string, double> paper;          // the paper's values by column name ("time_s" too)
+  std::string series;                           // "" = none; sweep: rows of one series form a line
+  bool timed = true;                            // false: not timed by the run's timing pass
+  std::vector<std::string> excess_over;  // distance: labels of the rows this one is measured over
 };
 
 struct TableDefinition {
@@ -70,7 +82,8 @@ Expected<TableDefinition> parseTableDefinition(std::string_view json_text,
 Expected<std::vector<TableDefinition>> loadTableDefinitions(const std::filesystem::path& directory);
 
 /// Checks solvers exist, fixed params resolve against their specs, derived params name an
-/// earlier-runnable row of the same table (no cycles), and scenarios exist in `scenario_names`.
+/// earlier-runnable row of the same table (no cycles), excess_over names other rows of the
+/// table, and scenarios exist in `scenario_names`.
 Status validateTableDefinition(const TableDefinition& table, const SolverRegistry& registry,
                                const std::vector<std::string>& scenario_names);
 

@@ -108,7 +108,8 @@ Expected<RowPairing> parsePairing(const JsonCursor& object) {
   const JsonCursor param = object.member(pairing.param_on_a ? "a_param" : "b_param");
   const JsonCursor metric = object.member(pairing.param_on_a ? "b_metric" : "a_metric");
   if (param.missing() || metric.missing() ||
-      !object.member(pairing.param_on_a ? "a_metric" : "b_param").missing()) {
+      !object.member(pairing.param_on_a ? "a_metric" : "b_metric").missing() ||
+      !object.member(pairing.param_on_a ? "b_param" : "a_param").missing()) {
     return object.error(kRule);
   }
   auto name = param.string("must be a parameter name");

@@ -330,7 +330,7 @@ TEST(BoundedCurvature, FixedEndCurvatureAboveTheBoundIsInfeasible) {
   // Explicit polygon with p0, p1, p2 fixed: κ(0) = (n−1)/n · |Δp0 × Δp1| / |Δp0|³, here
   // (5/6) · |(1,0) × (1,1)| / 1 = 5/6, whatever the movable points do.
   Problem problem = testing::poseProblem("fixed-start", 6, point(0, 0), 0, 0, point(6, 2), 0, 0);
-  problem.control_points = {point(0, 0),  point(1, 0), point(2, 1), std::nullopt,
+  problem.control_points = {point(0, 0), point(1, 0), point(2, 1), std::nullopt,
                             std::nullopt, point(5, 2), point(6, 2)};
   const Result infeasible = solveBounded(problem, 0.8);
   EXPECT_EQ(infeasible.status, SolveStatus::kInfeasible) << infeasible.message;

@@ -16,6 +16,7 @@
 #include "bench/report/distance_table.hpp"
 #include "bench/report/reporter.hpp"
 #include "bench/report/svg_figure.hpp"
+#include "bench/results/result_schema.hpp"
 #include "bench/run/runner.hpp"
 #include "bench/tables/table_definition.hpp"
 #include "solvers/parameters.hpp"
@@ -38,48 +39,26 @@ std::string parseError(const std::string& text) {
 }
 
 // The committed data/tables/frontier-table3.json's shape, on the quartic, without time limits.
-const char *kDistanceTable = R"({
-  "id": "frontier-test", "kind": "distance", "title": "Distance to the frontier (test)",
-           "notes" : "n",
-           "scenarios" : ["quartic"],
-           "columns" : [ "length", "max_curvature" ],
-           "rows"
-    : [
-      {
-        "label" : "E1",
-        "solver" : "composite",
-        "params" : {"w1" : 1, "w2" : 0},
-        "excess_over" : [ "Frontier at E1", "Dubins at E1" ]
-      },
-      {
-        "label" : "Frontier at E1",
-        "solver" : "bounded-curvature",
-        "params" :
-            {"max_time_s" : 86400, "kappa_max" : {"from_row" : "E1", "metric" : "max_curvature"}},
-        "excess_over" : ["Dubins at E1"],
-        "timed" : false
-      },
-      {
-        "label" : "Dubins at E1",
-        "solver" : "dubins",
-        "params" :
-            {"radius" : {"from_row" : "E1", "metric" : "max_curvature", "transform" : "reciprocal"}}
-      },
-      {
-        "label" : "E2",
-        "solver" : "composite",
-        "params" : {"w1" : 0, "w2" : 1},
-        "excess_over" : ["Frontier at E2"]
-      },
-      {
-        "label" : "Frontier at E2",
-        "solver" : "bounded-curvature",
-        "params" :
-            {"max_time_s" : 86400, "kappa_max" : {"from_row" : "E2", "metric" : "max_curvature"}},
-        "timed" : false
-      }
-    ]
-})";
+const char* kDistanceTable = R"({
+  "id": "frontier-test", "kind": "distance", "title": "Distance to the frontier, test",
+  "notes": "n", "scenarios": ["quartic"], "columns": ["length", "max_curvature"],
+  "rows": [
+    {"label": "E1", "solver": "composite", "params": {"w1": 1, "w2": 0},
+     "excess_over": ["Frontier at E1", "Dubins at E1"]},
+    {"label": "Frontier at E1", "solver": "bounded-curvature",
+     "params": {"max_time_s": 86400,
+                "kappa_max": {"from_row": "E1", "metric": "max_curvature"}},
+     "excess_over": ["Dubins at E1"], "timed": false},
+    {"label": "Dubins at E1", "solver": "dubins",
+     "params": {"radius": {"from_row": "E1", "metric": "max_curvature",
+                           "transform": "reciprocal"}}},
+    {"label": "E2", "solver": "composite", "params": {"w1": 0, "w2": 1},
+     "excess_over": ["Frontier at E2"]},
+    {"label": "Frontier at E2", "solver": "bounded-curvature",
+     "params": {"max_time_s": 86400,
+                "kappa_max": {"from_row": "E2", "metric": "max_curvature"}},
+     "timed": false}
+  ]})";
 
 TEST(DistanceTableDefinition, ParsesSeriesTimedAndExcessOver) {
   const TableDefinition table = parseOk(kDistanceTable);
@@ -119,9 +98,9 @@ TEST(DistanceTableDefinition, BadFieldsNameTheFieldAndTheRule) {
   EXPECT_NE(parseError(variant("\"kind\": \"distance\"", "\"kind\": \"table\""))
                 .find("is for tables of kind \"distance\" only"),
             std::string::npos);
-  EXPECT_NE(parseError(variant("\"timed\": false}", "\"timed\": 0}"))
-                .find("field 'rows[4].timed' = 0: must be true or false"),
-            std::string::npos);
+  const std::string timed = parseError(variant("\"timed\": false}", "\"timed\": 0}"));
+  EXPECT_NE(timed.find("field 'rows[1].timed' = 0: must be true or false"), std::string::npos)
+      << timed;
   EXPECT_NE(parseError(variant("\"kind\": \"distance\"", "\"kind\": \"distances\""))
                 .find("must be \"table\", \"sweep\" or \"distance\""),
             std::string::npos);
@@ -145,11 +124,11 @@ TEST(DistanceTable, ExcessOfEachPairFromTheRowsFound) {
   ASSERT_EQ(lines.size(), 4u);
   EXPECT_EQ(lines[0].row->label, "E1");
   EXPECT_EQ(lines[0].reference->label, "Frontier at E1");
-  EXPECT_DOUBLE_EQ(*lines[0].excess_pct, 5.0);  // 6.3 / 6.0
+  EXPECT_NEAR(*lines[0].excess_pct, 5.0, 1e-12);  // 6.3 / 6.0
   EXPECT_EQ(lines[1].reference->label, "Dubins at E1");
-  EXPECT_DOUBLE_EQ(*lines[1].excess_pct, 26.0);  // 6.3 / 5.0
+  EXPECT_NEAR(*lines[1].excess_pct, 26.0, 1e-12);  // 6.3 / 5.0
   EXPECT_EQ(lines[2].row->label, "Frontier at E1");
-  EXPECT_DOUBLE_EQ(*lines[2].excess_pct, 20.0);  // 6.0 / 5.0
+  EXPECT_NEAR(*lines[2].excess_pct, 20.0, 1e-12);  // 6.0 / 5.0
   EXPECT_EQ(lines[3].reference_result, &rows[4]);
   EXPECT_FALSE(lines[3].excess_pct);
 

@@ -1,9 +1,11 @@
 // The report of a bench run, for any corpus: report.md with an index, the run header and the
 // skipped corpus files, the solvers with what each minimizes (recorded in the results from their
 // capabilities: the reporter names no solver), one section per scenario (every row's numbers and
-// figures, bench/report/scenario_section.hpp), the paper's Tables 1–4 and the weight sweep only
-// for the table definitions whose scenarios are in the results (one line names the others and
-// why), a corpus-wide paired comparison, and the failure rows; CSV files of every table shown;
+// figures, bench/report/scenario_section.hpp), the paper's Tables 1–4, the weight sweep (with
+// the frontier: a table row's "series" is a line of the trade-off figure) and the distance to the
+// frontier (tables of kind "distance", bench/report/distance_table.hpp) only for the table
+// definitions whose scenarios are in the results (one line names the others and why), a
+// corpus-wide paired comparison, and the failure rows; CSV files of every table shown;
 // SVG figures (bench/report/svg_figure.hpp) under figures/, as many as ReportOptions says.
 //
 // Files: report.md, <table id>.csv for every table shown (the sweep too), paired.csv (with two

@@ -150,6 +150,11 @@ Expected<WorkList> buildWorkList(const SolverRegistry& registry,
     plans.push_back(std::move(plan));
   }
 
+  // Distance tables measure rows that other tables (or the scenario settings) also have: their
+  // items come last, so that a shared row keeps the label of the table it belongs to.
+  std::stable_partition(plans.begin(), plans.end(),
+                        [](const TablePlan& plan) { return plan.table->kind != "distance"; });
+
   // The items of this shard.
   const auto shard_count = static_cast<std::size_t>(options.shard_count);
   const auto shard_index = static_cast<std::size_t>(options.shard_index - 1);

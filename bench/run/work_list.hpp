@@ -2,7 +2,8 @@
 // each selected solver (registration order): one item per solver->scenarioSettings(problem)
 // (setting label "scenario[i]"), then one item per value of each --sweep of that solver (label
 // "sweep:PARAM=VALUE", see bench/run/param_overrides.hpp), then one item per row of every table
-// that covers the scenario and uses that solver (label "<table id>:<row label>"). Items are ordered
+// that covers the scenario and uses that solver (label "<table id>:<row label>"; tables in the
+// order given, those of kind "distance" last). Items are ordered
 // by (scenario, solver, dependency level, creation order); a table row whose parameters derive from
 // another row's result has a later level than the rows it depends on, and its setting is known only
 // when they are done. Identical (scenario, solver, params) items give one row: the first keeps its

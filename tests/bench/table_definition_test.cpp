@@ -190,8 +190,8 @@ TEST(TableDefinition, CommittedTablesValidateAgainstBuiltinSolversAndCorpus) {
     auto status = validateTableDefinition(table, builtinSolvers(), names);
     EXPECT_TRUE(status.ok()) << status.error();
   }
-  EXPECT_EQ(ids,
-            (std::vector<std::string>{"fig14", "sweep", "table1", "table2", "table3", "table4"}));
+  EXPECT_EQ(ids, (std::vector<std::string>{"fig14", "frontier-table3", "frontier", "sweep",
+                                           "table1", "table2", "table3", "table4"}));
 }
 
 }  // namespace

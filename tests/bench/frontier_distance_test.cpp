@@ -4,7 +4,8 @@
 // runs the composite settings and the bounded-curvature rows derived from their κmax, and the
 // table's excess length must match 100 (L_composite / L_frontier − 1) with both lengths and the
 // composite κmax computed by the test's own code (Simpson, dense sampling) and the frontier by
-// brute force over the free point (tests/support/quartic_frontier.hpp).
+// brute force over the free point (tests/support/quartic_frontier.hpp). Rows a distance table
+// shares with another table keep that table's label.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -255,6 +256,35 @@ TEST(DistanceTable, ExcessLengthMatchesAnIndependentComputationOnTheQuartic) {
   const auto again = renderReport(results, {table});
   ASSERT_EQ(files.size(), again.size());
   for (std::size_t i = 0; i < files.size(); ++i) EXPECT_EQ(files[i].content, again[i].content);
+}
+
+// A row a distance table shares with another table keeps the other table's label, whatever the
+// order of the tables (distance tables' items come last in the work list).
+TEST(DistanceTable, SharedRowsKeepTheLabelOfTheOtherTable) {
+  Problem problem = testing::quarticProblem();
+  problem.weights = {{0.0, 1.0}};
+  const TableDefinition distance = parseOk(R"({"id": "d", "kind": "distance",
+      "scenarios": ["quartic"], "columns": ["length"], "rows": [
+        {"label": "E1 here", "solver": "composite", "params": {"w1": 1, "w2": 0},
+         "excess_over": ["E2 here"]},
+        {"label": "E2 here", "solver": "composite", "params": {"w1": 0, "w2": 1}}]})");
+  const TableDefinition sweep = parseOk(R"({"id": "sw", "kind": "sweep",
+      "scenarios": ["quartic"], "columns": ["length"], "rows": [
+        {"label": "E1 there", "solver": "composite", "params": {"w1": 1, "w2": 0}}]})");
+  RunOptions options;
+  options.solvers = {"composite"};
+  options.repetitions = 0;
+  options.tables = {distance, sweep};
+  auto output = runBench(builtinSolvers(), {problem}, options);
+  ASSERT_TRUE(output) << output.error();
+  ASSERT_EQ(output->rows.size(), 2u);
+  for (const auto& row : output->rows) {
+    EXPECT_EQ(row.setting, row.params == "w1=1;w2=0" ? "sw:E1 there" : "scenario[0]") << row.params;
+  }
+  const auto lines = excessLines(distance, "quartic", output->rows);
+  ASSERT_EQ(lines.size(), 1u);
+  ASSERT_TRUE(lines[0].excess_pct);
+  EXPECT_LT(*lines[0].excess_pct, 0.0);  // the E1 curve is the shorter one
 }
 
 }  // namespace

@@ -307,6 +307,10 @@ Expected<TableDefinition> parseTableDefinition(std::string_view json_text,
   }
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const auto& row = table.rows[i];
+    if (!row.series.empty() && table.kind != "sweep") {
+      return rows.element(i).member("series").error(
+          "is for tables of kind \"sweep\" only (a line of the trade-off figure)");
+    }
     for (std::size_t k = 0; k < row.excess_over.size(); ++k) {
       const JsonCursor field = rows.element(i).member("excess_over").element(k);
       if (table.kind != "distance") {

@@ -99,6 +99,9 @@ TEST(DistanceTableDefinition, BadFieldsNameTheFieldAndTheRule) {
   EXPECT_NE(parseError(variant("\"kind\": \"distance\"", "\"kind\": \"table\""))
                 .find("is for tables of kind \"distance\" only"),
             std::string::npos);
+  EXPECT_NE(parseError(variant("\"timed\": false}", "\"series\": \"f\"}"))
+                .find("field 'rows[1].series' = \"f\": is for tables of kind \"sweep\" only"),
+            std::string::npos);
   const std::string timed = parseError(variant("\"timed\": false}", "\"timed\": 0}"));
   EXPECT_NE(timed.find("field 'rows[1].timed' = 0: must be true or false"), std::string::npos)
       << timed;

@@ -43,6 +43,13 @@
 
 namespace smoothbench {
 
+/// Pairing of a compare/ratio predicate's rows by a derived parameter (see above).
+struct RowPairing {
+  std::string param;        // parameter name, e.g. "kappa_max"
+  bool param_on_a = false;  // the parameter is on the a row (else on the b row)
+  std::string metric;       // numeric result column of the other row, e.g. "max_curvature"
+};
+
 struct ParamCondition {
   std::optional<double> equals;
   std::optional<double> above;  // strictly greater than
@@ -55,13 +62,6 @@ struct RowSelector {
   std::string setting;  // "" = any; else the row's setting (table row label) must equal it
 };
 
-/// Pairing of a compare/ratio predicate's rows by a derived parameter (see above).
-struct RowPairing {
-  std::string param;        // parameter name, e.g. "kappa_max"
-  bool param_on_a = false;  // the parameter is on the a row (else on the b row)
-  std::string metric;       // numeric result column of the other row, e.g. "max_curvature"
-};
-
 enum class PredicateKind { kCompare, kRatio, kMaximumNearEnd, kShapeSensitivity };
 
 struct ClaimPredicate {
@@ -69,10 +69,11 @@ struct ClaimPredicate {
   std::string metric;    // compare, ratio: a numeric result column
   RowSelector a, b;      // maximum_near_end uses `a` only
   std::string relation;  // compare: less, greater; ratio: at_least, at_most, within
+  /// compare, ratio: only the pairs it allows count (none: every pair of rows).
+  std::optional<RowPairing> pair;
   double tolerance = 0;  // compare: relative tolerance, >= 0
   double bound = 0;      // ratio: the bound, > 0 (within: >= 0)
   double within = 0;     // maximum_near_end: distance to an end in parameter units, in [0, 0.5]
-  std::optional<RowPairing> pair;  // compare, ratio: only the pairs it allows count
 };
 
 struct ClaimDefinition {

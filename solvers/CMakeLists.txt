@@ -9,6 +9,7 @@ smoothbench_library(smoothbench_solvers solvers
     chain_composite.cpp
     clearance.cpp
     clearance.cpp
+    composite_conditioning.cpp
     composite_energy.cpp
     composite_solver.cpp
     curve_geometry.cpp

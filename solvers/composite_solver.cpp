@@ -8,6 +8,7 @@
 
 #include "solvers/bezier_chain.hpp"
 #include "solvers/chain_composite.hpp"
+#include "solvers/composite_conditioning.hpp"
 #include "solvers/composite_energy.hpp"
 #include "solvers/energy_matrices.hpp"
 #include "solvers/obstacle_splitting.hpp"
@@ -157,6 +158,8 @@ class CompositeSolver final : public Solver {
     result.diagnostics.set("degree", static_cast<std::int64_t>(curve.degree()));
     result.diagnostics.set("movable_points", static_cast<std::int64_t>(info.movable_count));
     result.diagnostics.set("min_pivot_ratio", info.min_pivot_ratio);
+    result.diagnostics.set("rcond",
+                           compositeReciprocalCondition(curve.degree(), curve.movable, weights));
     result.path.segments.push_back(BezierSegment{BezierCurve(std::move(curve.points))});
     return result;
   }

@@ -7,7 +7,8 @@
 // (minimizer not unique). Summary: iterations and evaluations empty (one direct linear solve),
 // objective empty (computing the energy would cost a good part of the solve; the harness measures
 // E1–E3 of the path). Diagnostics: "degree", "movable_points" (integers), "min_pivot_ratio"
-// (≥ 1/cond(Q_MM)).
+// (≥ 1/cond(Q_MM)), "rcond" (1 / (‖Q_MM‖₁ ‖Q_MM⁻¹‖₁), solvers/composite_conditioning.hpp; one
+// curve only: the chains below do not report it).
 //
 // With waypoints the path is a chain of one BezierSegment per segment, C2 at every waypoint
 // (solvers/chain_composite.hpp), and the parameter "joining" chooses how: "joint" (default, the

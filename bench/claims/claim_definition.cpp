@@ -96,12 +96,51 @@ Expected<double> numberInRange(const JsonCursor& value, double low, double high,
 }
 
 constexpr std::string_view kKindRule =
-    "must be \"compare\", \"ratio\", \"maximum_near_end\" or \"shape_sensitivity\"";
+    "must be \"compare\", \"ratio\", \"maximum_near_end\", \"shape_sensitivity\" or "
+    "\"bound\"";
+
+// {"kind": "bound", "metric": M | "diagnostic": D, "relation": "at_least" | "at_most",
+//  "bound": x, "a": selector}
+Status parseBound(const JsonCursor& object, ClaimPredicate& predicate) {
+  predicate.kind = PredicateKind::kBound;
+  if (auto status = object.checkKeys({"kind", "metric", "diagnostic", "a", "relation", "bound"});
+      !status) {
+    return status;
+  }
+  const JsonCursor metric = object.member("metric");
+  const JsonCursor diagnostic = object.member("diagnostic");
+  if (metric.missing() == diagnostic.missing()) {
+    return object.error("a bound needs exactly one of \"metric\" and \"diagnostic\"");
+  }
+  if (!metric.missing()) {
+    if (auto status = checkMetric(metric, predicate.metric); !status) return status;
+  } else {
+    auto key = diagnostic.string("must be the name of a numeric diagnostic (e.g. rcond)");
+    if (!key) return Error{key.error()};
+    if (key->empty()) return diagnostic.error("must be the name of a numeric diagnostic");
+    predicate.diagnostic = *key;
+  }
+  auto a = parseSelector(object.member("a"));
+  if (!a) return Error{a.error()};
+  predicate.a = *a;
+  const JsonCursor relation = object.member("relation");
+  auto text = relation.string("must be \"at_least\" or \"at_most\"");
+  if (!text) return Error{text.error()};
+  if (*text != "at_least" && *text != "at_most") {
+    return relation.error("must be \"at_least\" or \"at_most\"");
+  }
+  predicate.relation = *text;
+  const JsonCursor bound = object.member("bound");
+  if (bound.missing()) return bound.missingError("a finite number");
+  auto value = bound.finiteNumber();
+  if (!value) return Error{value.error()};
+  predicate.bound = *value;
+  return okStatus();
+}
 
 Expected<ClaimPredicate> parsePredicate(const JsonCursor& object) {
   if (!object.isObject()) return object.error("must be an object");
-  auto kind =
-      object.member("kind").string("must be \"compare\", \"ratio\" or \"maximum_near_end\"");
+  auto kind = object.member("kind").string(std::string(kKindRule));
   if (!kind) return Error{kind.error()};
   ClaimPredicate predicate;
   const JsonCursor relation = object.member("relation");
@@ -164,6 +203,8 @@ Expected<ClaimPredicate> parsePredicate(const JsonCursor& object) {
     auto a = parseSelector(object.member("a"));
     if (!a) return Error{a.error()};
     predicate.a = *a;
+  } else if (*kind == "bound") {
+    if (auto status = parseBound(object, predicate); !status) return Error{status.error()};
   } else {
     return object.member("kind").error(kKindRule);
   }
@@ -259,6 +300,8 @@ std::string_view predicateKindName(PredicateKind kind) {
       return "maximum_near_end";
     case PredicateKind::kShapeSensitivity:
       return "shape_sensitivity";
+    case PredicateKind::kBound:
+      return "bound";
   }
   return "";
 }

@@ -15,6 +15,10 @@
 //                     displacement per unit of r (max_k |p_k(r_{i+1}) − p_k(r_i)| / (r_{i+1} −
 //                     r_i)) is smaller on the first interval (r near 0) than on the last (largest
 //                     r); needs three distinct ratios.
+//   bound             metric M, or the solver's numeric diagnostic D (results.json only), of
+//                     every row matching `a` against a fixed `bound`: relation "at_least" (≥) or
+//                     "at_most" (≤); the detail names each row's degree (e.g. the composite
+//                     rcond, whose fall with the degree is the point of claim well-conditioned).
 //
 // A row selector names a solver (or several) and conditions on the row's params: a number (equal),
 // {"above": x} (> x) or {"below": x} (< x); params it does not name are free. It can also name the
@@ -47,15 +51,16 @@ struct RowSelector {
   std::string setting;  // "" = any; else the row's setting (table row label) must equal it
 };
 
-enum class PredicateKind { kCompare, kRatio, kMaximumNearEnd, kShapeSensitivity };
+enum class PredicateKind { kCompare, kRatio, kMaximumNearEnd, kShapeSensitivity, kBound };
 
 struct ClaimPredicate {
   PredicateKind kind = PredicateKind::kCompare;
-  std::string metric;    // compare, ratio: a numeric result column
+  std::string metric;    // compare, ratio (and bound, unless `diagnostic`): a numeric result column
+  std::string diagnostic;  // bound: a numeric diagnostics key instead of a column ("" = metric)
   RowSelector a, b;      // maximum_near_end uses `a` only
   std::string relation;  // compare: less, greater; ratio: at_least, at_most, within
   double tolerance = 0;  // compare: relative tolerance, >= 0
-  double bound = 0;      // ratio: the bound, > 0 (within: >= 0)
+  double bound = 0;      // ratio: the bound, > 0 (within: >= 0); bound: any finite number
   double within = 0;     // maximum_near_end: distance to an end in parameter units, in [0, 0.5]
 };
 
@@ -78,7 +83,7 @@ Expected<std::vector<ClaimDefinition>> parseClaimDefinitions(std::string_view js
 /// Reads and parses `file`.
 Expected<std::vector<ClaimDefinition>> loadClaimDefinitions(const std::filesystem::path& file);
 
-/// "compare", "ratio", "maximum_near_end", "shape_sensitivity".
+/// "compare", "ratio", "maximum_near_end", "shape_sensitivity", "bound".
 std::string_view predicateKindName(PredicateKind kind);
 /// A selector as text, e.g. "composite w1=0;w2=1" or "exact-bending|exact-length".
 std::string selectorText(const RowSelector& selector);

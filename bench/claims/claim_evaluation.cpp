@@ -208,6 +208,45 @@ PredicateResult evaluateShapeSensitivity(const ClaimPredicate& predicate,
   return result;
 }
 
+// The predicate's number on an ok row: its metric column, or its numeric diagnostic.
+std::optional<double> boundValue(const ClaimPredicate& predicate, const ResultRow& row) {
+  if (predicate.diagnostic.empty()) return okValue(row, predicate.metric);
+  if (row.status != "ok") return std::nullopt;
+  const DiagnosticValue* value = row.diagnostics.find(predicate.diagnostic);
+  if (!value) return std::nullopt;
+  if (const auto* real = std::get_if<double>(value)) {
+    if (std::isnan(*real)) return std::nullopt;
+    return *real;
+  }
+  if (const auto* integer = std::get_if<std::int64_t>(value)) return static_cast<double>(*integer);
+  return std::nullopt;
+}
+
+PredicateResult evaluateBound(const ClaimPredicate& predicate,
+                              const std::vector<const ResultRow*>& rows) {
+  const auto as = matching(predicate.a, rows);
+  if (as.empty()) return {ClaimVerdict::kNotApplicable, "no row " + selectorText(predicate.a)};
+  const std::string what = predicate.diagnostic.empty() ? predicate.metric : predicate.diagnostic;
+  const bool at_least = predicate.relation == "at_least";
+  std::vector<PairOutcome> outcomes;
+  int skipped = 0;
+  for (const ResultRow* a : as) {
+    const auto value = boundValue(predicate, *a);
+    if (!value) {
+      ++skipped;
+      continue;
+    }
+    PairOutcome outcome;
+    outcome.holds = at_least ? *value >= predicate.bound : *value <= predicate.bound;
+    const char* op = at_least ? (outcome.holds ? ">=" : "<") : (outcome.holds ? "<=" : ">");
+    outcome.text = fmt::format("{}: {} (degree {}) {} {} {}", what, rowText(*a), a->degree,
+                               number(*value), op, number(predicate.bound));
+    outcome.text += outcome.holds ? " (holds)" : " (fails)";
+    outcomes.push_back(std::move(outcome));
+  }
+  return conclude(std::move(outcomes), skipped, what);
+}
+
 }  // namespace
 
 std::string_view claimVerdictName(ClaimVerdict verdict) {
@@ -260,6 +299,9 @@ ClaimEvaluation evaluateClaim(const ClaimDefinition& claim,
         break;
       case PredicateKind::kShapeSensitivity:
         result = evaluateShapeSensitivity(predicate, rows);
+        break;
+      case PredicateKind::kBound:
+        result = evaluateBound(predicate, rows);
         break;
       default:
         result = evaluatePairs(predicate, rows);

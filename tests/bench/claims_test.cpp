@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -223,6 +224,66 @@ TEST(ClaimPredicates, MaximumNearAnEnd) {
   EXPECT_EQ(verdict(near_end, {chain}), ClaimVerdict::kHolds);
 }
 
+// A composite row of the given degree with the diagnostic rcond (claim (5), well-conditioned).
+ResultRow conditionedRow(const std::string& params, int degree, double rcond) {
+  ResultRow r = row("s", "composite", params, 6.0, 1.0);
+  r.degree = degree;
+  r.diagnostics.set("rcond", rcond);
+  return r;
+}
+
+TEST(ClaimPredicates, BoundOnADiagnosticHoldsFailsAndNamesTheDegree) {
+  const auto claim = claimFrom(R"([{"kind": "bound", "diagnostic": "rcond",
+      "relation": "at_least", "bound": 1e-8, "a": {"solver": "composite"}}])");
+  EXPECT_FALSE(claim.depends_on_timing);
+  std::vector<ResultRow> rows = {conditionedRow("w1=1;w2=0", 7, 1.8e-2),
+                                 conditionedRow("w1=0;w2=1", 7, 5.9e-2)};
+  const auto holds = evaluateClaim(claim, pointers(rows));
+  EXPECT_EQ(holds.verdict, ClaimVerdict::kHolds) << holds.detail;
+  EXPECT_NE(holds.detail.find("rcond: composite w1=1;w2=0 (degree 7) 0.018 >= 1e-08 (holds)"),
+            std::string::npos)
+      << holds.detail;
+  // One setting below the bound fails the claim, and its clause comes first with its degree.
+  rows.push_back(conditionedRow("w1=0.5;w2=0.5", 19, 8.5e-9));
+  const auto fails = evaluateClaim(claim, pointers(rows));
+  EXPECT_EQ(fails.verdict, ClaimVerdict::kFails);
+  EXPECT_EQ(fails.detail.rfind("rcond: composite w1=0.5;w2=0.5 (degree 19) 8.5e-09 < 1e-08 "
+                               "(fails)",
+                               0),
+            0u)
+      << fails.detail;
+  // Exactly at the bound holds (at_least is >=); at_most is the mirror image.
+  EXPECT_EQ(verdict(claim, {conditionedRow("w1=1;w2=0", 18, 1e-8)}), ClaimVerdict::kHolds);
+  const auto at_most = claimFrom(R"([{"kind": "bound", "diagnostic": "rcond",
+      "relation": "at_most", "bound": 1e-3, "a": {"solver": "composite"}}])");
+  EXPECT_EQ(verdict(at_most, {conditionedRow("w1=1;w2=0", 10, 2.4e-4)}), ClaimVerdict::kHolds);
+  EXPECT_EQ(verdict(at_most, {conditionedRow("w1=1;w2=0", 6, 6.4e-2)}), ClaimVerdict::kFails);
+  // A row without the diagnostic (a chain; rows from results.csv) or not ok is skipped: with no
+  // row left the claim is not applicable, never holding.
+  ResultRow chain = row("s", "composite", "w1=1;w2=0", 6.0, 1.0);
+  EXPECT_EQ(verdict(claim, {chain}), ClaimVerdict::kNotApplicable);
+  ResultRow failed = conditionedRow("w1=1;w2=0", 7, 1e-20);
+  failed.status = "singular";
+  EXPECT_EQ(verdict(claim, {failed}), ClaimVerdict::kNotApplicable);
+  EXPECT_EQ(verdict(claim, {failed, conditionedRow("w1=0;w2=1", 7, 5.9e-2)}),
+            ClaimVerdict::kHolds);
+  // A text diagnostic is not a number; an integer one is.
+  ResultRow text = row("s", "composite", "w1=1;w2=0", 6.0, 1.0);
+  text.diagnostics.set("rcond", std::string("n/a"));
+  EXPECT_EQ(verdict(claim, {text}), ClaimVerdict::kNotApplicable);
+  ResultRow integer = row("s", "composite", "w1=1;w2=0", 6.0, 1.0);
+  integer.diagnostics.set("rcond", std::int64_t{1});
+  EXPECT_EQ(verdict(claim, {integer}), ClaimVerdict::kHolds);
+}
+
+TEST(ClaimPredicates, BoundOnAMetricColumn) {
+  const auto claim = claimFrom(R"([{"kind": "bound", "metric": "max_curvature",
+      "relation": "at_most", "bound": 2, "a": {"solver": "composite"}}])");
+  EXPECT_EQ(verdict(claim, {row("s", "composite", "w1=1;w2=0", 6, 1.5)}), ClaimVerdict::kHolds);
+  EXPECT_EQ(verdict(claim, {row("s", "composite", "w1=1;w2=0", 6, 2.5)}), ClaimVerdict::kFails);
+  EXPECT_EQ(verdict(claim, {row("s", "dubins", "", 6, 2.5)}), ClaimVerdict::kNotApplicable);
+}
+
 // A composite row whose path is one cubic with control points (0,0), (1, h), (2, h), (3, 0).
 ResultRow curveRow(const std::string& params, double h) {
   ResultRow r = row("s", "composite", params, 3.0, 1.0);
@@ -320,6 +381,19 @@ TEST(ClaimDefinitions, BadInputNamesTheFieldAndTheRule) {
                 "a": {"solver": "x"}}]}]})",
                "in [0, 0.5]"},
           Case{head + R"("predicates": []}]})", "must be a non-empty list of predicates"},
+          Case{head + R"("predicates": [{"kind": "bound", "relation": "at_least", "bound": 1,
+                "a": {"solver": "x"}}]}]})",
+               "exactly one of \"metric\" and \"diagnostic\""},
+          Case{head + R"("predicates": [{"kind": "bound", "metric": "length",
+                "diagnostic": "rcond", "relation": "at_least", "bound": 1,
+                "a": {"solver": "x"}}]}]})",
+               "exactly one of \"metric\" and \"diagnostic\""},
+          Case{head + R"("predicates": [{"kind": "bound", "diagnostic": "rcond",
+                "relation": "less", "bound": 1, "a": {"solver": "x"}}]}]})",
+               "must be \"at_least\" or \"at_most\""},
+          Case{head + R"("predicates": [{"kind": "bound", "diagnostic": "rcond",
+                "relation": "at_least", "a": {"solver": "x"}}]}]})",
+               "claims[0].predicates[0].bound"},
           Case{head + R"("predicates": [{"kind": "compare", "metric": "length", "relation": "less",
                 "a": {"solver": "x", "colour": 1}, "b": {"solver": "y"}}]}]})",
                "unknown key"},
@@ -347,7 +421,7 @@ TEST(ClaimDefinitions, TheCommittedClaimsFileLoads) {
     evaluated += claim.needs.empty() ? 1 : 0;
     timing += claim.depends_on_timing ? 1 : 0;
   }
-  EXPECT_GE(evaluated, 6);  // claims (1), (2), (3), (4), (6), (7)
+  EXPECT_GE(evaluated, 7);  // claims (1), (2), (3), (4), (5), (6), (7)
   EXPECT_EQ(timing, 1);     // (6)
 }
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -143,6 +144,69 @@ TEST(CompositeSolverTest, SolvesAPlanarProblemToTheExactMinimizer) {
   EXPECT_EQ(result.summary.path_kind, PathKind::kAnswer);
   EXPECT_EQ(result.diagnostics.find("iterations"), nullptr) << "counts are summary fields";
   EXPECT_NE(result.diagnostics.find("min_pivot_ratio"), nullptr);
+}
+
+double realDiagnostic(const Result& result, std::string_view key) {
+  const DiagnosticValue* value = result.diagnostics.find(key);
+  if (!value || !std::holds_alternative<double>(*value)) {
+    ADD_FAILURE() << "diagnostic '" << key << "' missing or not a number";
+    return std::nan("");
+  }
+  return std::get<double>(*value);
+}
+
+// rcond = 1 / (‖Q_MM‖₁ ‖Q_MM⁻¹‖₁) of the interior points p2..p_{n−2}, from the exact integer
+// energy matrices of tests/support/exact_composite.hpp (not solvers/energy_matrices.cpp), the
+// weighted sum and the inverse taken in long double (rcond does not depend on the common scale).
+double independentRcond(int n, double w1, double w2) {
+  using Wide = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+  const testing::BigMatrix q1 = testing::scaledEnergyMatrix(n, 1);
+  const testing::BigMatrix q2 = testing::scaledEnergyMatrix(n, 2);
+  const int m = n - 3;
+  Wide a(m, m);
+  for (int r = 0; r < m; ++r) {
+    for (int c = 0; c < m; ++c) {
+      a(r, c) = w1 * testing::Rational{q1[r + 2][c + 2]}.toLongDouble() +
+                w2 * testing::Rational{q2[r + 2][c + 2]}.toLongDouble();
+    }
+  }
+  const Wide inverse = a.fullPivLu().inverse();
+  return static_cast<double>(1.0L / (a.cwiseAbs().colwise().sum().maxCoeff() *
+                                     inverse.cwiseAbs().colwise().sum().maxCoeff()));
+}
+
+// The diagnostic behind claim (5) (data/claims.json, well-conditioned): the reciprocal condition
+// of Q_MM, for every degree and three weightings, against the independent computation; it
+// falls with the degree (the claim's "where it stops"), and it is the same for a solve of the
+// same system whichever system was solved before (the per-thread memo is keyed correctly).
+TEST(CompositeSolverTest, ReportsTheReciprocalConditionOfQmmByDegree) {
+  const auto solver = makeCompositeSolver();
+  for (const auto& [w1, w2] : {std::pair{1.0, 0.0}, std::pair{0.0, 1.0}, std::pair{0.2, 0.8}}) {
+    double previous = 2.0;
+    for (int n = 5; n <= kMaxDegree; ++n) {
+      Problem problem = planarProblem();
+      problem.degree = n;
+      const Result result = solver->solve(problem, resolved(*solver, {{"w1", w1}, {"w2", w2}}));
+      ASSERT_TRUE(result.ok()) << result.message;
+      const double rcond = realDiagnostic(result, "rcond");
+      const double expected = independentRcond(n, w1, w2);
+      EXPECT_NEAR(rcond, expected, (n <= 12 ? 1e-9 : 1e-5) * expected)
+          << "n = " << n << ", w = " << w1 << ", " << w2;
+      EXPECT_LT(rcond, previous) << "n = " << n;
+      previous = rcond;
+    }
+  }
+  // Alternate two systems, and move the fixed points: each solve reports its own system's value.
+  Problem problem = planarProblem();
+  problem.degree = 9;
+  const auto e1 = resolved(*solver, {{"w1", 1.0}, {"w2", 0.0}});
+  const auto e2 = resolved(*solver, {{"w1", 0.0}, {"w2", 1.0}});
+  const double rcond_e1 = independentRcond(9, 1.0, 0.0), rcond_e2 = independentRcond(9, 0.0, 1.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    problem.goal.position = point(10.0 + trial, 5.0 - trial);
+    EXPECT_NEAR(realDiagnostic(solver->solve(problem, e1), "rcond"), rcond_e1, 1e-9 * rcond_e1);
+    EXPECT_NEAR(realDiagnostic(solver->solve(problem, e2), "rcond"), rcond_e2, 1e-9 * rcond_e2);
+  }
 }
 
 TEST(CompositeSolverTest, SolvesASpatialProblemWithPitch) {

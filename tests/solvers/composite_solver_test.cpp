@@ -158,22 +158,25 @@ double realDiagnostic(const Result& result, std::string_view key) {
 // rcond = 1 / (‖Q_MM‖₁ ‖Q_MM⁻¹‖₁) of the interior points p2..p_{n−2}, from the exact integer
 // energy matrices of tests/support/exact_composite.hpp (not solvers/energy_matrices.cpp), the
 // weighted sum and the inverse taken in long double (rcond does not depend on the common scale).
-double independentRcond(int n, double w1, double w2) {
+struct IndependentCondition {
   using Wide = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
-  const testing::BigMatrix q1 = testing::scaledEnergyMatrix(n, 1);
-  const testing::BigMatrix q2 = testing::scaledEnergyMatrix(n, 2);
-  const int m = n - 3;
-  Wide a(m, m);
-  for (int r = 0; r < m; ++r) {
-    for (int c = 0; c < m; ++c) {
-      a(r, c) = w1 * testing::Rational{q1[r + 2][c + 2]}.toLongDouble() +
-                w2 * testing::Rational{q2[r + 2][c + 2]}.toLongDouble();
+  explicit IndependentCondition(int n) : q1(interior(n, 1)), q2(interior(n, 2)) {}
+  static Wide interior(int n, int k) {
+    const testing::BigMatrix q = testing::scaledEnergyMatrix(n, k);
+    Wide a(n - 3, n - 3);
+    for (int r = 0; r < n - 3; ++r) {
+      for (int c = 0; c < n - 3; ++c) a(r, c) = testing::Rational{q[r + 2][c + 2]}.toLongDouble();
     }
+    return a;
   }
-  const Wide inverse = a.fullPivLu().inverse();
-  return static_cast<double>(1.0L / (a.cwiseAbs().colwise().sum().maxCoeff() *
-                                     inverse.cwiseAbs().colwise().sum().maxCoeff()));
-}
+  double rcond(double w1, double w2) const {
+    const Wide a = w1 * q1 + w2 * q2;
+    const Wide inverse = a.fullPivLu().inverse();
+    return static_cast<double>(1.0L / (a.cwiseAbs().colwise().sum().maxCoeff() *
+                                       inverse.cwiseAbs().colwise().sum().maxCoeff()));
+  }
+  Wide q1, q2;
+};
 
 // The diagnostic behind claim (5) (data/claims.json, well-conditioned): the reciprocal condition
 // of Q_MM, for every degree and three weightings, against the independent computation; it
@@ -181,19 +184,22 @@ double independentRcond(int n, double w1, double w2) {
 // same system whichever system was solved before (the per-thread memo is keyed correctly).
 TEST(CompositeSolverTest, ReportsTheReciprocalConditionOfQmmByDegree) {
   const auto solver = makeCompositeSolver();
-  for (const auto& [w1, w2] : {std::pair{1.0, 0.0}, std::pair{0.0, 1.0}, std::pair{0.2, 0.8}}) {
-    double previous = 2.0;
-    for (int n = 5; n <= kMaxDegree; ++n) {
+  const std::pair<double, double> weightings[] = {{1.0, 0.0}, {0.0, 1.0}, {0.2, 0.8}};
+  double previous[3] = {2.0, 2.0, 2.0};
+  for (int n = 5; n <= kMaxDegree; ++n) {
+    const IndependentCondition exact(n);
+    for (int k = 0; k < 3; ++k) {
+      const auto [w1, w2] = weightings[k];
       Problem problem = planarProblem();
       problem.degree = n;
       const Result result = solver->solve(problem, resolved(*solver, {{"w1", w1}, {"w2", w2}}));
       ASSERT_TRUE(result.ok()) << result.message;
       const double rcond = realDiagnostic(result, "rcond");
-      const double expected = independentRcond(n, w1, w2);
+      const double expected = exact.rcond(w1, w2);
       EXPECT_NEAR(rcond, expected, (n <= 12 ? 1e-9 : 1e-5) * expected)
           << "n = " << n << ", w = " << w1 << ", " << w2;
-      EXPECT_LT(rcond, previous) << "n = " << n;
-      previous = rcond;
+      EXPECT_LT(rcond, previous[k]) << "n = " << n << ", w = " << w1 << ", " << w2;
+      previous[k] = rcond;
     }
   }
   // Alternate two systems, and move the fixed points: each solve reports its own system's value.
@@ -201,7 +207,8 @@ TEST(CompositeSolverTest, ReportsTheReciprocalConditionOfQmmByDegree) {
   problem.degree = 9;
   const auto e1 = resolved(*solver, {{"w1", 1.0}, {"w2", 0.0}});
   const auto e2 = resolved(*solver, {{"w1", 0.0}, {"w2", 1.0}});
-  const double rcond_e1 = independentRcond(9, 1.0, 0.0), rcond_e2 = independentRcond(9, 0.0, 1.0);
+  const IndependentCondition exact(9);
+  const double rcond_e1 = exact.rcond(1.0, 0.0), rcond_e2 = exact.rcond(0.0, 1.0);
   for (int trial = 0; trial < 3; ++trial) {
     problem.goal.position = point(10.0 + trial, 5.0 - trial);
     EXPECT_NEAR(realDiagnostic(solver->solve(problem, e1), "rcond"), rcond_e1, 1e-9 * rcond_e1);

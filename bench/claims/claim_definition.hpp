@@ -55,13 +55,14 @@ enum class PredicateKind { kCompare, kRatio, kMaximumNearEnd, kShapeSensitivity,
 
 struct ClaimPredicate {
   PredicateKind kind = PredicateKind::kCompare;
-  std::string metric;    // compare, ratio (and bound, unless `diagnostic`): a numeric result column
-  std::string diagnostic;  // bound: a numeric diagnostics key instead of a column ("" = metric)
+  std::string metric;    // compare, ratio, bound (without diagnostic): a numeric result column
   RowSelector a, b;      // maximum_near_end uses `a` only
   std::string relation;  // compare: less, greater; ratio: at_least, at_most, within
   double tolerance = 0;  // compare: relative tolerance, >= 0
   double bound = 0;      // ratio: the bound, > 0 (within: >= 0); bound: any finite number
   double within = 0;     // maximum_near_end: distance to an end in parameter units, in [0, 0.5]
+  /// bound: the name of a numeric diagnostic read instead of `metric` ("" = read `metric`).
+  std::string diagnostic;
 };
 
 struct ClaimDefinition {

@@ -265,8 +265,7 @@ TEST(ClaimPredicates, BoundOnADiagnosticHoldsFailsAndNamesTheDegree) {
   ResultRow failed = conditionedRow("w1=1;w2=0", 7, 1e-20);
   failed.status = "singular";
   EXPECT_EQ(verdict(claim, {failed}), ClaimVerdict::kNotApplicable);
-  EXPECT_EQ(verdict(claim, {failed, conditionedRow("w1=0;w2=1", 7, 5.9e-2)}),
-            ClaimVerdict::kHolds);
+  EXPECT_EQ(verdict(claim, {failed, conditionedRow("w1=0;w2=1", 7, 5.9e-2)}), ClaimVerdict::kHolds);
   // A text diagnostic is not a number; an integer one is.
   ResultRow text = row("s", "composite", "w1=1;w2=0", 6.0, 1.0);
   text.diagnostics.set("rcond", std::string("n/a"));

@@ -126,7 +126,9 @@ void addFaultySolvers(SolverRegistry& registry) {
     return bezierResult(points, p.dim);
   });
   add(registry, "fault-wrong-dim", [](const Problem& p) {
-    ControlPoints points(3, p.dim + 1);
+    // The other dimension (ControlPoints holds at most kMaxDim = 3 columns: p.dim + 1 would
+    // overflow its storage in 3D, which Eigen asserts only in builds without NDEBUG).
+    ControlPoints points(3, p.dim == 2 ? 3 : 2);
     points.setZero();
     points(2, 0) = 1.0;
     return bezierResult(points, p.dim);

@@ -518,11 +518,19 @@ TEST_F(RunnerTest, TimingMeasuresOkRowsOnly) {
       EXPECT_GE(*row.time_min_us, 200.0);
       // 2 ms of samples of ≥ 200 µs: at least 3 samples (the repetitions), at most ~10.
       EXPECT_LE(row.repetitions, 11);
-    } else {
-      // A solve far below 20 µs is batched, so the samples reach the 2 ms minimum in many.
-      EXPECT_LT(*row.time_median_us, 20.0);
     }
   }
+  // A solve far below a microsecond is batched, so its samples reach the 2 ms minimum in many
+  // calls and its per-solve median stays far below the busy solver's 200 µs. (Compared with the
+  // busy row, not with a fixed bound: under sanitizers and load a trivial solve takes tens of µs.)
+  const auto timed = [&](const std::string& solver) {
+    for (const auto& row : output->rows) {
+      if (row.solver == solver) return row.time_median_us.value_or(-1.0);
+    }
+    return -1.0;
+  };
+  EXPECT_GT(timed("test-arc"), 0.0);
+  EXPECT_LT(timed("test-arc"), 0.25 * timed("test-busy"));
   options.repetitions = 0;
   const auto quality = runBench(registry, circleScenarios(1), options);
   ASSERT_TRUE(quality.ok());

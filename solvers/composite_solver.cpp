@@ -17,11 +17,55 @@ namespace {
 
 constexpr std::string_view kWeightNames[kMaxEnergyOrder] = {"w1", "w2", "w3", "w4"};
 
-// The resolved weights. Resolved parameters are a name-sorted map in which w1..w4 are the last
-// four entries ("avoid", "clearance_margin", "joining", "max_splits" sort before them), so one
-// search and three steps read them: four name lookups would cost a quarter of a degree-6 solve.
-CompositeWeights weightsOf(const ParamValues& params) {
+constexpr const char* kJoiningJoint = "joint";
+constexpr const char* kJoiningSequential = "sequential";
+constexpr const char* kAvoidSplit = "split";
+constexpr const char* kAvoidOff = "off";
+
+// The declared parameters; w1..w4 are the first four (weightsOf reads them by index).
+[[gnu::noinline]] std::vector<ParamSpec> makeCompositeParameters() {
+  return {
+      ParamSpec::real("w1", 0.0, ParamRange::closed(0.0, 1e6),
+                      "weight of the stretching energy E1 = int |P'|^2 dt (controls length)"),
+      ParamSpec::real("w2", 0.0, ParamRange::closed(0.0, 1e6),
+                      "weight of the bending energy E2 = int |P''|^2 dt (controls smoothness)"),
+      ParamSpec::real("w3", 0.0, ParamRange::closed(0.0, 1e6),
+                      "weight of the jerk energy E3 = int |P'''|^2 dt (curvature variation)"),
+      ParamSpec::real("w4", 0.0, ParamRange::closed(0.0, 1e6),
+                      "weight of the snap energy E4 = int |P''''|^2 dt"),
+      ParamSpec::choice("joining", {kJoiningJoint, kJoiningSequential}, kJoiningJoint,
+                        "segments at waypoints: joint (one minimizer of the total energy over "
+                        "every free point, C2 joins) or sequential (the paper's Fig. 9: "
+                        "bisector headings, zero curvature at joins); ignored without waypoints"),
+      ParamSpec::choice("avoid", {kAvoidSplit, kAvoidOff}, kAvoidSplit,
+                        "obstacles: split (insert C2 junctions beside the obstacles the path "
+                        "meets and solve again, section 6.2; ok only if the path keeps "
+                        "clearance_margin/2) or off (ignore them); no effect without obstacles"),
+      ParamSpec::real("clearance_margin", 0.1, ParamRange::openClosed(0.0, 1e6),
+                      "metres: a split junction lies this far outside the obstacle, and the "
+                      "path must keep half of it from every obstacle"),
+      ParamSpec::integer("max_splits", 8, 0, 1000,
+                         "at most this many junctions are inserted to avoid obstacles (0: "
+                         "check only)"),
+  };
+}
+
+// Small enough to inline: read inside every timed solve.
+const std::vector<ParamSpec>& compositeParameters() {
+  static const std::vector<ParamSpec> specs = makeCompositeParameters();
+  return specs;
+}
+
+// The resolved weights. Values resolved from `specs` (compositeParameters()) itself (the runner's case) are
+// read by index: a name lookup per weight would cost a tenth of a degree-6 solve. Others (a copy
+// of the specs) by one search in the name-sorted map, in which w1..w4 are the last four entries
+// ("avoid", "clearance_margin", "joining", "max_splits" sort before them).
+CompositeWeights weightsOf(const ParamValues& params, const std::vector<ParamSpec>& specs) {
   CompositeWeights weights;
+  if (params.resolvedFrom(specs)) {
+    for (std::size_t k = 0; k < weights.w.size(); ++k) weights.w[k] = params.realAt(k);
+    return weights;
+  }
   std::size_t k = 0;
   for (auto it = params.all().lower_bound(kWeightNames[0]);
        it != params.all().end() && k < weights.w.size() && it->first == kWeightNames[k]; ++it) {
@@ -33,10 +77,7 @@ CompositeWeights weightsOf(const ParamValues& params) {
   return weights;
 }
 
-constexpr const char* kJoiningJoint = "joint";
-constexpr const char* kJoiningSequential = "sequential";
-constexpr const char* kAvoidSplit = "split";
-constexpr const char* kAvoidOff = "off";
+
 
 SolveStatus chainStatus(ChainSolveInfo::Failure failure) {
   switch (failure) {
@@ -58,33 +99,7 @@ class CompositeSolver final : public Solver {
            "minimize w1*E1 + w2*E2 + w3*E3 + w4*E4, one linear solve";
   }
 
-  const std::vector<ParamSpec>& parameters() const override {
-    static const std::vector<ParamSpec> specs = {
-        ParamSpec::real("w1", 0.0, ParamRange::closed(0.0, 1e6),
-                        "weight of the stretching energy E1 = int |P'|^2 dt (controls length)"),
-        ParamSpec::real("w2", 0.0, ParamRange::closed(0.0, 1e6),
-                        "weight of the bending energy E2 = int |P''|^2 dt (controls smoothness)"),
-        ParamSpec::real("w3", 0.0, ParamRange::closed(0.0, 1e6),
-                        "weight of the jerk energy E3 = int |P'''|^2 dt (curvature variation)"),
-        ParamSpec::real("w4", 0.0, ParamRange::closed(0.0, 1e6),
-                        "weight of the snap energy E4 = int |P''''|^2 dt"),
-        ParamSpec::choice("joining", {kJoiningJoint, kJoiningSequential}, kJoiningJoint,
-                          "segments at waypoints: joint (one minimizer of the total energy over "
-                          "every free point, C2 joins) or sequential (the paper's Fig. 9: "
-                          "bisector headings, zero curvature at joins); ignored without waypoints"),
-        ParamSpec::choice("avoid", {kAvoidSplit, kAvoidOff}, kAvoidSplit,
-                          "obstacles: split (insert C2 junctions beside the obstacles the path "
-                          "meets and solve again, section 6.2; ok only if the path keeps "
-                          "clearance_margin/2) or off (ignore them); no effect without obstacles"),
-        ParamSpec::real("clearance_margin", 0.1, ParamRange::openClosed(0.0, 1e6),
-                        "metres: a split junction lies this far outside the obstacle, and the "
-                        "path must keep half of it from every obstacle"),
-        ParamSpec::integer("max_splits", 8, 0, 1000,
-                           "at most this many junctions are inserted to avoid obstacles (0: "
-                           "check only)"),
-    };
-    return specs;
-  }
+  const std::vector<ParamSpec>& parameters() const override { return compositeParameters(); }
 
   SolverCapabilities capabilities() const override {
     SolverCapabilities can;
@@ -136,20 +151,29 @@ class CompositeSolver final : public Solver {
   // The method without obstacle avoidance: one curve, or a chain through the waypoints.
   static Result solvePlain(const Problem& problem, const ParamValues& params) {
     if (!problem.waypoints.empty()) return solveChain(problem, params);
-    auto bezier = bezierTemplate(problem);
-    if (!bezier) return Result::failure(SolveStatus::kInvalidInput, bezier.error());
+    return solveCurve(problem, params);
+  }
 
-    const CompositeWeights weights = weightsOf(params);
-    BezierTemplate& curve = *bezier;
+  // One curve. Every path returns the one named result, so that it is built in the caller's
+  // place (a Result moved costs a tenth of a degree-6 solve).
+  static Result solveCurve(const Problem& problem, const ParamValues& params) {
+    Result result;
+    BezierTemplate curve;
+    if (auto filled = fillBezierTemplate(problem, curve); !filled) {
+      result = Result::failure(SolveStatus::kInvalidInput, filled.error());
+      return result;
+    }
+
+    const CompositeWeights weights = weightsOf(params, compositeParameters());
     CompositeSolveInfo info;
     // Checks the weights first (a failure names the weight, the value and the rule).
     if (auto status = solveCompositeInPlace(curve.points, curve.movable, weights, &info); !status) {
       const bool singular = info.failure == CompositeSolveInfo::Failure::kSingular;
-      return Result::failure(singular ? SolveStatus::kSingular : SolveStatus::kInvalidInput,
-                             status.error());
+      result = Result::failure(singular ? SolveStatus::kSingular : SolveStatus::kInvalidInput,
+                               status.error());
+      return result;
     }
 
-    Result result;
     result.status = SolveStatus::kOk;
     result.message.clear();
     result.summary.path_kind = PathKind::kAnswer;  // a direct method: no iterations to count
@@ -157,7 +181,8 @@ class CompositeSolver final : public Solver {
     result.diagnostics.set("degree", static_cast<std::int64_t>(curve.degree()));
     result.diagnostics.set("movable_points", static_cast<std::int64_t>(info.movable_count));
     result.diagnostics.set("min_pivot_ratio", info.min_pivot_ratio);
-    result.path.segments.push_back(BezierSegment{BezierCurve(std::move(curve.points))});
+    result.path.segments.emplace_back(std::in_place_type<BezierSegment>,
+                                      BezierCurve(std::move(curve.points)));
     return result;
   }
 
@@ -169,7 +194,7 @@ class CompositeSolver final : public Solver {
                              "composite: explicit control_points cannot be combined with "
                              "waypoints (they describe one curve)");
     }
-    const CompositeWeights weights = weightsOf(params);
+    const CompositeWeights weights = weightsOf(params, compositeParameters());
     if (auto status = validateWeights(weights); !status) {
       return Result::failure(SolveStatus::kInvalidInput, status.error());
     }

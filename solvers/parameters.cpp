@@ -121,6 +121,22 @@ ParamSpec ParamSpec::choice(std::string name, std::vector<std::string> choices,
   return spec;
 }
 
+ParamValues::ParamValues(ParamSettings values, const std::vector<ParamSpec>& specs)
+    : values_(std::move(values)), specs_(&specs) {
+  numbers_.reserve(specs.size());
+  numeric_.reserve(specs.size());
+  for (const auto& spec : specs) {
+    const bool numeric = spec.type != ParamType::kChoice;
+    numeric_.push_back(numeric);
+    numbers_.push_back(numeric ? std::get<double>(values_.find(spec.name)->second) : 0.0);
+  }
+}
+
+void ParamValues::throwNotANumberAt(std::size_t index) const {
+  throw std::logic_error("parameter #" + std::to_string(index) +
+                         (index >= numbers_.size() ? ": out of range" : ": not a number"));
+}
+
 double ParamValues::real(std::string_view name) const {
   const auto it = values_.find(name);
   if (it == values_.end()) throw std::logic_error("parameter '" + std::string(name) + "' not set");
@@ -156,7 +172,7 @@ Expected<ParamValues> resolveParams(const std::vector<ParamSpec>& specs,
       resolved[spec.name] = spec.default_number;
     }
   }
-  return ParamValues(std::move(resolved));
+  return ParamValues(std::move(resolved), specs);
 }
 
 Status parseParamAssignment(const std::vector<ParamSpec>& specs, std::string_view assignment,

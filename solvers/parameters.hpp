@@ -2,6 +2,7 @@
 // runner can list, set and validate them without knowing the solver.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <map>
 #include <string>
@@ -86,12 +87,27 @@ class ParamValues {
   bool has(std::string_view name) const { return values_.find(name) != values_.end(); }
   const ParamSettings& all() const { return values_; }
 
+  /// Whether these values were resolved from this very `specs` object (its address: a solver's
+  /// parameters() returns the same one each time). Then realAt() reads a number by the spec's
+  /// index without a name lookup, for solvers that read parameters inside every timed solve.
+  bool resolvedFrom(const std::vector<ParamSpec>& specs) const { return specs_ == &specs; }
+  /// The value of specs[index] (kReal or kInteger) for the `specs` of resolvedFrom(); throws
+  /// std::logic_error for an index out of range or of a choice.
+  double realAt(std::size_t index) const {
+    if (index >= numbers_.size() || !numeric_[index]) throwNotANumberAt(index);
+    return numbers_[index];
+  }
+
  private:
-  explicit ParamValues(ParamSettings values) : values_(std::move(values)) {}
+  ParamValues(ParamSettings values, const std::vector<ParamSpec>& specs);
   friend Expected<ParamValues> resolveParams(const std::vector<ParamSpec>& specs,
                                              const ParamSettings& given);
+  [[noreturn]] void throwNotANumberAt(std::size_t index) const;
 
   ParamSettings values_;
+  const std::vector<ParamSpec>* specs_ = nullptr;
+  std::vector<double> numbers_;  // in the order of *specs_; a choice's entry is unused
+  std::vector<unsigned char> numeric_;  // whether specs_[i] is kReal or kInteger
 };
 
 /// Checks `given` against `specs` (known names, types, ranges, choices) and fills in defaults.

@@ -10,6 +10,8 @@
 #include <variant>
 #include <vector>
 
+#include <boost/container/small_vector.hpp>
+
 #include "solvers/bezier.hpp"
 
 namespace smoothbench {
@@ -37,9 +39,14 @@ struct LineSegment {
 
 using Segment = std::variant<BezierSegment, ArcSegment, LineSegment>;
 
+/// The segments of a path. One segment is held inside the Path (no heap allocation: a one-curve
+/// solver's Result then allocates nothing for its path inside every timed solve); more move to the
+/// heap. A std::vector in all but that (contiguous, random access).
+using SegmentList = boost::container::small_vector<Segment, 1>;
+
 struct Path {
   int dim = 2;
-  std::vector<Segment> segments;
+  SegmentList segments;
 
   bool empty() const { return segments.empty(); }
 };

@@ -82,10 +82,12 @@ bool checkPoint(const Problem& problem, const Point& p, FieldName field, Error& 
       return Breach{field(), pointText(p), "must have " + dim + " coordinates (dim = " + dim + ")"};
     });
   }
-  for (Eigen::Index c = 0; c < p.size(); ++c) {  // a plain loop: cheaper than allFinite() here
-    if (!std::isfinite(p[c])) {
-      return fail(error, problem, [&] { return Breach{field(), pointText(p), "must be finite"}; });
-    }
+  // x − x is +0 for a finite x and NaN for ±inf or NaN: one test for all coordinates, no branch
+  // per coordinate (cheaper than allFinite() here).
+  double zero = 0.0;
+  for (Eigen::Index c = 0; c < p.size(); ++c) zero += p[c] - p[c];
+  if (!(zero == 0.0)) {
+    return fail(error, problem, [&] { return Breach{field(), pointText(p), "must be finite"}; });
   }
   return true;
 }
@@ -195,7 +197,18 @@ bool checkWeights(const Problem& problem, Error& error) {
                       "must have 2 to 4 weights [w1, w2[, w3[, w4]]]"};
       });
     }
+    // The usual case in one pass without branches: every weight finite (w − w = +0) and >= 0,
+    // one > 0. Otherwise the loop below finds the first broken rule.
+    double zero = 0.0;
+    bool all_non_negative = true;
     bool any_positive = false;
+    for (const double w : setting) {
+      zero += w - w;
+      all_non_negative = all_non_negative & (w >= 0.0);
+      any_positive = any_positive | (w > 0.0);
+    }
+    if (zero == 0.0 && all_non_negative && any_positive) continue;
+    any_positive = false;
     for (std::size_t k = 0; k < setting.size(); ++k) {
       const double w = setting[k];
       if (!std::isfinite(w)) {
@@ -252,6 +265,7 @@ bool checkObstacles(const Problem& problem, Error& error) {
 // Start, goal and waypoints must lie strictly outside every obstacle: a path through a point on or
 // inside an obstacle collides whatever the solver does.
 bool checkClearOfObstacles(const Problem& problem, Error& error) {
+  if (problem.obstacles.empty()) return true;
   for (int j = 0; j <= segmentCount(problem); ++j) {
     const Point& p = junctionPosition(problem, j);
     for (std::size_t k = 0; k < problem.obstacles.size(); ++k) {
@@ -412,7 +426,9 @@ bool checkPlan(const Problem& problem, Error& error) {
 
 }  // namespace
 
-Status validateProblem(const Problem& problem) {
+// Flattened: the checks' calls cost more than their tests on the success path (the failure
+// text is built out of line, in fail()).
+[[gnu::flatten]] Status validateProblem(const Problem& problem) {
   Error error;  // an empty string: no allocation
   if (checkShape(problem, error) && checkPose(problem, problem.start, "start", error) &&
       checkPose(problem, problem.goal, "goal", error) && checkCoincidentEnds(problem, error) &&
@@ -506,43 +522,64 @@ EndControlPoints goalControlPoints(const Problem& problem) {
   return points;
 }
 
-Expected<BezierTemplate> bezierTemplate(const Problem& problem) {
-  if (Error error; !checkShape(problem, error)) return error;
-  const int n = problem.degree;
-  BezierTemplate result;
-  result.points = ControlPoints::Zero(n + 1, problem.dim);
+namespace {
 
+// headingVector's coordinates into `u` (the same expressions, so the same bits), without making
+// a Point: bezierTemplate runs inside every timed solve.
+void headingInto(double yaw_deg, double pitch_deg, int dim, double u[kMaxDim]) {
+  const double yaw = yaw_deg * std::numbers::pi / 180.0;
+  if (dim == 2) {
+    u[0] = std::cos(yaw);
+    u[1] = std::sin(yaw);
+    return;
+  }
+  const double pitch = pitch_deg * std::numbers::pi / 180.0;
+  u[0] = std::cos(pitch) * std::cos(yaw);
+  u[1] = std::cos(pitch) * std::sin(yaw);
+  u[2] = std::sin(pitch);
+}
+
+}  // namespace
+
+[[gnu::flatten]] Status fillBezierTemplate(const Problem& problem, BezierTemplate& out) {
+  if (Error error; !checkShape(problem, error)) return error;
   if (!problem.waypoints.empty()) {
     return Error{
         where(problem) + ": field 'waypoints' has " + std::to_string(problem.waypoints.size()) +
         " entries: a single Bézier curve cannot pass through waypoints (a chain of " +
         std::to_string(segmentCount(problem)) + " segments is built by solvers/bezier_chain.hpp)"};
   }
+  const int n = problem.degree;
+  const int dim = problem.dim;
+  out.points.setZero(n + 1, dim);
+  out.movable = 0;
   if (!problem.control_points.empty()) {
     for (int i = 0; i <= n; ++i) {
       const auto& p = problem.control_points[static_cast<size_t>(i)];
       if (p) {
-        result.points.row(i) = p->transpose();
+        out.points.row(i) = p->transpose();
       } else {
-        result.movable |= MovableMask{1} << i;
+        out.movable |= MovableMask{1} << i;
       }
     }
-    return result;
+    return okStatus();
   }
 
   // p1 = p0 + (v_s/n)·u_s, p_{n−1} = p_n − (v_g/n)·u_g (and with zero-curvature ends p2 = 2p1 − p0,
   // p_{n−2} = 2p_{n−1} − p_n), coordinate by coordinate: it runs inside every timed solve.
-  const Point u_start = headingVector(problem.start.yaw_deg, problem.start.pitch_deg, problem.dim);
-  const Point u_goal = headingVector(problem.goal.yaw_deg, problem.goal.pitch_deg, problem.dim);
+  double u_start[kMaxDim];
+  double u_goal[kMaxDim];
+  headingInto(problem.start.yaw_deg, problem.start.pitch_deg, dim, u_start);
+  headingInto(problem.goal.yaw_deg, problem.goal.pitch_deg, dim, u_goal);
   const double chord = segmentChord(problem, 0);  // no waypoints here: the start-goal chord
   const double start_step = problem.start.speed.value_or(chord) / n;
   const double goal_step = problem.goal.speed.value_or(chord) / n;
-  ControlPoints& points = result.points;
-  for (int c = 0; c < problem.dim; ++c) {
+  ControlPoints& points = out.points;
+  for (int c = 0; c < dim; ++c) {
     const double p0 = problem.start.position(c);
     const double pn = problem.goal.position(c);
-    const double p1 = p0 + start_step * u_start(c);
-    const double pn1 = pn - goal_step * u_goal(c);
+    const double p1 = p0 + start_step * u_start[c];
+    const double pn1 = pn - goal_step * u_goal[c];
     points(0, c) = p0;
     points(1, c) = p1;
     points(n - 1, c) = pn1;
@@ -555,7 +592,13 @@ Expected<BezierTemplate> bezierTemplate(const Problem& problem) {
   MovableMask fixed = (MovableMask{1} << 0) | (MovableMask{1} << 1) | (MovableMask{1} << (n - 1)) |
                       (MovableMask{1} << n);
   if (problem.end_curvature_zero) fixed |= (MovableMask{1} << 2) | (MovableMask{1} << (n - 2));
-  result.movable = lowBits(n + 1) & ~fixed;
+  out.movable = lowBits(n + 1) & ~fixed;
+  return okStatus();
+}
+
+Expected<BezierTemplate> bezierTemplate(const Problem& problem) {
+  BezierTemplate result;
+  if (auto filled = fillBezierTemplate(problem, result); !filled) return Error{filled.error()};
   return result;
 }
 

@@ -172,6 +172,9 @@ struct BezierTemplate {
 /// A template with no movable point is valid: the curve is then fully determined. A problem with
 /// waypoints has no one-curve template (error; see solvers/bezier_chain.hpp).
 Expected<BezierTemplate> bezierTemplate(const Problem& problem);
+/// bezierTemplate into `out`, for a caller that keeps the points where they are used (no copy of
+/// the control polygon); on failure `out` is unspecified.
+Status fillBezierTemplate(const Problem& problem, BezierTemplate& out);
 
 /// Mask with bits [0, count) set.
 inline MovableMask lowBits(int count) {

@@ -1,5 +1,6 @@
 #include "solvers/solver.hpp"
 
+#include <algorithm>
 #include <exception>
 #include <string>
 
@@ -33,22 +34,96 @@ std::string_view statusName(SolveStatus status) {
   return "internal_error";
 }
 
-void Diagnostics::set(std::string key, DiagnosticValue value) {
-  for (auto& entry : entries_) {
-    if (entry.first == key) {
-      entry.second = std::move(value);
+Diagnostics::Diagnostics(const Diagnostics& other) {
+  const auto entries = other.entries();
+  append(entries.data(), entries.data() + entries.size());
+}
+
+Diagnostics::Diagnostics(Diagnostics&& other) noexcept : spilled_(std::move(other.spilled_)) {
+  Entry* from = other.inlineEntries();
+  for (std::size_t i = 0; i < other.inline_count_; ++i) {
+    new (inlineEntries() + i) Entry(std::move(from[i]));
+  }
+  inline_count_ = other.inline_count_;
+  other.clearInline();
+  other.spilled_.clear();
+}
+
+Diagnostics& Diagnostics::operator=(const Diagnostics& other) {
+  if (this != &other) {
+    Diagnostics copy(other);
+    *this = std::move(copy);
+  }
+  return *this;
+}
+
+Diagnostics& Diagnostics::operator=(Diagnostics&& other) noexcept {
+  if (this != &other) {
+    clearInline();
+    spilled_ = std::move(other.spilled_);
+    Entry* from = other.inlineEntries();
+    for (std::size_t i = 0; i < other.inline_count_; ++i) {
+      new (inlineEntries() + i) Entry(std::move(from[i]));
+    }
+    inline_count_ = other.inline_count_;
+    other.clearInline();
+    other.spilled_.clear();
+  }
+  return *this;
+}
+
+void Diagnostics::clearInline() noexcept {
+  Entry* entries = inlineEntries();
+  for (std::size_t i = 0; i < inline_count_; ++i) entries[i].~Entry();
+  inline_count_ = 0;
+}
+
+void Diagnostics::append(const Entry* first, const Entry* last) {
+  for (; first != last; ++first) setOther(first->first, first->second);
+}
+
+void Diagnostics::setOther(std::string_view key, DiagnosticValue value) {
+  if (spilled_.empty()) {
+    Entry* entries = inlineEntries();
+    for (std::size_t i = 0; i < inline_count_; ++i) {
+      if (entries[i].first == key) {
+        entries[i].second = std::move(value);
+        return;
+      }
+    }
+    if (inline_count_ < kInlineCapacity) {
+      new (entries + inline_count_) Entry(std::piecewise_construct, std::forward_as_tuple(key),
+                                          std::forward_as_tuple(std::move(value)));
+      ++inline_count_;
       return;
     }
+    // One allocation for a typical iterative solver's entries.
+    spilled_.reserve(2 * kInlineCapacity + 1);
+    for (std::size_t i = 0; i < inline_count_; ++i) spilled_.push_back(std::move(entries[i]));
+    clearInline();
+  } else {
+    for (auto& entry : spilled_) {
+      if (entry.first == key) {
+        entry.second = std::move(value);
+        return;
+      }
+    }
   }
-  if (entries_.empty()) entries_.reserve(8);  // one allocation for a typical solver's entries
-  entries_.emplace_back(std::move(key), std::move(value));
+  spilled_.emplace_back(std::piecewise_construct, std::forward_as_tuple(key),
+                        std::forward_as_tuple(std::move(value)));
 }
 
 const DiagnosticValue* Diagnostics::find(std::string_view key) const {
-  for (const auto& entry : entries_) {
+  for (const auto& entry : entries()) {
     if (entry.first == key) return &entry.second;
   }
   return nullptr;
+}
+
+bool Diagnostics::operator==(const Diagnostics& other) const {
+  const auto mine = entries();
+  const auto theirs = other.entries();
+  return std::equal(mine.begin(), mine.end(), theirs.begin(), theirs.end());
 }
 
 Result Result::failure(SolveStatus status, std::string message) {
@@ -73,6 +148,23 @@ Result unsupportedDimension(std::string_view solver, int dim) {
 }
 
 }  // namespace
+
+// Inlined into solve(), its one caller.
+[[gnu::always_inline]] inline Result Solver::checkedSolveImpl(const Problem& problem, const ParamValues& params) const {
+  // One named result and one return, so that it is built in the caller's place.
+  Result result = solveImpl(problem, params);
+  if (result.ok() && result.path.empty()) {
+    result.status = SolveStatus::kInternalError;
+    result.message = std::string(name()) + " reported ok but returned no path";
+    result.summary = SolveSummary{};
+  }
+  if (result.ok()) {
+    result.summary.path_kind = PathKind::kAnswer;
+  } else if (result.path.empty()) {
+    result.summary.path_kind = PathKind::kNone;
+  }
+  return result;
+}
 
 Result Solver::solve(const Problem& problem, const ParamValues& params) const noexcept {
   try {
@@ -102,20 +194,5 @@ Result Solver::solve(const Problem& problem, const ParamValues& params) const no
   }
 }
 
-Result Solver::checkedSolveImpl(const Problem& problem, const ParamValues& params) const {
-  // One named result and one return, so that it is built in the caller's place.
-  Result result = solveImpl(problem, params);
-  if (result.ok() && result.path.empty()) {
-    result.status = SolveStatus::kInternalError;
-    result.message = std::string(name()) + " reported ok but returned no path";
-    result.summary = SolveSummary{};
-  }
-  if (result.ok()) {
-    result.summary.path_kind = PathKind::kAnswer;
-  } else if (result.path.empty()) {
-    result.summary.path_kind = PathKind::kNone;
-  }
-  return result;
-}
 
 }  // namespace smoothbench

@@ -14,11 +14,16 @@
 //  - Result::summary carries the counts in one meaning across solvers (see SolveSummary).
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <iterator>
+#include <new>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -65,12 +70,60 @@ using DiagnosticValue = std::variant<std::int64_t, double, std::string>;
 /// SolveSummary fields, never diagnostics keys.
 class Diagnostics {
  public:
-  void set(std::string key, DiagnosticValue value);
+  using Entry = std::pair<std::string, DiagnosticValue>;
+  /// Entries held inside the object, without a heap allocation; past this many the list moves
+  /// to the heap. A one-curve composite solve sets three: its Result then allocates no list.
+  static constexpr std::size_t kInlineCapacity = 4;
+
+  Diagnostics() = default;
+  Diagnostics(const Diagnostics& other);
+  Diagnostics(Diagnostics&& other) noexcept;
+  Diagnostics& operator=(const Diagnostics& other);
+  Diagnostics& operator=(Diagnostics&& other) noexcept;
+  ~Diagnostics() { clearInline(); }
+
+  /// Sets `key` (replacing its value when already set, keeping its place). Defined here so that
+  /// a new key given as a literal is copied without a call (it runs inside every timed solve).
+  template <class Value>
+  void set(std::string_view key, Value&& value) {
+    if (spilled_.empty() && inline_count_ < kInlineCapacity && !findInline(key)) {
+      new (inlineEntries() + inline_count_)
+          Entry(std::piecewise_construct, std::forward_as_tuple(key),
+                std::forward_as_tuple(std::forward<Value>(value)));
+      ++inline_count_;
+      return;
+    }
+    setOther(key, DiagnosticValue(std::forward<Value>(value)));
+  }
   const DiagnosticValue* find(std::string_view key) const;
-  const std::vector<std::pair<std::string, DiagnosticValue>>& entries() const { return entries_; }
+  std::span<const Entry> entries() const {
+    return spilled_.empty() ? std::span<const Entry>(inlineEntries(), inline_count_)
+                            : std::span<const Entry>(spilled_);
+  }
+  /// The same entries in the same order.
+  bool operator==(const Diagnostics& other) const;
 
  private:
-  std::vector<std::pair<std::string, DiagnosticValue>> entries_;
+  Entry* inlineEntries() { return std::launder(reinterpret_cast<Entry*>(inline_)); }
+  const Entry* inlineEntries() const {
+    return std::launder(reinterpret_cast<const Entry*>(inline_));
+  }
+  bool findInline(std::string_view key) const {
+    for (std::size_t i = 0; i < inline_count_; ++i) {
+      if (inlineEntries()[i].first == key) return true;
+    }
+    return false;
+  }
+  // set() for a key already present, or past the inline capacity.
+  void setOther(std::string_view key, DiagnosticValue value);
+  void clearInline() noexcept;
+  void append(const Entry* first, const Entry* last);
+
+  // Entries [0, inline_count_) are constructed here while the list is not spilled; the storage
+  // is raw so that an empty or short list costs nothing to make and destroy.
+  alignas(Entry) unsigned char inline_[kInlineCapacity * sizeof(Entry)];
+  std::size_t inline_count_ = 0;
+  std::vector<Entry> spilled_;  // every entry, once more than kInlineCapacity were set
 };
 
 /// What `Result::path` holds.

@@ -201,7 +201,7 @@ inline void expectIdenticalResults(const Result& a, const Result& b) {
   for (int i = 0; i < pa.rows(); ++i) {
     for (int c = 0; c < pa.cols(); ++c) EXPECT_EQ(pa(i, c), pb(i, c));
   }
-  EXPECT_TRUE(a.diagnostics.entries() == b.diagnostics.entries());
+  EXPECT_TRUE(a.diagnostics == b.diagnostics);
 }
 
 }  // namespace smoothbench::testing

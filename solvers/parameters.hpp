@@ -87,9 +87,9 @@ class ParamValues {
   bool has(std::string_view name) const { return values_.find(name) != values_.end(); }
   const ParamSettings& all() const { return values_; }
 
-  /// Whether these values were resolved from this very `specs` object (its address: a solver's
-  /// parameters() returns the same one each time). Then realAt() reads a number by the spec's
-  /// index without a name lookup, for solvers that read parameters inside every timed solve.
+  /// Whether these values were resolved from this very `specs` object (by address; meaningful for
+  /// specs that outlive the values, as a solver's parameters() does). Then realAt() reads a number
+  /// by the spec's index without a name lookup (for reads inside every timed solve).
   bool resolvedFrom(const std::vector<ParamSpec>& specs) const { return specs_ == &specs; }
   /// The value of specs[index] (kReal or kInteger) for the `specs` of resolvedFrom(); throws
   /// std::logic_error for an index out of range or of a choice.

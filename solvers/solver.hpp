@@ -77,7 +77,7 @@ class Diagnostics {
 
   Diagnostics() = default;
   Diagnostics(const Diagnostics& other);
-  Diagnostics(Diagnostics&& other) noexcept;
+  Diagnostics(Diagnostics&& other) noexcept;  // leaves `other` empty
   Diagnostics& operator=(const Diagnostics& other);
   Diagnostics& operator=(Diagnostics&& other) noexcept;
   ~Diagnostics() { clearInline(); }

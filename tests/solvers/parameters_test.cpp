@@ -134,5 +134,26 @@ TEST(ResolveParams, AnEmptyParamValuesHoldsNothing) {
   EXPECT_THROW(empty.real("radius"), std::logic_error);
 }
 
+TEST(ResolveParams, ValuesReadByIndexFromTheSpecsTheyWereResolvedFrom) {
+  const std::vector<ParamSpec>& specs = radiusSpecs();
+  const auto values = resolveParams(specs, {{"radius", 2.5}});
+  ASSERT_TRUE(values.ok()) << values.error();
+  EXPECT_TRUE(values->resolvedFrom(specs));
+  const std::vector<ParamSpec> copy = specs;  // equal, but another object: read by name only
+  EXPECT_FALSE(values->resolvedFrom(copy));
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    if (specs[i].type == ParamType::kChoice) {
+      EXPECT_THROW(values->realAt(i), std::logic_error) << specs[i].name;
+    } else {
+      EXPECT_EQ(values->realAt(i), values->real(specs[i].name)) << specs[i].name;
+    }
+  }
+  EXPECT_THROW(values->realAt(specs.size()), std::logic_error);
+  const ParamValues copied = *values;  // a copy keeps both forms
+  EXPECT_TRUE(copied.resolvedFrom(specs));
+  EXPECT_EQ(copied.realAt(0), values->realAt(0));
+  EXPECT_FALSE(ParamValues().resolvedFrom(specs));
+}
+
 }  // namespace
 }  // namespace smoothbench

@@ -1,7 +1,7 @@
 // Heap allocations on the success path of what runs inside every timed solve: validateProblem
-// allocates nothing; the composite Solver::solve allocates only its Result (the path's segment
-// list and the diagnostics list). Counted by replacing the global operator new in this test
-// executable (this file only).
+// allocates nothing; the composite Solver::solve of one curve allocates nothing at all (its Result
+// holds the one segment and the three diagnostics inline). Counted by replacing the global
+// operator new in this test executable (this file only).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -91,7 +91,7 @@ TEST(SolveAllocations, ValidateProblemAllocatesNothingOnSuccess) {
   }
 }
 
-TEST(SolveAllocations, CompositeSolveAllocatesOnlyItsResult) {
+TEST(SolveAllocations, CompositeSolveAllocatesNothing) {
   const auto solver = makeCompositeSolver();
   const auto params = resolveParams(solver->parameters(), {{"w1", 0.2}, {"w2", 0.8}});
   ASSERT_TRUE(params.ok());
@@ -108,9 +108,9 @@ TEST(SolveAllocations, CompositeSolveAllocatesOnlyItsResult) {
       during = g_allocations.load() - before;
       ASSERT_TRUE(result.ok()) << result.message;
     }
-    // One for path.segments, one for the diagnostics list; nothing in validation, the
-    // template, the parameter lookup or the linear solve.
-    EXPECT_LE(during, 2) << dim;
+    // Nothing in validation, the template, the parameter lookup, the linear solve or the Result
+    // (one segment and three diagnostics fit inline).
+    EXPECT_EQ(during, 0) << dim;
   }
 }
 

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Mutation run over tests/mutation/mutants.txt (see run_mutants.py for what it does and the
+# options). Not part of ctest: a manual check of the suite's strength (README, "Testing").
+#   tests/mutation/run_mutants.sh            all mutants
+#   tests/mutation/run_mutants.sh M03 M17    these only
+#   tests/mutation/run_mutants.sh --check    every original snippet found exactly once
+set -euo pipefail
+exec python3 "$(dirname "${BASH_SOURCE[0]}")/run_mutants.py" "$@"

@@ -5,10 +5,12 @@ at the first failure) and restores the file. A mutant is caught when the suite f
 when it passes, invalid when it does not build (never counted). Prints one line per mutant and
 the totals; the same table goes to <scratch>/results.txt.
 
-Usage: tests/mutation/run_mutants.sh [--list] [--check] [ID ...]
-  --list   print the mutants and exit
-  --check  check that every original snippet occurs exactly once in its file, and exit
-  ID ...   run only these mutants (default: all)
+Usage: tests/mutation/run_mutants.sh [--list] [--check] [--rev=REV] [ID ...]
+  --list     print the mutants and exit
+  --check    check that every original snippet occurs exactly once in its file, and exit
+  --rev=REV  test the tree of git revision REV instead of the working tree (e.g. the suite before
+             a test was added; mutants.txt is still read from the working tree)
+  ID ...     run only these mutants (default: all)
 Environment: SMOOTHBENCH_MUTATION_DIR (scratch directory, default <repo>/build/mutation),
 SMOOTHBENCH_MUTATION_JOBS (build and ctest jobs, default 2).
 
@@ -85,20 +87,34 @@ def check(mutants, root):
     return bad
 
 
-def source_files():
+def source_files(root):
+    if root != REPO:
+        return [p.relative_to(root).as_posix() for p in root.rglob("*") if p.is_file()]
     listed = subprocess.run(
         ["git", "-C", str(REPO), "ls-files", "-co", "--exclude-standard", "-z"],
         check=True, capture_output=True).stdout.decode().split("\0")
     return [f for f in listed if f and (REPO / f).is_file()]
 
 
-def sync_tree():
+def export_revision(rev):
+    """The tree of `rev`, extracted under the scratch directory."""
+    root = SCRATCH / "revision"
+    if root.exists():
+        shutil.rmtree(root)
+    root.mkdir(parents=True)
+    archive = subprocess.run(["git", "-C", str(REPO), "archive", rev], check=True,
+                             capture_output=True).stdout
+    subprocess.run(["tar", "-x", "-C", str(root)], input=archive, check=True)
+    return root
+
+
+def sync_tree(root):
     """Copies changed files only, so that the scratch build stays incremental."""
     TREE.mkdir(parents=True, exist_ok=True)
-    wanted = set(source_files())
+    wanted = set(source_files(root))
     copied = 0
     for rel in wanted:
-        src, dst = REPO / rel, TREE / rel
+        src, dst = root / rel, TREE / rel
         if dst.is_file() and dst.read_bytes() == src.read_bytes():
             continue
         dst.parent.mkdir(parents=True, exist_ok=True)
@@ -163,13 +179,15 @@ def main(argv):
         if unknown:
             sys.exit(f"unknown mutant ids: {' '.join(sorted(unknown))}")
         mutants = [m for m in mutants if m.ident in chosen]
-    if check(mutants, REPO):
+    SCRATCH.mkdir(parents=True, exist_ok=True)
+    revs = [a.split("=", 1)[1] for a in argv if a.startswith("--rev=")]
+    root = export_revision(revs[0]) if revs else REPO
+    if check(mutants, root):
         sys.exit("fix mutants.txt first (see --check)")
 
-    SCRATCH.mkdir(parents=True, exist_ok=True)
     os.environ.setdefault("CCACHE_BASEDIR", str(REPO.parent))  # hits shared with the checkout
     started = time.time()
-    copied = sync_tree()
+    copied = sync_tree(root)
     configure()
     print(f"scratch tree {TREE} ({copied} files updated); building and running the suite once",
           flush=True)

@@ -35,6 +35,9 @@ if(SMOOTHBENCH_WERROR)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Header-only: boost::container::small_vector (solvers/path.hpp) and, in the tests,
+# Boost.Multiprecision.
+find_package(Boost 1.74 REQUIRED CONFIG)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 QUIET CONFIG)

@@ -23,4 +23,4 @@ smoothbench_library(smoothbench_solvers solvers
     quadrature.cpp
     solver.cpp
     solver_registry.cpp
-  PUBLIC_DEPS Eigen3::Eigen)
+  PUBLIC_DEPS Eigen3::Eigen Boost::headers)

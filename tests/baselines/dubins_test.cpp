@@ -261,6 +261,29 @@ TEST(DubinsGeometry, MatchesOmplAndEveryCandidateReachesTheGoal) {
   }
 }
 
+// Cross tangents (LSR, RSL) exist only between circles at least 2ρ apart: circles overlapping
+// by 1e−5 ρ give none (the words are infeasible), not a path that misses the goal. Start at the
+// origin heading +x (left circle centred at (0, ρ)), goal at (0, δ) heading +x (right circle at
+// (0, δ − ρ)): centres 2ρ − δ apart.
+TEST(DubinsGeometry, CrossTangentsNeedCirclesAtLeastTwoRadiiApart) {
+  for (const double radius : {1.0, 2.5}) {
+    for (const double overlap : {1e-5, 1e-4}) {
+      const PlanarPose a{0.0, 0.0, 0.0};
+      const PlanarPose b{0.0, overlap * radius, 0.0};
+      const DubinsPath2D path = shortestDubinsPath(a, b, radius);
+      SCOPED_TRACE(::testing::Message() << "radius " << radius << ", overlap " << overlap);
+      EXPECT_FALSE(path.candidates[static_cast<int>(DubinsWord::kLSR)].feasible);
+      for (const DubinsCandidate& candidate : path.candidates) {
+        if (!candidate.feasible) continue;
+        const PlanarPose end = flyCandidate(a, candidate, radius);
+        EXPECT_LE(std::hypot(end.x - b.x, end.y - b.y), 1e-9 * (1.0 + radius))
+            << dubinsWordName(candidate.word);
+        EXPECT_LE(headingGap(end.heading, b.heading), 1e-9) << dubinsWordName(candidate.word);
+      }
+    }
+  }
+}
+
 TEST(DubinsSolver, PathChainsAndMeetsThePoses) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> coordinate(-20.0, 20.0);

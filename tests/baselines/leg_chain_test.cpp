@@ -165,5 +165,45 @@ TEST(LegChain, AFailingLegIsNamed) {
   EXPECT_NE(reversing.message.find("waypoints[0]"), std::string::npos) << reversing.message;
 }
 
+// Legs with known summaries and diagnostics, different on every leg: the chain's summary is their
+// sum (iterations, evaluations, objective), a free end speed declared by one leg only is the
+// chain's, and the declared end-pitch errors are the first leg's start and the last leg's goal.
+TEST(LegChain, SummaryAndEndPitchErrorsComeFromTheRightLegs) {
+  const Problem problem = threeLegProblem(2);
+  int leg_index = 0;
+  const Result result = solveLegByLeg(problem, [&leg_index](const Problem& leg) {
+    const int k = leg_index++;
+    Result ok;
+    ok.status = SolveStatus::kOk;
+    ok.message.clear();
+    ok.path.dim = 2;
+    ok.path.segments.push_back(LineSegment{leg.start.position, leg.goal.position});
+    ok.summary.iterations = 10 + k;        // 10, 11, 12
+    ok.summary.evaluations = 100 * (k + 1);  // 100, 200, 300
+    ok.summary.objective = 0.5 + k;         // 0.5, 1.5, 2.5
+    ok.summary.free_end_speed = k == 1;     // the middle leg only
+    ok.diagnostics.set("start_pitch_error_deg", 1.0 + k);
+    ok.diagnostics.set("goal_pitch_error_deg", 7.0 + k);
+    return ok;
+  });
+  ASSERT_TRUE(result.ok()) << result.message;
+  ASSERT_EQ(leg_index, 3);
+  EXPECT_EQ(result.summary.iterations, std::optional<long>(33));
+  EXPECT_EQ(result.summary.evaluations, std::optional<long>(600));
+  ASSERT_TRUE(result.summary.objective.has_value());
+  EXPECT_DOUBLE_EQ(*result.summary.objective, 4.5);
+  EXPECT_TRUE(result.summary.free_end_speed);
+  EXPECT_FALSE(result.summary.free_end_pitch);
+  const DiagnosticValue* start = result.diagnostics.find("start_pitch_error_deg");
+  const DiagnosticValue* goal = result.diagnostics.find("goal_pitch_error_deg");
+  ASSERT_NE(start, nullptr);
+  ASSERT_NE(goal, nullptr);
+  EXPECT_EQ(std::get<double>(*start), 1.0);  // the first leg's start
+  EXPECT_EQ(std::get<double>(*goal), 9.0);   // the last leg's goal
+  const DiagnosticValue* legs = result.diagnostics.find("legs");
+  ASSERT_NE(legs, nullptr);
+  EXPECT_EQ(std::get<std::int64_t>(*legs), 3);
+}
+
 }  // namespace
 }  // namespace smoothbench

@@ -75,6 +75,24 @@ TEST(Compare, RoundOffAroundZeroAndEqualNanAreNotChanges) {
   EXPECT_TRUE(comparison.hasRegression());
 }
 
+// The absolute floor is 1e−12 and no more: a metric that moves off zero by 1e−9 (say e3 of a
+// path that stopped being straight) is a change; one that moves by 1e−13 is round-off.
+TEST(Compare, AChangeAboveTheAbsoluteFloorNearZeroIsARegression) {
+  EXPECT_DOUBLE_EQ(kAbsoluteFloor, 1e-12);
+  auto old_row = okRow("a", 6.0);
+  old_row.metrics->e3 = 0.0;
+  for (const double moved : {1e-9, 1e-11, 5e-12}) {
+    auto new_row = old_row;
+    new_row.metrics->e3 = moved;
+    const auto comparison = compareResults(setOf({old_row}), setOf({new_row}), {});
+    ASSERT_EQ(comparison.changes.size(), 1u) << moved;
+    EXPECT_EQ(comparison.changes[0].what, "e3");
+    EXPECT_TRUE(comparison.hasRegression()) << moved;
+    EXPECT_TRUE(relativeChange(0.0, moved, 1e-6).has_value()) << moved;
+  }
+  EXPECT_FALSE(relativeChange(0.0, 1e-13, 1e-6).has_value());
+}
+
 TEST(Compare, AMetricThatBecomesNanOrStopsBeingNanIsARegression) {
   const auto number = okRow("a", 6.0);
   auto nan = number;

@@ -196,5 +196,19 @@ TEST(CurveGeometry, RandomCurvesAgreeWithDenseSamplingAndBrent) {
   }
 }
 
+// A barely bent curve is not a line: y = a x² on [−1, 1] has κ = 2a at its vertex however small a
+// is, down to a relative bend of ~1e−13 (below it, round-off of a line's points could be taken
+// for a bend).
+TEST(CurveGeometry, ABarelyBentParabolaHasItsVertexCurvature) {
+  for (const double a : {1e-6, 1e-9, 1e-11}) {
+    const BezierCurve curve = parabola(a, -1.0, 1.0);
+    EXPECT_FALSE(isStraight(curve)) << a;
+    const CurveExtremum peak = maxCurvature(curve);
+    EXPECT_NEAR(peak.value, 2.0 * a, 1e-9 * 2.0 * a) << a;
+    EXPECT_NEAR(peak.t, 0.5, 1e-9) << a;
+    EXPECT_NEAR(peak.value, sampledCurvature(curve, 0.5), 1e-9 * 2.0 * a) << a;
+  }
+}
+
 }  // namespace
 }  // namespace smoothbench

@@ -325,6 +325,22 @@ TEST(ObstacleAvoidance, ACollisionFreePathIsUnchanged) {
   }
 }
 
+// A path that clears the obstacle, but by less than clearance_margin/2, is not the answer: the
+// straight plain path passes 0.03 m from the circle (ε/2 = 0.05 m), so it is split until the
+// path keeps ε/2.
+TEST(ObstacleAvoidance, APathClearingTheObstacleByLessThanHalfTheMarginIsSplit) {
+  Problem problem = straightScene();
+  problem.obstacles = {{point(5, 1.03), 1.0}};
+  const Result plain = plainPath(problem);
+  ASSERT_TRUE(plain.ok()) << plain.message;
+  const double plain_clearance = bruteForceClearance(plain.path, problem.obstacles);
+  ASSERT_NEAR(plain_clearance, 0.03, 1e-9) << "precondition: the plain path is the x axis";
+  const Result split = solve(problem);
+  ASSERT_TRUE(split.ok()) << split.message;
+  EXPECT_GE(integerDiagnostic(split, "splits"), 1);
+  EXPECT_GE(bruteForceClearance(split.path, problem.obstacles), 0.5 * kMargin);
+}
+
 void expectCollision(const Result& result, const std::vector<std::string>& words,
                      const std::string& label) {
   EXPECT_EQ(result.status, SolveStatus::kCollision) << label << ": " << result.message;

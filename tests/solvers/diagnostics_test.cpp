@@ -28,9 +28,13 @@ void expectNumbered(const Diagnostics& d, int count) {
   for (int i = 0; i < count; ++i) {
     const auto& [key, value] = d.entries()[static_cast<std::size_t>(i)];
     EXPECT_EQ(key, "k" + std::to_string(i));
-    if (i % 3 == 0) EXPECT_EQ(std::get<std::int64_t>(value), i);
-    if (i % 3 == 1) EXPECT_EQ(std::get<double>(value), i + 0.5);
-    if (i % 3 == 2) EXPECT_EQ(std::get<std::string>(value), "text " + std::to_string(i));
+    if (i % 3 == 0) {
+      EXPECT_EQ(std::get<std::int64_t>(value), i);
+    } else if (i % 3 == 1) {
+      EXPECT_EQ(std::get<double>(value), i + 0.5);
+    } else {
+      EXPECT_EQ(std::get<std::string>(value), "text " + std::to_string(i));
+    }
     EXPECT_EQ(d.find(key), &value);
   }
   EXPECT_EQ(d.find("absent"), nullptr);

@@ -125,9 +125,21 @@ TEST(ConstraintCheck, WaypointsMustBeJoinsInOrder) {
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_EQ(errors[0], "waypoint 0 incoming heading misses by 90 deg (tolerance 1e-06 rad)");
   EXPECT_EQ(errors[1], "waypoint 0 outgoing heading misses by 90 deg (tolerance 1e-06 rad)");
-  // Only the segment after the waypoint leaves it at 30°: only the outgoing side is reported,
-  // and the incoming side (along +x, as asked) is not.
-  problem.waypoints[0].heading = Heading{0, 0};
+}
+
+// Only the segment after the waypoint leaves it at 30°: only the outgoing side is reported, and
+// the incoming side (along +x, as asked) is not.
+TEST(ConstraintCheck, EachSideOfAWaypointIsCheckedOnItsOwnSegment) {
+  Problem problem = straightProblem();
+  problem.degree = 3;
+  Waypoint waypoint;
+  waypoint.position = point2(2, 0);
+  waypoint.heading = Heading{0, 0};
+  problem.waypoints.push_back(waypoint);
+  const auto leg = [](double x0) {
+    return bezierPath(
+        {point2(x0, 0), point2(x0 + 2.0 / 3, 0), point2(x0 + 4.0 / 3, 0), point2(x0 + 2, 0)});
+  };
   const double third = 2.0 / 3;
   const Path turned{2,
                     {leg(0).segments[0],
@@ -135,7 +147,7 @@ TEST(ConstraintCheck, WaypointsMustBeJoinsInOrder) {
                                                       third * std::sin(M_PI / 6)),
                                  point2(2 + 2 * third, 0), point2(4, 0)})
                          .segments[0]}};
-  errors = constraintViolations(turned, problem, {false, false, true});
+  const auto errors = constraintViolations(turned, problem, {false, false, true});
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0], "waypoint 0 outgoing heading misses by 30 deg (tolerance 1e-06 rad)");
 }

@@ -10,6 +10,9 @@ Usage: tests/mutation/run_mutants.sh [--list] [--check] [--rev=REV] [ID ...]
   --check    check that every original snippet occurs exactly once in its file, and exit
   --rev=REV  test the tree of git revision REV instead of the working tree (e.g. the suite before
              a test was added; mutants.txt is still read from the working tree)
+  --later=RE run the tests matching the ctest regex RE after all the others (still the whole
+             suite): a mutant that only they catch is reported "caught-later", i.e. the suite
+             without them lets it through (before/after tests were added, in one run)
   ID ...     run only these mutants (default: all)
 Environment: SMOOTHBENCH_MUTATION_DIR (scratch directory, default <repo>/build/mutation),
 SMOOTHBENCH_MUTATION_JOBS (build and ctest jobs, default 2).
@@ -156,13 +159,20 @@ def first_failed_test():
     return lines[0].split(":", 1)[-1] if lines else "(suite failed)"
 
 
-def suite(log):
+def suite(log, later=None):
+    """True when the whole suite passes; "later" when only the tests matching `later` fail."""
     failed = BUILD / "Testing" / "Temporary" / "LastTestsFailed.log"
     if failed.exists():
         failed.unlink()
-    code = run(["ctest", "--test-dir", str(BUILD), "-j", JOBS, "--stop-on-failure",
-                "--timeout", "600"], TREE, log)
-    return code == 0
+    command = ["ctest", "--test-dir", str(BUILD), "-j", JOBS, "--stop-on-failure",
+               "--timeout", "600"]
+    if not later:
+        return run(command, TREE, log) == 0
+    if run(command + ["-E", later], TREE, log) != 0:
+        return False
+    if run(command + ["-R", later], TREE, str(log) + ".later") != 0:
+        return "later"
+    return True
 
 
 def main(argv):
@@ -193,11 +203,12 @@ def main(argv):
           flush=True)
     if not build(SCRATCH / "build.log"):
         sys.exit(f"the unmutated tree does not build: see {SCRATCH / 'build.log'}")
-    if not suite(SCRATCH / "suite.log"):
+    later = next((a.split("=", 1)[1] for a in argv if a.startswith("--later=")), None)
+    if suite(SCRATCH / "suite.log", later) is not True:
         sys.exit(f"the unmutated suite fails ({first_failed_test()}): see {SCRATCH / 'suite.log'}")
 
     lines = []
-    counts = {"caught": 0, "survived": 0, "invalid": 0}
+    counts = {"caught": 0, "caught-later": 0, "survived": 0, "invalid": 0}
     for m in mutants:
         file = TREE / m.path
         original_text = file.read_text()
@@ -205,10 +216,13 @@ def main(argv):
         file.write_text(original_text.replace(m.original, m.mutated, 1))
         log = SCRATCH / f"{m.ident}.log"
         try:
-            if not build(log):
+            outcome = suite(log, later) if build(log) else None
+            if outcome is None:
                 verdict, by = "invalid", "does not build"
-            elif suite(log):
+            elif outcome is True:
                 verdict, by = "survived", ""
+            elif outcome == "later":
+                verdict, by = "caught-later", first_failed_test()
             else:
                 verdict, by = "caught", first_failed_test()
         finally:
@@ -220,10 +234,15 @@ def main(argv):
         print(line, flush=True)
         lines.append(line)
     build(SCRATCH / "build.log")  # leave the scratch build unmutated
-    valid = counts["caught"] + counts["survived"]
-    total = (f"caught {counts['caught']} of {valid} ({100.0 * counts['caught'] / max(valid, 1):.0f} %),"
-             f" survived {counts['survived']}, invalid {counts['invalid']};"
-             f" {time.time() - started:.0f} s")
+    caught = counts["caught"] + counts["caught-later"]
+    valid = caught + counts["survived"]
+    total = f"caught {caught} of {valid} ({100.0 * caught / max(valid, 1):.0f} %)"
+    if later:
+        before = counts["caught"]
+        total += (f"; without the tests matching '{later}': {before} of {valid}"
+                  f" ({100.0 * before / max(valid, 1):.0f} %)")
+    total += (f"; survived {counts['survived']}, invalid {counts['invalid']};"
+              f" {time.time() - started:.0f} s")
     print(total)
     (SCRATCH / "results.txt").write_text("\n".join(lines + [total]) + "\n")
     return 0

@@ -11,14 +11,27 @@
 namespace smoothbench {
 namespace {
 
+// "k<i>" (appended: "k" + std::string trips GCC 12's -Wrestrict).
+std::string key(int i) {
+  std::string text = "k";
+  text += std::to_string(i);
+  return text;
+}
+
+// "text <i>".
+std::string text(int i) {
+  std::string out = "text ";
+  out += std::to_string(i);
+  return out;
+}
+
 // Entries "k0" .. "k<count-1>" with values 0, 1.5, "text 2", 3, 4.5, ... (the three kinds in turn).
 Diagnostics numbered(int count) {
   Diagnostics d;
   for (int i = 0; i < count; ++i) {
-    const std::string key = "k" + std::to_string(i);
-    if (i % 3 == 0) d.set(key, static_cast<std::int64_t>(i));
-    if (i % 3 == 1) d.set(key, i + 0.5);
-    if (i % 3 == 2) d.set(key, "text " + std::to_string(i));
+    if (i % 3 == 0) d.set(key(i), static_cast<std::int64_t>(i));
+    if (i % 3 == 1) d.set(key(i), i + 0.5);
+    if (i % 3 == 2) d.set(key(i), text(i));
   }
   return d;
 }
@@ -26,16 +39,16 @@ Diagnostics numbered(int count) {
 void expectNumbered(const Diagnostics& d, int count) {
   ASSERT_EQ(d.entries().size(), static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i) {
-    const auto& [key, value] = d.entries()[static_cast<std::size_t>(i)];
-    EXPECT_EQ(key, "k" + std::to_string(i));
+    const auto& [name, value] = d.entries()[static_cast<std::size_t>(i)];
+    EXPECT_EQ(name, key(i));
     if (i % 3 == 0) {
       EXPECT_EQ(std::get<std::int64_t>(value), i);
     } else if (i % 3 == 1) {
       EXPECT_EQ(std::get<double>(value), i + 0.5);
     } else {
-      EXPECT_EQ(std::get<std::string>(value), "text " + std::to_string(i));
+      EXPECT_EQ(std::get<std::string>(value), text(i));
     }
-    EXPECT_EQ(d.find(key), &value);
+    EXPECT_EQ(d.find(name), &value);
   }
   EXPECT_EQ(d.find("absent"), nullptr);
 }

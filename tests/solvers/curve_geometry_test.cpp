@@ -206,7 +206,9 @@ TEST(CurveGeometry, ABarelyBentParabolaHasItsVertexCurvature) {
     const CurveExtremum peak = maxCurvature(curve);
     EXPECT_NEAR(peak.value, 2.0 * a, 1e-9 * 2.0 * a) << a;
     // κ = 2a/(1 + 4a²x²)^{3/2} is flat to ~a² relative: t is the vertex only where that shows.
-    if (a >= 1e-6) EXPECT_NEAR(peak.t, 0.5, 1e-9) << a;
+    if (a >= 1e-6) {
+      EXPECT_NEAR(peak.t, 0.5, 1e-9) << a;
+    }
     EXPECT_NEAR(peak.value, sampledCurvature(curve, 0.5), 1e-9 * 2.0 * a) << a;
   }
 }

@@ -13,7 +13,7 @@ Usage: tests/mutation/run_mutants.sh [--list] [--check] [--rev=REV] [ID ...]
   --later=RE run the tests matching the ctest regex RE after all the others (still the whole
              suite): a mutant that only they catch is reported "caught-later", i.e. the suite
              without them lets it through (before/after tests were added, in one run)
-  ID ...     run only these mutants (default: all)
+  ID ...     run only these mutants, in this order (default: all, in the file's order)
 Environment: SMOOTHBENCH_MUTATION_DIR (scratch directory, default <repo>/build/mutation),
 SMOOTHBENCH_MUTATION_JOBS (build and ctest jobs, default 2).
 
@@ -188,7 +188,8 @@ def main(argv):
         unknown = set(chosen) - {m.ident for m in mutants}
         if unknown:
             sys.exit(f"unknown mutant ids: {' '.join(sorted(unknown))}")
-        mutants = [m for m in mutants if m.ident in chosen]
+        by_id = {m.ident: m for m in mutants}
+        mutants = [by_id[i] for i in dict.fromkeys(chosen)]  # in the order given
     SCRATCH.mkdir(parents=True, exist_ok=True)
     revs = [a.split("=", 1)[1] for a in argv if a.startswith("--rev=")]
     root = export_revision(revs[0]) if revs else REPO

@@ -29,12 +29,20 @@ add_custom_target(update-golden COMMAND update_reporter_golden
   COMMENT "Rewriting tests/bench/golden/report/ (review the diff before committing)")
 
 # The default corpus must still reproduce the committed reference: every column of the results
-# (timing aside), report.md and the report's CSV files.
-add_test(NAME ReferenceReport.DefaultCorpusMatchesCommittedReference
+# (timing aside), report.md and the report's CSV files. Under the sanitizers (the fuzzers' build)
+# the same run must finish without a report; its numbers are compared by the Release build only.
+if(SMOOTHBENCH_BUILD_FUZZERS)
+  set(reference_test ReferenceReport.DefaultCorpusRunsCleanUnderSanitizers)
+  set(reference_compare OFF)
+else()
+  set(reference_test ReferenceReport.DefaultCorpusMatchesCommittedReference)
+  set(reference_compare ON)
+endif()
+add_test(NAME ${reference_test}
   COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:smoothbench> -DSOURCE=${PROJECT_SOURCE_DIR}
-          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reference-check
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reference-check -DCOMPARE=${reference_compare}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/reference_check.cmake)
-set_tests_properties(ReferenceReport.DefaultCorpusMatchesCommittedReference PROPERTIES TIMEOUT 300)
+set_tests_properties(${reference_test} PROPERTIES TIMEOUT 600)
 
 if(SMOOTHBENCH_BUILD_FUZZERS)
   add_subdirectory(fuzz)

@@ -5,7 +5,10 @@
 # statuses, no missing rows), and report.md and the report's CSV files with the run header and
 # timing left out (bench/report/report_compare.hpp). Regenerate the reference on purpose with
 #   ./build/release/bench/smoothbench run --out reports/reference
-# Invoked by ctest with -DCLI=<smoothbench> -DSOURCE=<source dir> -DOUT=<scratch dir>.
+# Invoked by ctest with -DCLI=<smoothbench> -DSOURCE=<source dir> -DOUT=<scratch dir>, and
+# -DCOMPARE=OFF under the sanitizers: there the run itself is the test (a sanitizer report aborts
+# it), since the solvers' wall-clock limits (max_time_s, 60 s) turn slow instrumented solves into
+# time_limit rows; the comparison with the reference is the Release build's.
 file(REMOVE_RECURSE "${OUT}")
 execute_process(
   COMMAND "${CLI}" run --corpus "${SOURCE}/data/scenarios" --tables "${SOURCE}/data/tables"
@@ -13,6 +16,16 @@ execute_process(
   RESULT_VARIABLE run_status)
 if(NOT run_status EQUAL 0)
   message(FATAL_ERROR "smoothbench run exited with ${run_status}")
+endif()
+if(DEFINED COMPARE AND NOT COMPARE)
+  # A sanitizer report in an isolated worker ends that worker (exit code 1): its row is
+  # `crashed`, and the run goes on. None may be.
+  file(READ "${OUT}/results.csv" rows)
+  if(rows MATCHES ",(crashed|memory_limit|internal_error),")
+    message(FATAL_ERROR "a row of the default corpus is ${CMAKE_MATCH_1} under the sanitizers "
+                        "(see ${OUT}/results.csv and the worker's report above)")
+  endif()
+  return()
 endif()
 execute_process(
   COMMAND "${CLI}" compare --all-columns --report "${SOURCE}/reports/reference" "${OUT}"

@@ -184,8 +184,11 @@ class CompositeSolver final : public Solver {
     result.diagnostics.set("min_pivot_ratio", info.min_pivot_ratio);
     result.diagnostics.set("rcond",
                            compositeReciprocalCondition(curve.degree(), curve.movable, weights));
-    result.path.segments.emplace_back(std::in_place_type<BezierSegment>,
-                                      BezierCurve(std::move(curve.points)));
+    // Built in place: a default segment (the variant's first alternative, an empty Bézier
+    // curve), then its curve. (emplace_back(in_place_type<BezierSegment>, curve) would need
+    // parenthesized aggregate initialization, which clang 14 does not have.)
+    std::get<BezierSegment>(result.path.segments.emplace_back()).curve =
+        BezierCurve(std::move(curve.points));
     return result;
   }
 

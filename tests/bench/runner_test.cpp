@@ -521,8 +521,9 @@ TEST_F(RunnerTest, TimingMeasuresOkRowsOnly) {
     }
   }
   // A solve far below a microsecond is batched, so its samples reach the 2 ms minimum in many
-  // calls and its per-solve median stays far below the busy solver's 200 µs. (Compared with the
-  // busy row, not with a fixed bound: under sanitizers and load a trivial solve takes tens of µs.)
+  // calls and its per-solve median stays far below 20 µs — in an optimized build. Under the
+  // sanitizers the trivial solve with its Result costs ~80 µs (measured, at any load), so there
+  // it is compared with the busy solver's 200 µs instead.
   const auto timed = [&](const std::string& solver) {
     for (const auto& row : output->rows) {
       if (row.solver == solver) return row.time_median_us.value_or(-1.0);
@@ -530,7 +531,14 @@ TEST_F(RunnerTest, TimingMeasuresOkRowsOnly) {
     return -1.0;
   };
   EXPECT_GT(timed("test-arc"), 0.0);
-  EXPECT_LT(timed("test-arc"), 0.25 * timed("test-busy"));
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+  constexpr bool kSanitized = __has_feature(address_sanitizer) || __has_feature(thread_sanitizer);
+#else
+  constexpr bool kSanitized = false;
+#endif
+  EXPECT_LT(timed("test-arc"), kSanitized ? timed("test-busy") : 20.0);
   options.repetitions = 0;
   const auto quality = runBench(registry, circleScenarios(1), options);
   ASSERT_TRUE(quality.ok());

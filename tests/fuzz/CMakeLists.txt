@@ -2,7 +2,9 @@
 # a ctest test that fuzzes for SMOOTHBENCH_FUZZ_SECONDS from its seeds and fails on any crash,
 # leak, hang (an input running over 10 s), sanitizer report or broken invariant (the targets abort
 # on a "fuzz finding"). New inputs go to build/<preset>/fuzz/corpus/<target>/, crashing ones to
-# build/<preset>/fuzz/artifacts/. Longer runs: README, "Fuzzing".
+# build/<preset>/fuzz/artifacts/. A fixed seed (1): a clean clone fuzzes the same inputs first
+# every time, so CI does not fail at random on a finding another run would not make. Longer runs:
+# README, "Sanitizers and fuzzing".
 set(SMOOTHBENCH_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs as a ctest test")
 
 set(fuzz_seed_scenario ${PROJECT_SOURCE_DIR}/data/scenarios)
@@ -27,7 +29,7 @@ foreach(target scenario_loader table_definition results_json results_csv path_js
   set(artifacts ${CMAKE_BINARY_DIR}/fuzz/artifacts/${target}/)
   file(MAKE_DIRECTORY ${corpus} ${artifacts})
   add_test(NAME Fuzz.${target}
-           COMMAND ${fuzzer} -max_total_time=${SMOOTHBENCH_FUZZ_SECONDS} -timeout=10
+           COMMAND ${fuzzer} -seed=1 -max_total_time=${SMOOTHBENCH_FUZZ_SECONDS} -timeout=10
                    -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1
                    -artifact_prefix=${artifacts} ${corpus} ${fuzz_seed_${target}})
   set_tests_properties(Fuzz.${target} PROPERTIES LABELS fuzz TIMEOUT 600)

@@ -59,15 +59,9 @@ Diagnostics& Diagnostics::operator=(const Diagnostics& other) {
 
 Diagnostics& Diagnostics::operator=(Diagnostics&& other) noexcept {
   if (this != &other) {
-    clearInline();
-    spilled_ = std::move(other.spilled_);
-    Entry* from = other.inlineEntries();
-    for (std::size_t i = 0; i < other.inline_count_; ++i) {
-      new (inlineEntries() + i) Entry(std::move(from[i]));
-    }
-    inline_count_ = other.inline_count_;
-    other.clearInline();
-    other.spilled_.clear();
+    // The move constructor is the one place that moves the inline entries.
+    this->~Diagnostics();
+    new (this) Diagnostics(std::move(other));
   }
   return *this;
 }

@@ -23,21 +23,13 @@
 #include "solvers/parameters.hpp"
 #include "support/quartic_frontier.hpp"
 #include "support/result_rows.hpp"
+#include "support/table_parsing.hpp"
 
 namespace smoothbench {
 namespace {
 
-TableDefinition parseOk(const std::string& text) {
-  auto table = parseTableDefinition(text, "t.json");
-  EXPECT_TRUE(table.ok()) << (table.ok() ? "" : table.error());
-  return table.ok() ? *table : TableDefinition{};
-}
-
-std::string parseError(const std::string& text) {
-  auto table = parseTableDefinition(text, "t.json");
-  EXPECT_FALSE(table.ok());
-  return table.ok() ? "" : table.error();
-}
+using testing::parseError;
+using testing::parseOk;
 
 // The committed data/tables/frontier-table3.json's shape, on the quartic, without time limits.
 const char* kDistanceTable = R"({

@@ -11,6 +11,7 @@
 #include "bench/scenario/corpus.hpp"
 #include "solvers/solver_registry.hpp"
 #include "support/result_rows.hpp"
+#include "support/table_parsing.hpp"
 
 namespace smoothbench {
 namespace {
@@ -26,17 +27,8 @@ const char* kGood = R"({
     {"label": "C", "solver": "composite", "params": {"w1": 0, "w2": 1}, "x-comment": "ok"}
   ]})";
 
-TableDefinition parseOk(const std::string& text) {
-  auto table = parseTableDefinition(text, "t.json");
-  EXPECT_TRUE(table.ok()) << (table.ok() ? "" : table.error());
-  return table.ok() ? *table : TableDefinition{};
-}
-
-std::string parseError(const std::string& text) {
-  auto table = parseTableDefinition(text, "t.json");
-  EXPECT_FALSE(table.ok());
-  return table.ok() ? "" : table.error();
-}
+using testing::parseError;
+using testing::parseOk;
 
 // kGood with one substring replaced.
 std::string variant(const std::string& from, const std::string& to) {

@@ -179,16 +179,14 @@ class CompositeSolver final : public Solver {
     result.message.clear();
     result.summary.path_kind = PathKind::kAnswer;  // a direct method: no iterations to count
     result.path.dim = curve.dim();
-    result.diagnostics.set("degree", static_cast<std::int64_t>(curve.degree()));
-    result.diagnostics.set("movable_points", static_cast<std::int64_t>(info.movable_count));
-    result.diagnostics.set("min_pivot_ratio", info.min_pivot_ratio);
-    result.diagnostics.set("rcond",
+    // Four new keys into an empty list: added without looking each up (Diagnostics::add).
+    result.diagnostics.add("degree", static_cast<std::int64_t>(curve.degree()));
+    result.diagnostics.add("movable_points", static_cast<std::int64_t>(info.movable_count));
+    result.diagnostics.add("min_pivot_ratio", info.min_pivot_ratio);
+    result.diagnostics.add("rcond",
                            compositeReciprocalCondition(curve.degree(), curve.movable, weights));
-    // Built in place: a default segment (the variant's first alternative, an empty Bézier
-    // curve), then its curve. (emplace_back(in_place_type<BezierSegment>, curve) would need
-    // parenthesized aggregate initialization, which clang 14 does not have.)
-    std::get<BezierSegment>(result.path.segments.emplace_back()).curve =
-        BezierCurve(std::move(curve.points));
+    // The segment's curve is built in place from the solved points: one copy of them.
+    result.path.segments.emplace_back(std::in_place_type<BezierSegment>, std::move(curve.points));
     return result;
   }
 

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -17,6 +18,12 @@
 namespace smoothbench {
 
 struct BezierSegment {
+  BezierSegment() = default;
+  BezierSegment(BezierCurve bezier) : curve(std::move(bezier)) {}  // implicit: BezierSegment{curve}
+  /// The curve of these control points, built in place (one copy of the points, not two: a
+  /// solver's hot path emplaces its segment with them).
+  explicit BezierSegment(ControlPoints&& points) : curve(std::move(points)) {}
+
   BezierCurve curve;
 };
 

@@ -2,6 +2,8 @@
 
 #include "solvers/parameters.hpp"
 
+#include <math.h>  // sincos (glibc)
+
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -524,13 +526,24 @@ EndControlPoints goalControlPoints(const Problem& problem) {
 
 namespace {
 
-// headingVector's coordinates into `u` (the same expressions, so the same bits), without making
-// a Point: bezierTemplate runs inside every timed solve.
+// sin x and cos x in one call where the C library has it (glibc's sincos gives the bits of its
+// sin and cos): GCC fuses std::sin and std::cos of one angle only sometimes, and this runs twice
+// inside every timed solve.
+void sinCos(double x, double& sine, double& cosine) {
+#if defined(__GLIBC__)
+  ::sincos(x, &sine, &cosine);
+#else
+  sine = std::sin(x);
+  cosine = std::cos(x);
+#endif
+}
+
+// headingVector's coordinates into `u` (the same values), without making a Point:
+// bezierTemplate runs inside every timed solve.
 void headingInto(double yaw_deg, double pitch_deg, int dim, double u[kMaxDim]) {
   const double yaw = yaw_deg * std::numbers::pi / 180.0;
   if (dim == 2) {
-    u[0] = std::cos(yaw);
-    u[1] = std::sin(yaw);
+    sinCos(yaw, u[1], u[0]);
     return;
   }
   const double pitch = pitch_deg * std::numbers::pi / 180.0;

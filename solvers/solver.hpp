@@ -15,6 +15,7 @@
 #pragma once
 
 #include <array>
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
 #include <iterator>
@@ -87,6 +88,20 @@ class Diagnostics {
   template <class Value>
   void set(std::string_view key, Value&& value) {
     if (spilled_.empty() && inline_count_ < kInlineCapacity && !findInline(key)) {
+      new (inlineEntries() + inline_count_)
+          Entry(std::piecewise_construct, std::forward_as_tuple(key),
+                std::forward_as_tuple(std::forward<Value>(value)));
+      ++inline_count_;
+      return;
+    }
+    setOther(key, DiagnosticValue(std::forward<Value>(value)));
+  }
+  /// Appends `key`, which must not be set yet (asserted): set() without the lookup, for a hot
+  /// path that sets a few distinct literal keys once each.
+  template <class Value>
+  void add(std::string_view key, Value&& value) {
+    assert(!find(key) && "Diagnostics::add: key already set (use set)");
+    if (spilled_.empty() && inline_count_ < kInlineCapacity) {
       new (inlineEntries() + inline_count_)
           Entry(std::piecewise_construct, std::forward_as_tuple(key),
                 std::forward_as_tuple(std::forward<Value>(value)));

@@ -2,9 +2,27 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# The standard and third-party headers the test files share, parsed once: one precompiled header,
+# built with the first test and reused by every other (the test files differ in no compile
+# option). Parsing GoogleTest, Eigen and the standard library was about a third of the test
+# build's compile time, which .ci/run pays twice (Release, then the sanitizers).
+option(SMOOTHBENCH_TEST_PCH "Share one precompiled header among the test executables" ON)
+set(test_pch_headers
+  <algorithm> <array> <cmath> <cstdint> <filesystem> <fstream> <functional> <limits> <map>
+  <numbers> <optional> <random> <set> <sstream> <string> <string_view> <utility> <variant>
+  <vector> <Eigen/Dense> <fmt/format.h> <nlohmann/json.hpp> <gtest/gtest.h> <gmock/gmock.h>)
+set(test_pch_owner "")
 foreach(test_source ${TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
+  if(SMOOTHBENCH_TEST_PCH)
+    if(test_pch_owner STREQUAL "")
+      target_precompile_headers(${test_name} PRIVATE ${test_pch_headers})
+      set(test_pch_owner ${test_name})
+    else()
+      target_precompile_headers(${test_name} REUSE_FROM ${test_pch_owner})
+    endif()
+  endif()
   target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # Tests may reach every library, the baselines' own headers and the build facts.
   target_link_libraries(${test_name} PRIVATE

@@ -9,10 +9,22 @@
 # -DCOMPARE=OFF under the sanitizers: there the run itself is the test (a sanitizer report aborts
 # it), since the solvers' wall-clock limits (max_time_s, 60 s) turn slow instrumented solves into
 # time_limit rows; the comparison with the reference is the Release build's.
+#
+# Under the sanitizers the iterative baselines also get smaller iteration budgets (deterministic,
+# unlike their wall-clock limits): instrumented, their longest rows (exact-bending on the RRT*
+# chain paper-fig13, bounded-curvature on corpus-deg20, the fig14 chains) took 150 s of the run's
+# CPU for code paths the first iterations already cover; rows that stop at a budget end
+# iteration_limit / not_converged, which this run does not judge.
 file(REMOVE_RECURSE "${OUT}")
+set(budgets)
+if(DEFINED COMPARE AND NOT COMPARE)
+  set(budgets --set exact-bending.max_evaluations=1000 --set exact-length.max_iterations=100
+              --set bounded-curvature.max_iterations=100
+              --set bounded-curvature.max_exchange_rounds=8)
+endif()
 execute_process(
   COMMAND "${CLI}" run --corpus "${SOURCE}/data/scenarios" --tables "${SOURCE}/data/tables"
-          --repetitions 0 --jobs 2 --out "${OUT}"
+          --repetitions 0 --jobs 2 ${budgets} --out "${OUT}"
   RESULT_VARIABLE run_status)
 if(NOT run_status EQUAL 0)
   message(FATAL_ERROR "smoothbench run exited with ${run_status}")

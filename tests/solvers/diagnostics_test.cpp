@@ -1,4 +1,4 @@
-// Diagnostics: insertion order, replacement in place, the move from inline storage to the heap
+// Diagnostics: insertion order, add() of new keys, replacement in place, the move from inline storage to the heap
 // past kInlineCapacity entries, and copies and moves of both forms.
 #include <gtest/gtest.h>
 
@@ -59,6 +59,21 @@ TEST(Diagnostics, KeepsInsertionOrderInlineAndOnTheHeap) {
     expectNumbered(numbered(count), count);
   }
   static_assert(Diagnostics::kInlineCapacity == 4, "the cases above straddle it");
+}
+
+// add() (no lookup) builds the same list as set() of new keys, inline and past the capacity.
+TEST(Diagnostics, AddingNewKeysGivesTheListSetGives) {
+  for (int count : {0, 1, 4, 5, 9}) {
+    SCOPED_TRACE(count);
+    Diagnostics d;
+    for (int i = 0; i < count; ++i) {
+      if (i % 3 == 0) d.add(key(i), static_cast<std::int64_t>(i));
+      if (i % 3 == 1) d.add(key(i), i + 0.5);
+      if (i % 3 == 2) d.add(key(i), text(i));
+    }
+    expectNumbered(d, count);
+    EXPECT_TRUE(d == numbered(count));
+  }
 }
 
 TEST(Diagnostics, SettingAKeyAgainReplacesItsValueInPlace) {

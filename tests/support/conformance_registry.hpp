@@ -19,8 +19,10 @@ inline const SolverRegistry& conformanceRegistry() {
   static const SolverRegistry registry = [] {
     SolverRegistry r;
     registerBuiltinSolvers(r);
-    const Status status = registerExternalSolvers(
-        {std::string(SMOOTHBENCH_SOURCE_DIR) + "/baselines/external/hermite-cubic.json"}, r);
+    // Appended, not `std::string(...) + "..."`: GCC 12 reports a false -Warray-bounds on that.
+    std::string manifest = SMOOTHBENCH_SOURCE_DIR;
+    manifest += "/baselines/external/hermite-cubic.json";
+    const Status status = registerExternalSolvers({manifest}, r);
     EXPECT_TRUE(status.ok()) << status.error();
     return r;
   }();

@@ -10,17 +10,19 @@
 # it), since the solvers' wall-clock limits (max_time_s, 60 s) turn slow instrumented solves into
 # time_limit rows; the comparison with the reference is the Release build's.
 #
-# Under the sanitizers the iterative baselines also get smaller iteration budgets (deterministic,
-# unlike their wall-clock limits): instrumented, their longest rows (exact-bending on the RRT*
-# chain paper-fig13, bounded-curvature on corpus-deg20, the fig14 chains) took 150 s of the run's
-# CPU for code paths the first iterations already cover; rows that stop at a budget end
-# iteration_limit / not_converged, which this run does not judge.
+# Under the sanitizers the iterative baselines also get small iteration budgets on their scenario
+# rows (deterministic, unlike their wall-clock limits; table rows keep their tables'):
+# instrumented, their full runs (exact-bending on the RRT* chain paper-fig13, bounded-curvature on
+# corpus-deg20, the fig14 chains) took 178 s of CPU, 29 s with these budgets, for code paths the
+# first iterations already cover. About half of those rows then end iteration_limit, which this
+# run does not judge; the others are still ok and measured (on 2026-12-24: exact-bending 20 ok of
+# 26, exact-length 11 of 26, bounded-curvature 33 of 53).
 file(REMOVE_RECURSE "${OUT}")
 set(budgets)
 if(DEFINED COMPARE AND NOT COMPARE)
-  set(budgets --set exact-bending.max_evaluations=1000 --set exact-length.max_iterations=100
-              --set bounded-curvature.max_iterations=100
-              --set bounded-curvature.max_exchange_rounds=8)
+  set(budgets --set exact-bending.max_evaluations=200 --set exact-length.max_iterations=20
+              --set bounded-curvature.max_iterations=30
+              --set bounded-curvature.max_exchange_rounds=3)
 endif()
 execute_process(
   COMMAND "${CLI}" run --corpus "${SOURCE}/data/scenarios" --tables "${SOURCE}/data/tables"

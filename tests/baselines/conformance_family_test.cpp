@@ -19,6 +19,7 @@
 #include "support/conformance_checks.hpp"
 #include "support/conformance_registry.hpp"
 #include "support/optimizing_baselines.hpp"
+#include "support/sanitizers.hpp"
 
 namespace smoothbench {
 namespace {
@@ -73,7 +74,10 @@ class FamilyConformance : public ::testing::TestWithParam<std::string> {
   }
 
   int problemCount() const {
-    return solver().capabilities().method == SolverCapabilities::Method::kDirect ? 150 : 8;
+    // A third of them under the sanitizers (support/sanitizers.hpp).
+    return solver().capabilities().method == SolverCapabilities::Method::kDirect
+               ? testing::casesToCheck(150, 50)
+               : testing::casesToCheck(8, 3);
   }
 };
 

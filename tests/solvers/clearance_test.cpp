@@ -15,6 +15,7 @@
 
 #include "support/brute_force_clearance.hpp"
 #include "support/points.hpp"
+#include "support/sanitizers.hpp"
 
 namespace smoothbench {
 namespace {
@@ -232,7 +233,8 @@ TEST(Clearance, HelixArcsMatchBruteForceAndKnownCases) {
 TEST(Clearance, PathMinimumMatchesBruteForceAndTheUnprunedMinimumOverEveryPair) {
   std::mt19937 rng(99);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (int trial = 0; trial < 60; ++trial) {
+  const int trials = testing::casesToCheck(60, 20);  // support/sanitizers.hpp
+  for (int trial = 0; trial < trials; ++trial) {
     const int dim = trial % 2 == 0 ? 2 : 3;
     Path path;
     path.dim = dim;

@@ -8,7 +8,8 @@
 # 2. runs every solver on them (each scenario's settings: composite at the four weightings the
 #    families carry, one row of every other solver; plus any table of data/tables that names the
 #    scenarios) with timing, as SHARDS shards side by side (default 2, one per core, each
-#    --jobs 1), so that the serial timing pass of each shard has a core of its own,
+#    --jobs 1), so that the serial timing pass of each shard has a core of its own; the tables
+#    are data/tables plus a generated frontier table for claim (8) (see below),
 # 3. merges the shards into reports/reference-families/ (results.csv, results.json, report.md
 #    with the claims section, CSVs, figures of the first 20 scenarios).
 #
@@ -56,10 +57,47 @@ for family in random-2d random-3d; do
     --out "$work/corpus/$family"
 done
 
+# The tables: data/tables, plus one generated `distance` table naming every generated scenario,
+# so that claim (8) (frontier-excess-below-5-percent) is decided on the families: for the
+# balanced composite setting (w1, w2) = (0.5, 0.5), a bounded-curvature row with kappa_max = that
+# row's max curvature (the derived-parameter mechanism of data/tables/frontier.json; untimed).
+# One setting, not all four: each costs 2000 bounded-curvature solves (~3 min on 2 cores).
+mkdir -p "$work/tables"
+cp data/tables/*.json "$work/tables/"
+python3 - "$work/corpus" "$work/tables/frontier-families.json" <<'PY'
+import json, pathlib, sys
+corpus, out = pathlib.Path(sys.argv[1]), sys.argv[2]
+names = sorted(json.loads(f.read_text())["name"] for f in corpus.glob("*/*.json"))
+composite = "Proposed, w1 = 0.5, w2 = 0.5"
+frontier = "Frontier at κmax of w1 = 0.5, w2 = 0.5"
+table = {
+    "id": "frontier-families",
+    "kind": "distance",
+    "title": "Distance to the frontier on the families: the balanced composite setting against "
+             "the shortest curve of the family at the same κmax",
+    "paper_reference": "Cao et al. 2025, section 8 (the composite energy balances length and "
+                       "smoothness); claim frontier-excess-below-5-percent",
+    "notes": "Written by bench/reference-families.sh for the generated scenarios: the frontier "
+             "row is bounded-curvature with kappa_max = the max curvature of the composite row "
+             "(w1 = 0.5, w2 = 0.5) on the same scenario. The frontier rows are not timed.",
+    "scenarios": names,
+    "columns": ["length", "max_curvature"],
+    "rows": [
+        {"label": composite, "solver": "composite", "params": {"w1": 0.5, "w2": 0.5},
+         "excess_over": [frontier]},
+        {"label": frontier, "solver": "bounded-curvature",
+         "params": {"kappa_max": {"from_row": composite, "metric": "max_curvature",
+                                  "transform": "identity"}},
+         "timed": False},
+    ],
+}
+pathlib.Path(out).write_text(json.dumps(table, indent=2, ensure_ascii=False) + "\n")
+PY
+
 started=$SECONDS
 pids=()
 for ((k = 1; k <= shards; ++k)); do
-  "$binary" run --corpus "$work/corpus" --shard "$k/$shards" --jobs 1 \
+  "$binary" run --corpus "$work/corpus" --tables "$work/tables" --shard "$k/$shards" --jobs 1 \
     --repetitions 1 --min-time-ms 0 --progress always --out "$work/shard-$k" "$@" \
     >"$work/shard-$k.log" 2>&1 &
   pids+=($!)
@@ -75,6 +113,6 @@ done
 
 shard_dirs=()
 for ((k = 1; k <= shards; ++k)); do shard_dirs+=("$work/shard-$k"); done
-"$binary" merge --out "$out" "${shard_dirs[@]}"
+"$binary" merge --tables "$work/tables" --out "$out" "${shard_dirs[@]}"
 echo "reference-families: $((2 * count)) scenarios, $shards shards, runs and merge took" \
   "$((SECONDS - started)) s; wrote $out"

@@ -21,7 +21,7 @@
 # timings within this run only.
 #
 # Environment: SMOOTHBENCH (the executable; default build/run/bench/smoothbench, else
-# build/release/bench/smoothbench), COUNT, SEED, SHARDS, OUT (default
+# build/release/bench/smoothbench), COUNT, SEED, SHARDS, FRONTIER_COUNT, OUT (default
 # reports/reference-families), WORK (default build/reference-families: the generated corpus,
 # the shards and their logs, git-ignored). Extra arguments are passed to every `run`.
 set -euo pipefail
@@ -47,6 +47,7 @@ fi
 count="${COUNT:-1000}"
 seed="${SEED:-1}"
 shards="${SHARDS:-2}"
+frontier_count="${FRONTIER_COUNT:-250}"
 out="${OUT:-reports/reference-families}"
 work="${WORK:-build/reference-families}"
 
@@ -61,13 +62,18 @@ done
 # so that claim (8) (frontier-excess-below-5-percent) is decided on the families: for the
 # balanced composite setting (w1, w2) = (0.5, 0.5), a bounded-curvature row with kappa_max = that
 # row's max curvature (the derived-parameter mechanism of data/tables/frontier.json; untimed).
-# One setting, not all four: each costs 2000 bounded-curvature solves (~3 min on 2 cores).
+# One setting, not all four, and on the first FRONTIER_COUNT scenarios of each family (default
+# 250): the bound is active there, which makes these solves far dearer than the scenario setting's
+# (on all 2000 scenarios they took ~7.5 min of the 2 cores' quality passes, 2026-12-24).
 mkdir -p "$work/tables"
 cp data/tables/*.json "$work/tables/"
-python3 - "$work/corpus" "$work/tables/frontier-families.json" <<'PY'
+python3 - "$work/corpus" "$work/tables/frontier-families.json" "$frontier_count" <<'PY'
 import json, pathlib, sys
-corpus, out = pathlib.Path(sys.argv[1]), sys.argv[2]
-names = sorted(json.loads(f.read_text())["name"] for f in corpus.glob("*/*.json"))
+corpus, out, count = pathlib.Path(sys.argv[1]), sys.argv[2], int(sys.argv[3])
+names = []
+for family in sorted(d for d in corpus.iterdir() if d.is_dir()):
+    family_names = sorted(json.loads(f.read_text())["name"] for f in family.glob("*.json"))
+    names += family_names[:count]
 composite = "Proposed, w1 = 0.5, w2 = 0.5"
 frontier = "Frontier at κmax of w1 = 0.5, w2 = 0.5"
 table = {
@@ -77,7 +83,8 @@ table = {
              "the shortest curve of the family at the same κmax",
     "paper_reference": "Cao et al. 2025, section 8 (the composite energy balances length and "
                        "smoothness); claim frontier-excess-below-5-percent",
-    "notes": "Written by bench/reference-families.sh for the generated scenarios: the frontier "
+    "notes": f"Written by bench/reference-families.sh for the first {count} generated scenarios "
+             "of each family: the frontier "
              "row is bounded-curvature with kappa_max = the max curvature of the composite row "
              "(w1 = 0.5, w2 = 0.5) on the same scenario. The frontier rows are not timed.",
     "scenarios": names,

@@ -87,28 +87,14 @@ class Diagnostics {
   /// a new key given as a literal is copied without a call (it runs inside every timed solve).
   template <class Value>
   void set(std::string_view key, Value&& value) {
-    if (spilled_.empty() && inline_count_ < kInlineCapacity && !findInline(key)) {
-      new (inlineEntries() + inline_count_)
-          Entry(std::piecewise_construct, std::forward_as_tuple(key),
-                std::forward_as_tuple(std::forward<Value>(value)));
-      ++inline_count_;
-      return;
-    }
-    setOther(key, DiagnosticValue(std::forward<Value>(value)));
+    put</*look_up=*/true>(key, std::forward<Value>(value));
   }
   /// Appends `key`, which must not be set yet (asserted): set() without the lookup, for a hot
   /// path that sets a few distinct literal keys once each.
   template <class Value>
   void add(std::string_view key, Value&& value) {
     assert(!find(key) && "Diagnostics::add: key already set (use set)");
-    if (spilled_.empty() && inline_count_ < kInlineCapacity) {
-      new (inlineEntries() + inline_count_)
-          Entry(std::piecewise_construct, std::forward_as_tuple(key),
-                std::forward_as_tuple(std::forward<Value>(value)));
-      ++inline_count_;
-      return;
-    }
-    setOther(key, DiagnosticValue(std::forward<Value>(value)));
+    put</*look_up=*/false>(key, std::forward<Value>(value));
   }
   const DiagnosticValue* find(std::string_view key) const;
   std::span<const Entry> entries() const {
@@ -122,6 +108,19 @@ class Diagnostics {
   Entry* inlineEntries() { return std::launder(reinterpret_cast<Entry*>(inline_)); }
   const Entry* inlineEntries() const {
     return std::launder(reinterpret_cast<const Entry*>(inline_));
+  }
+  // set() and add(): a new key goes into the inline storage while it has room (looked up first
+  // unless the caller knows it is new); anything else to setOther().
+  template <bool look_up, class Value>
+  void put(std::string_view key, Value&& value) {
+    if (spilled_.empty() && inline_count_ < kInlineCapacity && (!look_up || !findInline(key))) {
+      new (inlineEntries() + inline_count_)
+          Entry(std::piecewise_construct, std::forward_as_tuple(key),
+                std::forward_as_tuple(std::forward<Value>(value)));
+      ++inline_count_;
+      return;
+    }
+    setOther(key, DiagnosticValue(std::forward<Value>(value)));
   }
   bool findInline(std::string_view key) const {
     for (std::size_t i = 0; i < inline_count_; ++i) {

@@ -57,10 +57,10 @@ const std::vector<ParamSpec>& compositeParameters() {
   return specs;
 }
 
-// The resolved weights. Values resolved from `specs` (compositeParameters()) itself (the runner's case) are
-// read by index: a name lookup per weight would cost a tenth of a degree-6 solve. Others (a copy
-// of the specs) by one search in the name-sorted map, in which w1..w4 are the last four entries
-// ("avoid", "clearance_margin", "joining", "max_splits" sort before them).
+// The resolved weights. Values resolved from `specs` (compositeParameters()) itself (the runner's
+// case) are read by index: a name lookup per weight would cost a tenth of a degree-6 solve. Others
+// (a copy of the specs) by one search in the name-sorted map, in which w1..w4 are the last four
+// entries ("avoid", "clearance_margin", "joining", "max_splits" sort before them).
 CompositeWeights weightsOf(const ParamValues& params, const std::vector<ParamSpec>& specs) {
   CompositeWeights weights;
   if (params.resolvedFrom(specs)) {
@@ -77,8 +77,6 @@ CompositeWeights weightsOf(const ParamValues& params, const std::vector<ParamSpe
   }
   return weights;
 }
-
-
 
 SolveStatus chainStatus(ChainSolveInfo::Failure failure) {
   switch (failure) {

@@ -1,5 +1,5 @@
-// Diagnostics: insertion order, add() of new keys, replacement in place, the move from inline storage to the heap
-// past kInlineCapacity entries, and copies and moves of both forms.
+// Diagnostics: insertion order, add() of new keys, replacement in place, the move from inline
+// storage to the heap past kInlineCapacity entries, and copies and moves of both forms.
 #include <gtest/gtest.h>
 
 #include <cstdint>

@@ -443,16 +443,40 @@ bool checkPlan(const Problem& problem, Error& error) {
   return error;
 }
 
-Point headingVector(double yaw_deg, double pitch_deg, int dim) {
+namespace {
+
+// sin x and cos x in one call where the C library has it (glibc's sincos gives the bits of its
+// sin and cos): GCC fuses std::sin and std::cos of one angle only sometimes, and this runs twice
+// inside every timed solve.
+void sinCos(double x, double& sine, double& cosine) {
+#if defined(__GLIBC__)
+  ::sincos(x, &sine, &cosine);
+#else
+  sine = std::sin(x);
+  cosine = std::cos(x);
+#endif
+}
+
+// The unit heading's coordinates into `u`, without making a Point (headingVector wraps it):
+// bezierTemplate runs it inside every timed solve.
+void headingInto(double yaw_deg, double pitch_deg, int dim, double u[kMaxDim]) {
   const double yaw = yaw_deg * std::numbers::pi / 180.0;
-  const double pitch = pitch_deg * std::numbers::pi / 180.0;
-  Point u(dim);
   if (dim == 2) {
-    u << std::cos(yaw), std::sin(yaw);
-  } else {
-    u << std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch);
+    sinCos(yaw, u[1], u[0]);
+    return;
   }
-  return u;
+  const double pitch = pitch_deg * std::numbers::pi / 180.0;
+  u[0] = std::cos(pitch) * std::cos(yaw);
+  u[1] = std::cos(pitch) * std::sin(yaw);
+  u[2] = std::sin(pitch);
+}
+
+}  // namespace
+
+Point headingVector(double yaw_deg, double pitch_deg, int dim) {
+  double u[kMaxDim];
+  headingInto(yaw_deg, pitch_deg, dim, u);
+  return Point(Eigen::Map<const Point>(u, dim));
 }
 
 int segmentCount(const Problem& problem) {
@@ -523,36 +547,6 @@ EndControlPoints goalControlPoints(const Problem& problem) {
   points.p2 = 2.0 * points.p1 - points.p0;
   return points;
 }
-
-namespace {
-
-// sin x and cos x in one call where the C library has it (glibc's sincos gives the bits of its
-// sin and cos): GCC fuses std::sin and std::cos of one angle only sometimes, and this runs twice
-// inside every timed solve.
-void sinCos(double x, double& sine, double& cosine) {
-#if defined(__GLIBC__)
-  ::sincos(x, &sine, &cosine);
-#else
-  sine = std::sin(x);
-  cosine = std::cos(x);
-#endif
-}
-
-// headingVector's coordinates into `u` (the same values), without making a Point:
-// bezierTemplate runs inside every timed solve.
-void headingInto(double yaw_deg, double pitch_deg, int dim, double u[kMaxDim]) {
-  const double yaw = yaw_deg * std::numbers::pi / 180.0;
-  if (dim == 2) {
-    sinCos(yaw, u[1], u[0]);
-    return;
-  }
-  const double pitch = pitch_deg * std::numbers::pi / 180.0;
-  u[0] = std::cos(pitch) * std::cos(yaw);
-  u[1] = std::cos(pitch) * std::sin(yaw);
-  u[2] = std::sin(pitch);
-}
-
-}  // namespace
 
 [[gnu::flatten]] Status fillBezierTemplate(const Problem& problem, BezierTemplate& out) {
   if (Error error; !checkShape(problem, error)) return error;

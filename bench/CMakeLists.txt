@@ -12,7 +12,9 @@
 #   claims    -> results         the paper's claims as data (data/claims.json), evaluated per
 #                                scenario and summarized per family with Wilson intervals
 #   run       -> tables, plan    work list, measuring a solve into a row, quality and timing passes
-#   report    -> tables, claims  report.md, table CSVs, figures, comparing two reports
+#   verdicts  -> tables, claims  comparisons across solvers: feasible rows, paired outcomes,
+#                                ranks, performance profiles, paired tests, trial distributions
+#   report    -> verdicts        report.md, table CSVs, figures, comparing two reports
 #   external  -> scenario        solvers that are executables (manifest, JSON Lines protocol)
 #   cli, microbench  (executables) -> run, report, scenario, external, and baselines/
 #
@@ -28,6 +30,7 @@ add_subdirectory(results)
 add_subdirectory(tables)
 add_subdirectory(claims)
 add_subdirectory(run)
+add_subdirectory(verdicts)
 add_subdirectory(report)
 add_subdirectory(cli)
 if(SMOOTHBENCH_BUILD_MICROBENCHMARKS)

@@ -69,6 +69,12 @@ struct PlanRequest {
   /// Obstacles are inflated by this much for planning (metres, ≥ 0), so the polyline keeps that
   /// clearance and a smooth path near it has room.
   double margin = 0.0;
+  /// How many times the scenario is planned (`plan.trials`, ≥ 1): trial t plans with seed + t,
+  /// and every solver smooths every trial's polyline (one problem instance per trial).
+  int trials = 1;
+  /// Which of them this problem is (0-based; the runner makes one problem per trial, its seed
+  /// already seed + trial).
+  int trial = 0;
 };
 
 struct Problem {

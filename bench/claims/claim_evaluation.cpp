@@ -7,6 +7,7 @@
 #include <optional>
 #include <regex>
 
+#include "bench/results/feasibility.hpp"
 #include "bench/results/result_schema.hpp"
 #include "solvers/parameters.hpp"
 
@@ -53,12 +54,13 @@ PredicateResult conclude(std::vector<PairOutcome> outcomes, int skipped, const s
   if (outcomes.size() > kMaxClausesShown) {
     result.detail += fmt::format(" (+{} more pairs)", outcomes.size() - kMaxClausesShown);
   }
-  if (skipped > 0) result.detail += fmt::format(" ({} pairs skipped: a row not ok)", skipped);
+  if (skipped > 0) result.detail += fmt::format(" ({} pairs skipped: a row not feasible)", skipped);
   return result;
 }
 
+// A claim is decided on feasible rows only (ok and collision-free: bench/results/feasibility.hpp).
 std::optional<double> okValue(const ResultRow& row, const std::string& metric) {
-  if (row.status != "ok") return std::nullopt;
+  if (!isFeasible(row)) return std::nullopt;
   const auto value = resultNumber(row, metric);
   if (!value || std::isnan(*value)) return std::nullopt;
   return value;
@@ -188,7 +190,7 @@ PredicateResult evaluateShapeSensitivity(const ClaimPredicate& predicate,
   };
   std::vector<Setting> settings;
   for (const ResultRow* row : matching(predicate.a, rows)) {
-    if (row->status != "ok" || row->path.segments.size() != 1) continue;
+    if (!isFeasible(*row) || row->path.segments.size() != 1) continue;
     const auto* bezier = std::get_if<BezierSegment>(&row->path.segments.front());
     const auto params = parseParams(row->params);
     if (!bezier || !params) continue;
@@ -236,7 +238,7 @@ PredicateResult evaluateShapeSensitivity(const ClaimPredicate& predicate,
 // The predicate's number on an ok row: its metric column, or its numeric diagnostic.
 std::optional<double> boundValue(const ClaimPredicate& predicate, const ResultRow& row) {
   if (predicate.diagnostic.empty()) return okValue(row, predicate.metric);
-  if (row.status != "ok") return std::nullopt;
+  if (!isFeasible(row)) return std::nullopt;
   const DiagnosticValue* value = row.diagnostics.find(predicate.diagnostic);
   if (!value) return std::nullopt;
   if (const auto* real = std::get_if<double>(value)) {

@@ -1,6 +1,9 @@
 // `smoothbench report`: the report of a finished run, from its results.json and the table
 // definitions (data/tables by default).
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
+
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -10,6 +13,7 @@
 #include "bench/cli/report_command.hpp"
 #include "bench/cli/run_output.hpp"
 #include "bench/io/output_directory.hpp"
+#include "bench/report/report_context.hpp"
 #include "bench/report/reporter.hpp"
 #include "bench/results/results_io.hpp"
 #include "bench/tables/table_definition.hpp"
@@ -24,7 +28,8 @@ struct ReportCommandOptions {
   std::string out;     // empty: write into `in`
   std::string tables;  // empty: the default tables directory
   std::string figures = std::to_string(kDefaultScenarioFigures);
-  std::string claims;  // empty: the default claims file (none when it does not exist)
+  std::string claims;     // empty: the default claims file (none when it does not exist)
+  std::string reference;  // empty: the run's reference
 };
 
 int runReport(const ReportCommandOptions& options) {
@@ -57,6 +62,16 @@ int runReport(const ReportCommandOptions& options) {
     reportError(kCommand, report_options.error());
     return kExitInputError;
   }
+  report_options->reference = options.reference;
+  if (!options.reference.empty()) {
+    const auto names = solverNamesOf(*results);
+    if (std::find(names.begin(), names.end(), options.reference) == names.end()) {
+      reportError(kCommand,
+                  fmt::format("--reference '{}': must be one of the results' solvers ({})",
+                              options.reference, fmt::join(names, ", ")));
+      return kExitInputError;
+    }
+  }
   // The results files of the run stay; the report files of an earlier report are replaced.
   if (auto status =
           writeOutputDirectory(out_dir, renderReport(*results, *tables, *report_options, *claims),
@@ -84,6 +99,9 @@ void addReportCommand(CLI::App& app, int& exit_code) {
   command->add_option("--figures", options->figures, figuresOptionHelp());
   command->add_option("--claims", options->claims,
                       "Claims file for the claims section (default: data/claims.json)");
+  command->add_option("--reference", options->reference,
+                      "The solver every comparison is made against (default: the run's "
+                      "reference, recorded in results.json, else composite)");
   command->callback([options, &exit_code] {
     try {
       exit_code = runReport(*options);

@@ -42,6 +42,7 @@ constexpr std::string_view kCommand = "run";
 struct RunCommandOptions {
   std::vector<std::string> corpus;
   std::vector<std::string> solvers;
+  std::string reference;  // empty: the first of --solvers, else composite
   std::string out;
   std::string tables;
   bool no_tables = false;
@@ -152,6 +153,22 @@ int runRun(const RunCommandOptions& options) {
       return kExitInputError;
     }
   }
+  // The reference of the comparisons: one of the run's solvers.
+  std::string reference = options.reference;
+  if (reference.empty()) reference = options.solvers.empty() ? "composite" : options.solvers[0];
+  const bool selected = options.solvers.empty()
+                            ? registry.find(reference) != nullptr
+                            : std::find(options.solvers.begin(), options.solvers.end(),
+                                        reference) != options.solvers.end();
+  if (!selected && !options.reference.empty()) {
+    reportError(
+        kCommand,
+        fmt::format("--reference '{}': must be one of the run's solvers ({})", reference,
+                    options.solvers.empty() ? fmt::format("{}", fmt::join(registry.names(), ", "))
+                                            : fmt::format("{}", fmt::join(options.solvers, ", "))));
+    return kExitInputError;
+  }
+  if (!selected) reference.clear();  // composite is not registered: the report picks the first
   const std::filesystem::path tables_dir =
       options.no_tables ? std::filesystem::path()
                         : (options.tables.empty() ? defaultTablesDirectory()
@@ -244,6 +261,7 @@ int runRun(const RunCommandOptions& options) {
   if (!options.shard.empty()) results.header.shard = options.shard;
   results.header.skipped_files = corpus.bad_files;
   results.header.solvers = selectedSolverEntries(registry, run.solvers);
+  results.header.reference = reference;
   results.rows = std::move(output->rows);
 
   // A shard holds part of the corpus: its report would be partial, so merge writes it.
@@ -279,6 +297,9 @@ void addRunCommand(CLI::App& app, int& exit_code) {
                       "source tree's data/scenarios");
   command->add_option("--solvers", options->solvers, "Comma-separated solver names; default: all")
       ->delimiter(',');
+  command->add_option("--reference", options->reference,
+                      "The solver every comparison of the report is made against; default: the "
+                      "first of --solvers, else composite");
   command->add_option("--out", options->out, "Output directory; default: reports/latest");
   command->add_option("--tables", options->tables,
                       "Table definitions directory; default: the source tree's data/tables");

@@ -1,5 +1,7 @@
 #include "bench/report/claims_section.hpp"
 
+#include "bench/report/report_sections.hpp"
+
 #include <fmt/format.h>
 
 #include "bench/claims/claim_summary.hpp"
@@ -59,12 +61,12 @@ ClaimsSection claimsSection(const std::vector<ClaimDefinition>& claims,
   ClaimsSection section;
   if (claims.empty()) return section;  // no claims file: no section, no files
   std::string& md = section.markdown;
-  md += "## The paper's claims\n\n";
   const ClaimsEvaluation evaluated = evaluateClaims(claims, rows);
   md +=
       "Each claim of data/claims.json is checked on every scenario with the rows it needs. "
-      "n = scenarios where it was decided (its rows present and ok), the fraction of them where "
-      "it holds with a 95 % Wilson score interval; not applicable = rows missing or not ok. "
+      "n = scenarios where it was decided (its rows present and feasible: ok, collision-free), the "
+      "fraction of them where "
+      "it holds with a 95 % Wilson score interval; not applicable = rows missing or not feasible. "
       "Families: generated scenarios by the family in their name, hand-written ones as "
       "\"corpus\". Every verdict with its numbers: "
       "[claim_evaluations.csv](claim_evaluations.csv); summary: [claims.csv](claims.csv).\n\n";
@@ -139,6 +141,12 @@ ClaimsSection claimsSection(const std::vector<ClaimDefinition>& claims,
   section.files.emplace_back("claims.csv", std::move(summary_csv));
   section.files.emplace_back("claim_evaluations.csv", std::move(evaluations_csv));
   return section;
+}
+
+void renderClaimsSection(const ReportContext& context, SectionOutput& out) {
+  ClaimsSection section = claimsSection(context.claims, context.results.rows);
+  out.markdown = std::move(section.markdown);
+  for (auto& [name, content] : section.files) out.files.push_back({name, std::move(content)});
 }
 
 }  // namespace smoothbench

@@ -20,7 +20,8 @@
 namespace smoothbench {
 
 struct ClaimsSection {
-  /// Starts with "## The paper's claims"; empty (and no files) when there are no claims.
+  /// The section's body (the report writes its heading); empty (and no files) when there are
+  /// no claims.
   std::string markdown;
   std::vector<std::pair<std::string, std::string>> files;  // file name, content
 };

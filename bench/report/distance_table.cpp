@@ -1,5 +1,7 @@
 #include "bench/report/distance_table.hpp"
 
+#include "bench/report/report_sections.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -104,6 +106,17 @@ void writeDistanceTable(const TableDefinition& table, const std::vector<std::str
   if (!table.notes.empty()) md += "Notes: " + table.notes + "\n\n";
   md += fmt::format("CSV: [{0}.csv]({0}.csv)\n\n", table.id);
   files.push_back({table.id + ".csv", csv});
+}
+
+void renderDistanceSection(const ReportContext& context, SectionOutput& out) {
+  if (context.distances.empty()) return;
+  out.markdown +=
+      "Excess length = 100 (L / L_over − 1) % of a row's curve over another row's on the same "
+      "scenario (both ok). Tables of kind \"distance\" (data/tables) say which rows are "
+      "measured over which.\n\n";
+  for (const auto& [table, scenarios] : context.distances) {
+    writeDistanceTable(*table, scenarios, context.results.rows, out.files, out.markdown);
+  }
 }
 
 }  // namespace smoothbench

@@ -47,17 +47,22 @@ bool isTimingCsvColumn(const std::string& name) {
 }
 
 bool isTimingTitle(std::string_view title) {
-  if (title.find("time (µs") != std::string_view::npos ||
-      title.find("time ratio") != std::string_view::npos ||
-      title.find("planning time") != std::string_view::npos) {
+  if (title.find("time ratio") != std::string_view::npos ||
+      title.find("time (µs") != std::string_view::npos) {
     return true;
   }
-  // A column titled by its results-schema name (e.g. planning_time_us) that is a timing column.
+  // A column titled by a timing column of the results schema, by its title ("time median (µs)",
+  // also as part of a longer title) or its name (planning_time_us).
   std::string_view name = title;
   while (!name.empty() && name.front() == ' ') name.remove_prefix(1);
   while (!name.empty() && name.back() == ' ') name.remove_suffix(1);
-  const ResultColumn* column = findResultColumn(name);
-  return column && column->source == ColumnSource::kTiming;
+  for (const auto& column : resultColumns()) {
+    if (column.source != ColumnSource::kTiming) continue;
+    if (name == column.name || title.find(columnTitle(column)) != std::string_view::npos) {
+      return true;
+    }
+  }
+  return false;
 }
 
 // A sentence's measured planning time ("planning time 5.5e+04 µs") is timing: masked.
@@ -94,12 +99,18 @@ std::vector<NumberedLine> comparableReportLines(const std::string& text) {
   std::string line;
   std::size_t number = 0;
   bool in_run_section = false;
+  bool in_timing_subsection = false;
   bool in_table = false;
   std::vector<bool> timing_cell;  // per cell of the current table
   while (std::getline(in, line)) {
     ++number;
     if (line.rfind("## ", 0) == 0) in_run_section = line.rfind("## Run", 0) == 0;
-    if (in_run_section) continue;
+    // A subsection whose heading ends "(timing)" rests on solve times as a whole.
+    if (line.rfind("## ", 0) == 0 || line.rfind("### ", 0) == 0) {
+      in_timing_subsection = line.rfind("### ", 0) == 0 && line.size() >= 8 &&
+                             line.compare(line.size() - 8, 8, "(timing)") == 0;
+    }
+    if (in_run_section || in_timing_subsection) continue;
     if ((line.find(" faster than ") != std::string::npos ||
          line.find(" slower than ") != std::string::npos) &&
         line.size() >= 9 && line.compare(line.size() - 9, 9, "same run.") == 0) {
@@ -160,6 +171,21 @@ Status compareCsv(const std::string& name, const std::string& old_text, const st
     if (a->empty() != b->empty()) changes.push_back(fileChange(name, "", "", "one file is empty"));
     return okStatus();
   }
+  // Rows whose verdicts rest on timing (depends_on_timing = yes: claims on solve times, ranks
+  // and profiles of the time) are left out of both files before they are compared row by row.
+  const auto dropTimingRows = [](std::vector<std::vector<std::string>>& rows) {
+    const auto& head = rows.front();
+    const auto flag_at = std::find(head.begin(), head.end(), "depends_on_timing");
+    if (flag_at == head.end()) return;
+    const auto flag = static_cast<std::size_t>(flag_at - head.begin());
+    rows.erase(std::remove_if(rows.begin() + 1, rows.end(),
+                              [&](const std::vector<std::string>& row) {
+                                return flag < row.size() && row[flag] == "yes";
+                              }),
+               rows.end());
+  };
+  dropTimingRows(*a);
+  dropTimingRows(*b);
   const auto& header = a->front();
   if (header != b->front()) {
     changes.push_back(fileChange(name + " header", fmt::format("{}", fmt::join(header, ",")),
@@ -172,13 +198,9 @@ Status compareCsv(const std::string& name, const std::string& old_text, const st
                                  "different number of rows"));
   }
   std::size_t found = 0;
-  // Claims CSVs: a row whose verdicts rest on timing (depends_on_timing = yes) is timing too.
-  const auto timing_flag = std::find(header.begin(), header.end(), "depends_on_timing");
-  const std::size_t flag = static_cast<std::size_t>(timing_flag - header.begin());
   for (std::size_t r = 1; r < std::min(a->size(), b->size()); ++r) {
     const auto& old_row = (*a)[r];
     const auto& new_row = (*b)[r];
-    if (flag < old_row.size() && old_row[flag] == "yes") continue;
     for (std::size_t c = 0; c < header.size() && found < kMaxChangesPerFile; ++c) {
       if (isTimingCsvColumn(header[c])) continue;
       const std::string old_cell = c < old_row.size() ? old_row[c] : "";

@@ -22,6 +22,9 @@ struct ReportOptions {
   };
   Figures figures = Figures::kFirst;
   std::size_t scenario_figures = kDefaultScenarioFigures;
+  /// The solver comparisons are made against (`report --reference`); empty: the run's own
+  /// (bench/report/report_context.hpp).
+  std::string reference;
 };
 
 /// Parses the --figures value: "all", "tables", "none" or a count N >= 0 (kFirst with N);

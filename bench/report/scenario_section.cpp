@@ -3,11 +3,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
 
+#include "bench/report/report_sections.hpp"
 #include "bench/report/report_text.hpp"
 #include "bench/report/svg_figure.hpp"
+#include "bench/results/feasibility.hpp"
+#include "bench/results/result_schema.hpp"
 
 namespace smoothbench {
 namespace {
@@ -17,7 +21,39 @@ std::optional<double> larger(double a, double b) {
 }
 
 std::string rowLabel(const ResultRow& row) {
-  return row.params.empty() ? row.solver : row.solver + " " + row.params;
+  std::string label = row.params.empty() ? row.solver : row.solver + " " + row.params;
+  if (row.trial) label += " trial " + std::to_string(*row.trial);
+  return label;
+}
+
+bool scenarioFiguresFor(const ReportOptions& options, std::size_t index) {
+  switch (options.figures) {
+    case ReportOptions::Figures::kAll:
+      return true;
+    case ReportOptions::Figures::kFirst:
+      return index < options.scenario_figures;
+    case ReportOptions::Figures::kTables:
+    case ReportOptions::Figures::kNone:
+      return false;
+  }
+  return false;
+}
+
+std::string figuresLine(const ReportOptions& options, std::size_t scenarios) {
+  switch (options.figures) {
+    case ReportOptions::Figures::kAll:
+      return "Figures: every scenario's.";
+    case ReportOptions::Figures::kFirst:
+      if (options.scenario_figures >= scenarios) return "Figures: every scenario's.";
+      return fmt::format(
+          "Figures: the first {} of {} scenarios' (name order; `--figures all` draws every one).",
+          options.scenario_figures, scenarios);
+    case ReportOptions::Figures::kTables:
+      return "Figures: only the paper tables' and sweeps' (`--figures tables`).";
+    case ReportOptions::Figures::kNone:
+      return "Figures: none (`--figures none`).";
+  }
+  return "";
 }
 
 }  // namespace
@@ -49,10 +85,35 @@ void writeScenarioSection(const ScenarioRows& scenario, bool with_figures,
                     markdownCell(scenario.name));
   md += fmt::format("{}D, degree {}{}.\n\n", scenario.dim, scenario.degree,
                     scenario.tags.empty() ? "" : ", tags: " + markdownCell(scenario.tags));
-  md +=
-      "| solver | setting | params | status | length (m) | κmax (1/m) | ∫κ²ds (1/m) | curvature "
-      "jumps | position error (m) | heading error (°) | time (µs, median) |\n"
-      "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  const auto any = [&](auto predicate) {
+    return std::any_of(scenario.rows.begin(), scenario.rows.end(), predicate);
+  };
+  const bool trials = any([](const ResultRow* row) { return row->trial.has_value(); });
+  const bool polylines = any([](const ResultRow* row) {
+    return row->metrics && row->metrics->discrete_max_curvature.has_value();
+  });
+  const bool obstacles = any([](const ResultRow* row) {
+    return !row->obstacles.empty() || (row->metrics && std::isfinite(row->metrics->clearance));
+  });
+  std::vector<std::string> titles = {"solver", "setting", "params"};
+  if (trials) titles.push_back(columnTitle("trial"));
+  for (const char* name : {"status", "feasible", "length", "max_curvature"}) {
+    titles.push_back(columnTitle(name));
+  }
+  if (polylines) titles.push_back(columnTitle("discrete_max_curvature"));
+  for (const char* name : {"bending_energy", "curvature_jumps"})
+    titles.push_back(columnTitle(name));
+  if (obstacles) {
+    titles.push_back(columnTitle("clearance"));
+    titles.push_back(columnTitle("collision_free"));
+  }
+  titles.push_back("position error (m)");
+  titles.push_back("heading error (°)");
+  titles.push_back(columnTitle("time_median_us"));
+  md += fmt::format("| {} |\n|", fmt::join(titles, " | "));
+  const std::size_t text_columns = trials ? 6 : 5;  // identity, status and feasible: left
+  for (std::size_t i = 0; i < titles.size(); ++i) md += i < text_columns ? "---|" : "---:|";
+  md += "\n";
   std::vector<LabelledPath> paths;
   // Rows whose answer leaves a pose quantity free (e.g. the Dubins airplane's end pitch is its
   // climb angle): their status is marked and their message quoted under the table, so a pose
@@ -62,19 +123,31 @@ void writeScenarioSection(const ScenarioRows& scenario, bool with_figures,
     const auto& m = row->metrics;
     const bool leaves_free = row->message.find(kLeftFreeClause) != std::string::npos;
     if (leaves_free) noted.push_back(row);
-    md += fmt::format(
-        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", markdownCell(row->solver),
-        markdownCell(row->setting), row->params.empty() ? "—" : markdownCell(row->params),
-        markdownCell(row->status) + (leaves_free ? " †" : ""),
-        formatReportNumber(m ? std::optional(m->length) : std::nullopt),
-        formatReportNumber(m ? std::optional(m->max_curvature) : std::nullopt),
-        formatReportNumber(m ? std::optional(m->bending_energy) : std::nullopt),
-        m ? std::to_string(m->curvature_jumps) : "—",
-        formatReportNumber(m ? larger(m->start_position_error, m->goal_position_error)
-                             : std::nullopt),
-        formatReportNumber(m ? larger(m->start_heading_error_deg, m->goal_heading_error_deg)
-                             : std::nullopt),
-        formatReportNumber(row->time_median_us));
+    // A metric the path does not define (a kinked polyline's κmax) is "—", never 0.
+    const auto metric = [&](const char* name) -> std::optional<double> {
+      if (!m || !definesMetric(*row, name)) return std::nullopt;
+      return resultNumber(*row, name);
+    };
+    std::vector<std::string> cells = {markdownCell(row->solver), markdownCell(row->setting),
+                                      row->params.empty() ? "—" : markdownCell(row->params)};
+    if (trials) cells.push_back(row->trial ? std::to_string(*row->trial) : "—");
+    cells.push_back(markdownCell(row->status) + (leaves_free ? " †" : ""));
+    cells.push_back(isFeasible(*row) ? "yes" : "no");
+    cells.push_back(formatReportNumber(metric("length")));
+    cells.push_back(formatReportNumber(metric("max_curvature")));
+    if (polylines) cells.push_back(formatReportNumber(metric("discrete_max_curvature")));
+    cells.push_back(formatReportNumber(metric("bending_energy")));
+    cells.push_back(m ? std::to_string(m->curvature_jumps) : "—");
+    if (obstacles) {
+      cells.push_back(formatReportNumber(metric("clearance")));
+      cells.push_back(!m || !m->collision_free ? "—" : (*m->collision_free ? "yes" : "no"));
+    }
+    cells.push_back(formatReportNumber(m ? larger(m->start_position_error, m->goal_position_error)
+                                         : std::nullopt));
+    cells.push_back(formatReportNumber(
+        m ? larger(m->start_heading_error_deg, m->goal_heading_error_deg) : std::nullopt));
+    cells.push_back(formatReportNumber(row->time_median_us));
+    md += fmt::format("| {} |\n", fmt::join(cells, " | "));
     if (m && !row->path.empty()) paths.push_back({rowLabel(*row), row->path});
   }
   md += "\n";
@@ -95,6 +168,24 @@ void writeScenarioSection(const ScenarioRows& scenario, bool with_figures,
   files.push_back({stem + "-curvature.svg",
                    curvatureProfileFigure(scenario.name + ": curvature profiles κ(s)", paths)});
   md += fmt::format("![{0} curvature]({1}-curvature.svg)\n\n", markdownCell(scenario.name), stem);
+}
+
+void renderScenariosSection(const ReportContext& context, SectionOutput& out) {
+  std::string& md = out.markdown;
+  md += figuresLine(context.options, context.corpus.size()) +
+        " Numbers: 4 significant digits (results.csv has them all); position and heading errors "
+        "are the larger of start and goal; \"—\" where a row has no measured path or its path "
+        "does not define the metric (a kinked polyline's κmax and ∫κ²ds: its discrete κmax is "
+        "beside them). Clearance and collision-free are shown for scenarios with obstacles.\n\n";
+  for (std::size_t i = 0; i < context.corpus.size(); ++i) {
+    const ScenarioRows& scenario = context.corpus[i];
+    writeScenarioSection(scenario, scenarioFiguresFor(context.options, i), out.files, md);
+    std::size_t feasible = 0;
+    for (const ResultRow* row : scenario.rows) feasible += isFeasible(*row) ? 1 : 0;
+    out.index.push_back(fmt::format("[{}](#{}): {}D, degree {}, {} of {} rows feasible",
+                                    markdownCell(scenario.name), scenarioAnchor(scenario.name),
+                                    scenario.dim, scenario.degree, feasible, scenario.rows.size()));
+  }
 }
 
 }  // namespace smoothbench

@@ -1,5 +1,7 @@
 #include "bench/report/section6_report.hpp"
 
+#include "bench/report/report_sections.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -141,7 +143,6 @@ void writeSection6Report(const std::vector<ResultRow>& rows,
     by_scenario[row.scenario].push_back(&row);
   }
   if (order.empty()) return;  // nothing of section 6 in this run: no section
-  md += "## Section 6: waypoints, obstacles, RRT* smoothing\n\n";
   md +=
       "The paper's section 6 (Figs. 9–14): every solver on the same waypoints and obstacles. "
       "κmax is the exact maximum curvature of the curve; for a polyline (ompl-smoothing, made of "
@@ -197,6 +198,13 @@ void writeSection6Report(const std::vector<ResultRow>& rows,
       md += fmt::format("![{0} xz](figures/{0}-xz.svg)\n\n", stem);
     }
   }
+}
+
+void renderSection6Section(const ReportContext& context, SectionOutput& out) {
+  std::vector<std::pair<std::filesystem::path, std::string>> files;
+  writeSection6Report(context.results.rows, files, out.markdown,
+                      context.options.figures != ReportOptions::Figures::kNone);
+  for (auto& [relative, content] : files) out.files.push_back({relative, std::move(content)});
 }
 
 }  // namespace smoothbench

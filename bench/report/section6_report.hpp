@@ -22,10 +22,10 @@
 
 namespace smoothbench {
 
-/// Appends the section to `md` ("## Section 6: ..." and one subsection per scenario; nothing when
-/// no row belongs to it) and, when `figures` (not `--figures none`), its figures to `files` (path
-/// relative to the report directory, content) with their links in `md`. Deterministic: the same
-/// rows give the same text.
+/// Appends the section's body to `md` (an introduction and one subsection per scenario; nothing
+/// when no row belongs to it) and, when `figures` (not `--figures none`), its figures to `files`
+/// (path relative to the report directory, content) with their links in `md`. Deterministic: the
+/// same rows give the same text.
 void writeSection6Report(const std::vector<ResultRow>& rows,
                          std::vector<std::pair<std::filesystem::path, std::string>>& files,
                          std::string& md, bool figures = true);

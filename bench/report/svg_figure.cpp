@@ -160,6 +160,11 @@ void SvgFigure::addMarker(PlotPoint point, const std::string& color, const std::
   body_.push_back(markerElement({px(point.x), py(point.y)}, color, shape));
 }
 
+void SvgFigure::addText(PlotPoint point, const std::string& text, const std::string& anchor) {
+  labels_.push_back(fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"{}\">{}</text>",
+                                num(px(point.x)), num(py(point.y)), anchor, escapeXml(text)));
+}
+
 void SvgFigure::addLegendEntry(const std::string& label, const std::string& color, bool marker,
                                const std::string& shape) {
   legend_.push_back({label, color, shape, marker});
@@ -206,6 +211,7 @@ std::string SvgFigure::render() const {
   out += "<g clip-path=\"url(#plot)\">\n";
   for (const auto& element : body_) out += element + "\n";
   out += "</g>\n";
+  for (const auto& element : labels_) out += element + "\n";
   // Legend to the right of the plot.
   const double legend_x = plot_left_ + plot_width_ + 12;
   for (std::size_t i = 0; i < legend_.size(); ++i) {

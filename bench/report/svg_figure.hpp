@@ -39,6 +39,8 @@ class SvgFigure {
   void addMarker(PlotPoint point, const std::string& color, const std::string& shape);
   void addLegendEntry(const std::string& label, const std::string& color, bool marker,
                       const std::string& shape = "circle");
+  /// A text label at a data point; anchor "start", "middle" or "end"; drawn unclipped.
+  void addText(PlotPoint point, const std::string& text, const std::string& anchor = "middle");
 
   std::string render() const;
 
@@ -52,7 +54,8 @@ class SvgFigure {
   std::string title_, x_label_, y_label_;
   double x_min_ = 0, x_max_ = 1, y_min_ = 0, y_max_ = 1;
   double plot_left_ = 70, plot_top_ = 40, plot_width_ = 520, plot_height_ = 400;
-  std::vector<std::string> body_;  // elements in data coordinates already mapped
+  std::vector<std::string> body_;    // elements in data coordinates already mapped
+  std::vector<std::string> labels_;  // text elements, drawn over the plot, unclipped
   std::vector<Legend> legend_;
 };
 

@@ -14,14 +14,14 @@
 namespace smoothbench {
 namespace {
 
-using RowKey = std::tuple<std::string, std::string, std::string>;
+using RowKey = std::tuple<std::string, std::optional<int>, std::string, std::string>;
 
 RowKey keyOf(const ResultRow& row) {
-  return {row.scenario, row.solver, row.params};
+  return {row.scenario, row.trial, row.solver, row.params};
 }
 
 bool isKeyColumn(std::string_view name) {
-  return name == "scenario" || name == "solver" || name == "params";
+  return name == "scenario" || name == "trial" || name == "solver" || name == "params";
 }
 
 std::string text(const std::optional<double>& value) {

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
+#include <tuple>
+#include <utility>
 
 #include "bench/results/shard.hpp"
 
@@ -48,20 +51,25 @@ Expected<ResultSet> mergeShards(const std::vector<ResultSet>& shards,
   merged.header = shards.front().header;
   merged.header.shard = "";
   merged.header.command_line = command_line;
-  std::map<std::string, std::size_t> shard_of_scenario;
+  // A problem instance (a scenario, or one trial of a planned scenario) is in one shard only.
+  std::map<std::pair<std::string, std::optional<int>>, std::size_t> shard_of_instance;
   for (std::size_t i = 0; i < shards.size(); ++i) {
     for (const auto& row : shards[i].rows) {
-      const auto [it, inserted] = shard_of_scenario.emplace(row.scenario, i);
+      const auto [it, inserted] = shard_of_instance.emplace(std::pair(row.scenario, row.trial), i);
       if (!inserted && it->second != i) {
-        return Error{"scenario '" + row.scenario + "' is in shard " +
+        const std::string trial = row.trial ? " trial " + std::to_string(*row.trial) : "";
+        return Error{"scenario '" + row.scenario + "'" + trial + " is in shard " +
                      shards[it->second].header.shard + " and in shard " + shards[i].header.shard +
                      ": the shards overlap (different corpora or runner versions?)"};
       }
       merged.rows.push_back(row);
     }
   }
+  // The unsharded order: instances by scenario name, then trial; rows of an instance as run.
   std::stable_sort(merged.rows.begin(), merged.rows.end(),
-                   [](const ResultRow& a, const ResultRow& b) { return a.scenario < b.scenario; });
+                   [](const ResultRow& a, const ResultRow& b) {
+                     return std::tie(a.scenario, a.trial) < std::tie(b.scenario, b.trial);
+                   });
   return merged;
 }
 

@@ -6,6 +6,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "bench/results/feasibility.hpp"
 #include "solvers/parameters.hpp"
 
 namespace smoothbench {
@@ -187,6 +188,40 @@ ResultColumn summaryColumn(std::string_view name, std::string_view description) 
           &setSummary<Member>};
 }
 
+ResultColumn titled(ResultColumn column, std::string_view title) {
+  column.title = title;
+  return column;
+}
+
+// `feasible` is derived from the row (bench/results/feasibility.hpp), never stored: reading
+// checks that the file's value is the one its status and collision_free give.
+CellValue getFeasible(const ResultRow& row) {
+  return isFeasible(row) ? 1L : 0L;
+}
+Status setFeasible(ResultRow& row, const CellValue& cell) {
+  if (std::holds_alternative<std::monostate>(cell)) return okStatus();
+  const auto* value = std::get_if<long>(&cell);
+  if (!value || (*value != 0 && *value != 1)) return Error{"must be 0 or 1"};
+  if ((*value == 1) != isFeasible(row)) {
+    return Error{"must be 1 exactly when status is ok and collision_free is not 0 (status '" +
+                 row.status + "')"};
+  }
+  return okStatus();
+}
+
+ResultColumn feasibleColumn() {
+  return {"feasible",
+          ColumnType::kInteger,
+          "",
+          kSolver,
+          "1 when status is ok and the path is collision-free, else 0: what every comparison "
+          "counts as an answer",
+          false,
+          &getFeasible,
+          &setFeasible,
+          "feasible"};
+}
+
 // The schema. Definitions of the metrics: bench/measure/metrics.hpp.
 const std::vector<ResultColumn>& columns() {
   using M = PathMetrics;
@@ -200,24 +235,28 @@ const std::vector<ResultColumn>& columns() {
                             "parameter setting as name=value;... (names sorted)"),
       rowColumn<&R::status>("status", "", kSolver, "outcome, one of the statuses"),
       rowColumn<&R::message>("message", "", kSolver, "what happened, in words"),
-      metricColumn<&M::length>("length", "m", "arc length", Nan::kIsFailure),
-      metricColumn<&M::max_curvature>("max_curvature", "1/m", "maximum curvature over the path",
-                                      Nan::kIsFailure),
-      metricColumn<&M::bending_energy>("bending_energy", "1/m",
-                                       "bending energy, integral of "
-                                       "curvature squared over arc length",
-                                       Nan::kIsFailure),
+      titled(metricColumn<&M::length>("length", "m", "arc length", Nan::kIsFailure), "length"),
+      titled(metricColumn<&M::max_curvature>("max_curvature", "1/m",
+                                             "maximum curvature over the path", Nan::kIsFailure),
+             "κmax"),
+      titled(metricColumn<&M::bending_energy>("bending_energy", "1/m",
+                                              "bending energy, integral of "
+                                              "curvature squared over arc length",
+                                              Nan::kIsFailure),
+             "∫κ²ds"),
       metricColumn<&M::e1>("e1", "m^2",
                            "E1 = integral of |P'(t)|^2 dt over Bezier segments "
                            "(absent when a segment is not Bezier)"),
       metricColumn<&M::e2>("e2", "m^2", "E2 = integral of |P''(t)|^2 dt (as e1)"),
       metricColumn<&M::e3>("e3", "m^2", "E3 = integral of |P'''(t)|^2 dt (as e1)"),
-      metricColumn<&M::curvature_jumps>("curvature_jumps", "",
-                                        "joins where the curvature vector jumps (G2 breaks)"),
+      titled(metricColumn<&M::curvature_jumps>(
+                 "curvature_jumps", "", "joins where the curvature vector jumps (G2 breaks)"),
+             "curvature jumps"),
       summaryColumn<&S::iterations>("iterations",
                                     "iterations of the method itself (empty for a direct one)"),
-      rowColumn<&R::time_median_us>("time_median_us", "us", kTiming,
-                                    "median time of one solve() over the samples"),
+      titled(rowColumn<&R::time_median_us>("time_median_us", "us", kTiming,
+                                           "median time of one solve() over the samples"),
+             "time median"),
       rowColumn<&R::time_min_us>("time_min_us", "us", kTiming, "fastest sample, per solve"),
       rowColumn<&R::time_max_us>("time_max_us", "us", kTiming, "slowest sample, per solve"),
       rowColumn<&R::repetitions>("repetitions", "", kTiming, "number of timing samples"),
@@ -226,8 +265,10 @@ const std::vector<ResultColumn>& columns() {
                              "label of the setting: scenario[i] or <table id>:<row label>"),
       metricColumn<&M::max_curvature_t>("max_curvature_t", "",
                                         "where max_curvature occurs: segment index + local t"),
-      metricColumn<&M::total_curvature>("total_curvature", "rad",
-                                        "integral of |curvature| over arc length", Nan::kIsFailure),
+      titled(
+          metricColumn<&M::total_curvature>(
+              "total_curvature", "rad", "integral of |curvature| over arc length", Nan::kIsFailure),
+          "∫|κ|ds"),
       metricColumn<&M::min_speed>("min_speed", "m",
                                   "minimum |P'(t)| over Bezier segments (absent without one)"),
       metricColumn<&M::max_curvature_jump>("max_curvature_jump", "1/m",
@@ -258,19 +299,29 @@ const std::vector<ResultColumn>& columns() {
       metricColumn<&M::inaccuracy>("inaccuracy", "",
                                    "empty when every metric meets its stated accuracy, else "
                                    "which metric is not and why (status inaccurate_metric)"),
-      metricColumn<&M::clearance>("clearance", "m",
-                                  "least distance from the path to an obstacle's surface "
-                                  "(negative inside; inf without obstacles)",
-                                  Nan::kIsFailure),
-      metricColumn<&M::collision_free>("collision_free", "",
-                                       "1 when clearance > 0 (touching is a collision), else 0"),
-      metricColumn<&M::discrete_max_curvature>(
-          "discrete_max_curvature", "1/m",
-          "polylines only (paths made only of line segments): largest curvature of the circle "
-          "through three consecutive vertices; empty for other paths (not max_curvature)"),
-      rowColumn<&R::planning_time_us>("planning_time_us", "us", kTiming,
-                                      "time to plan the scenario's waypoints (RRT*), once per "
-                                      "scenario, apart from the solve; empty without a plan"),
+      titled(metricColumn<&M::clearance>("clearance", "m",
+                                         "least distance from the path to an obstacle's surface "
+                                         "(negative inside; inf without obstacles)",
+                                         Nan::kIsFailure),
+             "clearance"),
+      titled(metricColumn<&M::collision_free>(
+                 "collision_free", "", "1 when clearance > 0 (touching is a collision), else 0"),
+             "collision-free"),
+      titled(
+          metricColumn<&M::discrete_max_curvature>(
+              "discrete_max_curvature", "1/m",
+              "polylines only (paths made only of line segments): largest curvature of the circle "
+              "through three consecutive vertices; empty for other paths (not max_curvature)"),
+          "discrete κmax"),
+      titled(
+          rowColumn<&R::planning_time_us>("planning_time_us", "us", kTiming,
+                                          "time to plan the scenario's waypoints (RRT*), once per "
+                                          "scenario, apart from the solve; empty without a plan"),
+          "planning time"),
+      feasibleColumn(),
+      rowColumn<&R::trial>("trial", "", kIdentity,
+                           "which planning of a scenario with a plan block (0-based; each trial "
+                           "plans with seed + trial); empty without a plan"),
   };
   return table;
 }
@@ -301,6 +352,17 @@ const ResultColumn* findResultColumn(std::string_view name) {
     if (column.name == name) return &column;
   }
   return nullptr;
+}
+
+std::string columnTitle(const ResultColumn& column) {
+  std::string title(column.title.empty() ? column.name : column.title);
+  if (column.unit.empty()) return title;
+  return title + " (" + (column.unit == "us" ? std::string("µs") : std::string(column.unit)) + ")";
+}
+
+std::string columnTitle(std::string_view name) {
+  const ResultColumn* column = findResultColumn(name);
+  return column ? columnTitle(*column) : std::string(name);
 }
 
 bool isNumericResultColumn(std::string_view name) {

@@ -13,7 +13,7 @@
 //   max_curvature_jump, max_tangent_jump_deg, max_join_gap, start_position_error,
 //   goal_position_error, start_heading_error_deg, goal_heading_error_deg, dim, degree, tags,
 //   evaluations, objective, length_error_estimate, inaccuracy, clearance, collision_free,
-//   discrete_max_curvature, planning_time_us.
+//   discrete_max_curvature, planning_time_us, feasible, trial.
 // New columns go at the end; a column is never renamed or moved.
 //
 // Adding a metric: a PathMetrics field and its computation (bench/measure/metrics.hpp), then one
@@ -63,12 +63,20 @@ struct ResultColumn {
   /// Stores a value of the column's type, or absent. A metric column writes into row.metrics,
   /// which must exist; an absent real metric is NaN (unknown), an absent integer one an error.
   Status (*set)(ResultRow& row, const CellValue& value) = nullptr;
+  /// What a report calls the column ("κmax"); empty: its name. See columnTitle().
+  std::string_view title = {};
 };
 
 /// Every column, in file order.
 const std::vector<ResultColumn>& resultColumns();
 /// The column called `name`, or nullptr.
 const ResultColumn* findResultColumn(std::string_view name);
+
+/// The column's title in a report: its title (or name) and its unit in parentheses, e.g.
+/// "κmax (1/m)", "time median (µs)", "curvature jumps".
+std::string columnTitle(const ResultColumn& column);
+/// columnTitle of the column called `name`; `name` itself when there is none.
+std::string columnTitle(std::string_view name);
 
 /// Numeric result columns are the real and integer columns that are not run identity (metrics,
 /// solver counts, timing): what tables may show and derive parameters from.

@@ -29,6 +29,9 @@ struct ResultRow {
   int dim = 0;
   int degree = 0;
   std::string tags;  // scenario tags joined with ' '
+  /// Which planning of the scenario this row solved: 0 .. trials − 1 of its `plan` block (each
+  /// trial plans with seed + trial); empty for a scenario without a plan.
+  std::optional<int> trial;
 
   // The solve: statusName() ("ok", "not_converged", ...), "constraint_violation" or
   // "inaccurate_metric" (bench/run/measure_result.hpp), or "error" when the harness could not
@@ -70,6 +73,9 @@ struct RunHeader {
   std::string command_line;
   std::string timing_method;
   std::string shard;  // "K/N" or "" for an unsharded run
+  /// The solver the run's comparisons are made against (`run --reference`, else the first of
+  /// --solvers, else composite); "" in files written before it was recorded.
+  std::string reference;
   /// Corpus files that could not be loaded and were skipped, each "<file>: <reason>" as reported
   /// on stderr, in the order met (results.json "skipped_files").
   std::vector<std::string> skipped_files;

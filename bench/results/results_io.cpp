@@ -58,6 +58,7 @@ const std::vector<std::pair<const char*, std::string RunHeader::*>>& headerField
       {"command_line", &RunHeader::command_line},
       {"timing_method", &RunHeader::timing_method},
       {"shard", &RunHeader::shard},
+      {"reference", &RunHeader::reference},
   };
   return fields;
 }

@@ -29,6 +29,7 @@ ResultRow identityRow(std::string_view solver_name, const Problem& problem, std:
   row.dim = problem.dim;
   row.degree = problem.degree;
   row.tags = fmt::format("{}", fmt::join(problem.tags, " "));
+  if (problem.plan) row.trial = problem.plan->trial;
   row.obstacles = problem.obstacles;
   return row;
 }

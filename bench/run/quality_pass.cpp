@@ -51,7 +51,15 @@ std::vector<ResultRow> finishedRows(const WorkList& work) {
 bool resolveDerived(WorkItem& item, const WorkList& work, const std::vector<ResultRow>& finished) {
   const Solver& solver = *work.solvers[item.solver];
   const Problem& problem = *work.scenarios[item.scenario];
-  auto setting = resolveRowSettings(*item.table, *item.table_row, problem.name, finished);
+  // A planned scenario's trials are instances of their own: derive from the same trial's rows.
+  std::vector<ResultRow> same_trial;
+  if (problem.plan) {
+    for (const auto& row : finished) {
+      if (row.trial == problem.plan->trial) same_trial.push_back(row);
+    }
+  }
+  auto setting = resolveRowSettings(*item.table, *item.table_row, problem.name,
+                                    problem.plan ? same_trial : finished);
   if (setting) {
     item.setting = std::move(*setting);
     return true;
@@ -194,8 +202,8 @@ void runQualityPass(WorkList& work, const RunOptions& options, const RunProgress
       if (item.table_row) {
         resolved = resolveDerived(item, work, finished);
         const std::string params = resolved ? formatParams(item.setting) : item.row->params;
-        if (!work.claim(work.scenarios[item.scenario]->name, work.solvers[item.solver]->name(),
-                        params)) {
+        if (!work.claim(instanceName(*work.scenarios[item.scenario]),
+                        work.solvers[item.solver]->name(), params)) {
           item.dropped = true;
           item.row.reset();
           counter.rowDropped();

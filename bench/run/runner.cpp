@@ -1,5 +1,6 @@
 #include "bench/run/runner.hpp"
 
+#include <cstdint>
 #include <optional>
 
 #include "bench/plan/plan_scenario.hpp"
@@ -37,7 +38,20 @@ Expected<RunOutput> runBench(const SolverRegistry& registry, const std::vector<P
                              const RunOptions& options, const RunProgress& progress,
                              const RowFinished& row_finished) {
   if (auto status = checkOptions(options); !status) return Error{status.error()};
-  std::vector<Problem> planned = scenarios;
+  // One problem per trial of a plan block: trial t plans with seed + t, and is a problem
+  // instance of its own for every solver.
+  std::vector<Problem> planned;
+  for (const auto& problem : scenarios) {
+    const int trials = problem.plan ? problem.plan->trials : 1;
+    for (int t = 0; t < trials; ++t) {
+      Problem instance = problem;
+      if (instance.plan) {
+        instance.plan->trial = t;
+        instance.plan->seed += static_cast<std::uint32_t>(t);  // the loader keeps it in range
+      }
+      planned.push_back(std::move(instance));
+    }
+  }
   auto work = buildWorkList(registry, planned, options);
   if (!work) return Error{work.error()};
   const auto indexOf = [&](std::size_t scenario) {

@@ -68,15 +68,26 @@ std::string resumeKey(std::string_view scenario, std::string_view solver, std::s
   return std::string(scenario) + '\x1f' + std::string(solver) + '\x1f' + std::string(label);
 }
 
+std::string instanceName(const std::string& scenario, std::optional<int> trial) {
+  return trial ? scenario + '\x1e' + std::to_string(*trial) : scenario;
+}
+
 }  // namespace
+
+std::string instanceName(const Problem& problem) {
+  return instanceName(problem.name,
+                      problem.plan ? std::optional<int>(problem.plan->trial) : std::nullopt);
+}
 
 ResumedRowIndex::ResumedRowIndex(const std::vector<ResultRow>* rows) {
   if (!rows) return;
-  for (const auto& row : *rows) rows_[resumeKey(row.scenario, row.solver, row.setting)] = &row;
+  for (const auto& row : *rows) {
+    rows_[resumeKey(instanceName(row.scenario, row.trial), row.solver, row.setting)] = &row;
+  }
 }
 
 const ResultRow* ResumedRowIndex::find(const WorkItem& item, const WorkList& work) const {
-  const auto found = rows_.find(resumeKey(work.scenarios[item.scenario]->name,
+  const auto found = rows_.find(resumeKey(instanceName(*work.scenarios[item.scenario]),
                                           work.solvers[item.solver]->name(), item.label));
   return found == rows_.end() ? nullptr : found->second;
 }
@@ -223,7 +234,7 @@ Expected<WorkList> buildWorkList(const SolverRegistry& registry,
   // Level-0 settings are known now: drop their duplicates (derived ones wait for their level).
   for (auto& item : work.items) {
     if (item.table_row) continue;
-    item.dropped = !work.claim(work.scenarios[item.scenario]->name,
+    item.dropped = !work.claim(instanceName(*work.scenarios[item.scenario]),
                                work.solvers[item.solver]->name(), formatParams(item.setting));
   }
   return work;

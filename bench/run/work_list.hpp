@@ -58,7 +58,8 @@ struct WorkList {
   /// a table row not run because its solver is not selected).
   std::vector<std::string> notes;
 
-  /// True the first time (scenario, solver, params) is claimed; false for a duplicate.
+  /// True the first time (instance, solver, params) is claimed (instance: instanceName);
+  /// false for a duplicate.
   bool claim(const std::string& scenario, std::string_view solver, const std::string& params);
   /// Items that are not dropped (the rows the run will have, as far as known).
   std::size_t expectedRows() const;
@@ -66,6 +67,10 @@ struct WorkList {
  private:
   std::set<std::string> claimed_;
 };
+
+/// The key of a problem instance: its name, with its trial for a planned scenario (the trials
+/// of one scenario are different instances).
+std::string instanceName(const Problem& problem);
 
 /// Rows of a resumed run (RunOptions::resumed) by (scenario, solver, setting label), the key that
 /// names a work item before its derived parameters are known.

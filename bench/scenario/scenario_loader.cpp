@@ -281,8 +281,8 @@ class ScenarioReader {
           "must be an object {\"planner\": \"rrtstar\", \"bounds\": {\"min\": [...], \"max\": "
           "[...]}, \"seed\", \"iterations\", \"range\"}");
     }
-    if (auto status =
-            value.checkKeys({"planner", "bounds", "seed", "iterations", "range", "margin"});
+    if (auto status = value.checkKeys(
+            {"planner", "bounds", "seed", "iterations", "range", "margin", "trials"});
         !status) {
       return status;
     }
@@ -332,6 +332,17 @@ class ScenarioReader {
     if (auto status = readNumber(range, plan.range); !status) return status;
     if (const JsonCursor margin = value.member("margin"); !margin.missing()) {
       if (auto status = readNumber(margin, plan.margin); !status) return status;
+    }
+    if (const JsonCursor trials = value.member("trials"); !trials.missing()) {
+      constexpr const char* kTrialsRule =
+          "must be an integer in [1, 10000] with seed + trials - 1 <= 4294967295 (the number of "
+          "plannings, trial t with seed + t)";
+      auto count = trials.integer(kTrialsRule);
+      if (!count) return Error{count.error()};
+      if (*count < 1 || *count > 10000 || *seed_value + *count - 1 > 4294967295LL) {
+        return trials.error(kTrialsRule);
+      }
+      plan.trials = static_cast<int>(*count);
     }
     if (!problem.waypoints.empty()) {
       return value.error("cannot be combined with waypoints (the plan's polyline gives them)");

@@ -511,7 +511,8 @@ TEST(ClaimsSectionTest, DeterministicAndIndependentOfScenarioOrder) {
   EXPECT_EQ(first.files, reversed.files);
 
   const std::string& md = first.markdown;
-  EXPECT_EQ(md.rfind("## The paper's claims\n", 0), 0u);
+  // The body only: the report writes the heading (bench/report/report_sections.hpp).
+  EXPECT_EQ(md.rfind("Each claim of data/claims.json", 0), 0u);
   EXPECT_NE(md.find("| shorter | random-2d | 4 | 2 | 0.5 | [" +
                     formatReportNumber(wilsonInterval(2, 4)->low) + ", " +
                     formatReportNumber(wilsonInterval(2, 4)->high) +

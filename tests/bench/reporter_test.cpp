@@ -143,14 +143,16 @@ TEST(Reporter, SpeedupAndPairedOutcomesMatchHandComputedValues) {
   const std::string paired = readFile(dir / "paired.csv");
   // s-curve, composite w1=0.5 (6.2, 0.3) vs exact-bending (6.25, 0.25): shorter, more curved;
   // time ratio 1000 / 0.25.
+  // Then both feasible, ∫κ²ds 0.25 each (a tie), no trial.
   EXPECT_NE(paired.find("s-curve,composite,exact-bending,,w1=0.5;w2=0.5,ok,ok,6.2,6.25,win,0.3,"
                         "0.25,loss,"
-                        "0.25,1000,4000\n"),
+                        "0.25,1000,4000,1,1,0.25,0.25,tie,\n"),
             std::string::npos)
       << paired;
-  // u-turn: exact-bending failed -> a win for composite in both, no time ratio.
-  EXPECT_NE(paired.find(
-                "u-turn,composite,exact-bending,,w1=0;w2=1,ok,not_converged,9,,win,1,,win,0.4,,\n"),
+  // u-turn: exact-bending failed -> baseline_failed in every metric (never a win), no time
+  // ratio, no value of the failed row.
+  EXPECT_NE(paired.find("u-turn,composite,exact-bending,,w1=0;w2=1,ok,not_converged,9,,baseline_"
+                        "failed,1,,baseline_failed,0.4,,,1,0,0.25,,baseline_failed,\n"),
             std::string::npos)
       << paired;
   // Dubins (6.09, 0.5) vs composite w1=1 (6.11, 0.5): longer, tie in curvature.
@@ -170,7 +172,8 @@ TEST(Reporter, MedianTimeRatioOfAnEvenCountIsTheMeanOfTheMiddleTwo) {
   const fs::path dir = freshDir("even-median");
   ASSERT_TRUE(writeReport(set, {}, dir).ok());
   const std::string md = readFile(dir / "report.md");
-  EXPECT_NE(md.find("| exact-bending | 2 | 2 / 0 / 0 | 0 / 2 / 0 | 0 | 0 | 3000× |"),
+  EXPECT_NE(md.find("| exact-bending | 2 | 2 / 0 / 0 | 0 / 2 / 0 | 0 / 0 / 2 | 0 | 0 | 0 | 0 | 0 | "
+                    "3000× |"),
             std::string::npos)
       << md;
 }

@@ -104,6 +104,8 @@ const std::map<std::string, std::string> kDistinctCells = {
     {"collision_free", "1"},
     {"discrete_max_curvature", "0.375"},
     {"planning_time_us", "1234.5"},
+    {"feasible", "1"},
+    {"trial", "3"},
 };
 
 TEST(ResultsCsv, HeaderHasTheContractColumnsFirstInOrderAndExtensionsAfter) {
@@ -117,7 +119,7 @@ TEST(ResultsCsv, HeaderHasTheContractColumnsFirstInOrderAndExtensionsAfter) {
       "max_tangent_jump_deg", "max_join_gap", "start_position_error", "goal_position_error",
       "start_heading_error_deg", "goal_heading_error_deg", "dim", "degree", "tags", "evaluations",
       "objective", "length_error_estimate", "inaccuracy", "clearance", "collision_free",
-      "discrete_max_curvature", "planning_time_us"};
+      "discrete_max_curvature", "planning_time_us", "feasible", "trial"};
   EXPECT_EQ(resultCsvColumns(), expected);
   const std::string csv = formatResultsCsv({});
   EXPECT_EQ(csv.substr(0, csv.find('\n')).find("scenario,solver,params,status,message,length,"),
@@ -244,8 +246,9 @@ TEST(ResultsCsv, QuotesFieldsWithCommasQuotesAndLineBreaks) {
       "\"table3:Dubins, rho = 1/kappa\",";
   EXPECT_EQ(line.substr(0, expected_start.size()), expected_start);
   // ..., dim, degree, tags (empty), evaluations, objective, length_error_estimate, inaccuracy,
-  // clearance, collision_free, discrete_max_curvature, planning_time_us (absent).
-  EXPECT_EQ(line.substr(line.size() - 14), ",3,7,,,,,,,,,\n");
+  // clearance, collision_free, discrete_max_curvature, planning_time_us (absent), feasible 0,
+  // trial (absent).
+  EXPECT_EQ(line.substr(line.size() - 17), ",3,7,,,,,,,,,0,\n");
 }
 
 std::vector<ResultRow> roundTripRows() {
@@ -419,7 +422,8 @@ TEST(ResultsJson, CarriesTheSchemaAndTheStatuses) {
 TEST(ResultsJson, ReadsAFileWrittenBeforeTheAppendedColumns) {
   const std::vector<std::string> appended = {
       "evaluations", "objective",      "length_error_estimate",  "inaccuracy",
-      "clearance",   "collision_free", "discrete_max_curvature", "planning_time_us"};
+      "clearance",   "collision_free", "discrete_max_curvature", "planning_time_us",
+      "feasible",    "trial"};
   ResultSet set;
   set.rows = {distinctValuesRow()};
   json old = json::parse(formatResultsJson(set));
@@ -439,6 +443,7 @@ TEST(ResultsJson, ReadsAFileWrittenBeforeTheAppendedColumns) {
   EXPECT_FALSE(row.metrics->collision_free.has_value());
   EXPECT_FALSE(row.metrics->discrete_max_curvature.has_value());
   EXPECT_FALSE(row.planning_time_us.has_value());
+  EXPECT_FALSE(row.trial.has_value());
   EXPECT_FALSE(row.summary.evaluations.has_value());
   EXPECT_EQ(row.metrics->length, distinctValuesRow().metrics->length);
 }

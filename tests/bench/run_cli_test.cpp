@@ -119,6 +119,41 @@ TEST_F(RunCliTest, BadArgumentsAreOneLineErrors) {
   EXPECT_FALSE(fs::exists(dir_ / "x" / "results.csv"));
 }
 
+TEST_F(RunCliTest, TheReferenceIsOneOfTheRunsSolversAndRecorded) {
+  const std::string corpus = (dir_ / "corpus").string();
+  ASSERT_EQ(smoothbench("generate --family random-2d --count 2 --seed 5 --out " + corpus), 0);
+  // Not among --solvers: refused before anything runs, naming the flag, the value and the rule.
+  EXPECT_EQ(smoothbench("run --corpus " + corpus + kRunOptions +
+                        " --reference exact-length --out " + (dir_ / "x").string()),
+            1);
+  EXPECT_NE(output().find("--reference 'exact-length': must be one of the run's solvers "
+                          "(composite, dubins, ph-quintic)"),
+            std::string::npos)
+      << output();
+  EXPECT_FALSE(fs::exists(dir_ / "x" / "results.csv"));
+  // Default: the first of --solvers, recorded in results.json; `report --reference` overrides.
+  const std::string out = (dir_ / "run").string();
+  ASSERT_EQ(smoothbench("run --corpus " + corpus +
+                        " --solvers dubins,composite --no-tables --repetitions 0 --out " + out),
+            0)
+      << output();
+  const auto results = readResultSet(out);
+  ASSERT_TRUE(results.ok()) << results.error();
+  EXPECT_EQ(results->header.reference, "dubins");
+  EXPECT_NE(readWholeFile(fs::path(out) / "report.md").value().find("Reference: **dubins**"),
+            std::string::npos);
+  EXPECT_EQ(smoothbench("report --in " + out + " --reference composite --figures none"), 0)
+      << output();
+  const std::string paired = readWholeFile(fs::path(out) / "paired.csv").value();
+  EXPECT_NE(paired.find(",composite,dubins,"), std::string::npos) << paired;
+  EXPECT_EQ(paired.find(",dubins,composite,"), std::string::npos) << paired;
+  EXPECT_EQ(smoothbench("report --in " + out + " --reference nope"), 1);
+  EXPECT_NE(output().find("--reference 'nope': must be one of the results' solvers (composite, "
+                          "dubins)"),
+            std::string::npos)
+      << output();
+}
+
 TEST_F(RunCliTest, ListAndRunTakeTheSameFilesOfANestedCorpus) {
   const std::string corpus = (dir_ / "corpus").string();
   ASSERT_EQ(smoothbench("generate --family random-2d --count 2 --seed 7 --out " + corpus), 0);

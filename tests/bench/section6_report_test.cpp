@@ -59,7 +59,9 @@ TEST(Section6Report, TableAndFiguresOfAPlannedSpatialScene) {
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   std::string md;
   writeSection6Report({curve, poly, tagged}, files, md);
-  EXPECT_EQ(count(md, "## Section 6"), 1u);
+  // The body only: the report writes the heading (bench/report/report_sections.hpp).
+  EXPECT_EQ(count(md, "## Section 6"), 0u);
+  EXPECT_EQ(md.rfind("The paper's section 6", 0), 0u);
   EXPECT_NE(md.find("### scene"), std::string::npos);
   EXPECT_NE(md.find("### waypoints-only"), std::string::npos);
   EXPECT_NE(md.find("RRT* polyline: 3 vertices, planning time 1234 µs."), std::string::npos) << md;

@@ -77,20 +77,22 @@ TEST_F(UserCorpusTest, TwoScenariosGiveTheirNumbersAndFiguresAndNoPaperTables) {
   ASSERT_FALSE(md.empty()) << output();
 
   // Index and sections of both scenarios.
-  EXPECT_NE(md.find("  - [my-climb](#scenario-my-climb): 3D, degree 6, 2 of 2 rows ok"),
+  EXPECT_NE(md.find("  - [my-climb](#scenario-my-climb): 3D, degree 6, 2 of 2 rows feasible"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("  - [my-level](#scenario-my-level): 2D, degree 6, 2 of 2 rows ok"),
+  EXPECT_NE(md.find("  - [my-level](#scenario-my-level): 2D, degree 6, 2 of 2 rows feasible"),
             std::string::npos);
   EXPECT_NE(md.find("### `my-level`"), std::string::npos);
-  // Their numbers: a straight path of 10 m (length, κmax, ∫κ²ds, jumps, then the pose errors).
-  EXPECT_NE(md.find("| composite | scenario[0] | w1=0;w2=1 | ok | 10 | 0 | 0 | 0 | "),
+  // Their numbers: a straight path of 10 m (feasible, length, κmax, ∫κ²ds, jumps, then the pose
+  // errors).
+  EXPECT_NE(md.find("| composite | scenario[0] | w1=0;w2=1 | ok | yes | 10 | 0 | 0 | 0 | "),
             std::string::npos)
       << md;
   // (3D: the Dubins airplane leaves the end pitch free, so its row is marked †.)
-  EXPECT_NE(md.find("| dubins | scenario[0] | end_pitch=path;max_climb_deg=15;radius=1 | ok † | 10 | "
-                    "0 | 0 | 0 | "),
-            std::string::npos)
+  EXPECT_NE(
+      md.find("| dubins | scenario[0] | end_pitch=path;max_climb_deg=15;radius=1 | ok † | yes "
+              "| 10 | 0 | 0 | 0 | "),
+      std::string::npos)
       << md;
   // The numbers in the report are results.csv's, to 4 digits.
   const auto results = readResultSet(out);

@@ -60,6 +60,7 @@ inline ResultRow distinctValuesRow() {
   row.dim = 2;
   row.degree = 6;
   row.tags = "paper example1";
+  row.trial = 3;
   PathMetrics& m = row.metrics.emplace();
   m.length = 6.283185307179586;
   m.length_error_estimate = 3.5e-15;

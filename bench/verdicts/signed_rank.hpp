@@ -1,0 +1,52 @@
+// Distribution-free statistics of paired samples: the two-sided Wilcoxon signed-rank test and
+// the order-statistic confidence interval of a median.
+//
+// Wilcoxon signed-rank (two-sided), on differences d_i: zero differences are dropped (the
+// caller decides what counts as zero); the remaining n are ranked by |d_i| (ties share the mean
+// rank) and W+ = Σ ranks of the positive d_i.
+//  - n ≤ kExactSignedRankLimit and no tied |d_i|: the exact null distribution of W+ (every sign
+//    pattern equally likely, 2^n of them, counted by dynamic programming over the rank sums):
+//    p = min(1, 2 · min(P(W+ ≤ w), P(W+ ≥ w)));
+//  - otherwise the normal approximation with the tie correction and no continuity correction:
+//    mean n(n+1)/4, variance n(n+1)(2n+1)/24 − Σ_t (t³ − t)/48 over the groups of t tied
+//    |d_i|, z = (W+ − mean)/√variance, p = erfc(|z|/√2) (p = 1 when the variance is 0).
+//  - no p-value (empty) when no difference is left.
+//
+// Median confidence interval: for a sample of n values, the interval [x_(k), x_(n−k+1)] between
+// order statistics covers the population median with probability 1 − 2·P(B ≤ k − 1),
+// B ~ Binomial(n, 1/2), for any continuous distribution; k is the largest with that coverage
+// ≥ the level (95 %). It exists from n = 6 on (k = 1: 1 − 2/64 = 96.9 %).
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace smoothbench {
+
+inline constexpr std::size_t kExactSignedRankLimit = 50;
+
+struct SignedRankResult {
+  std::size_t n = 0;        // differences left after dropping zeros
+  double w_plus = 0.0;      // sum of the ranks of the positive differences
+  bool exact = false;       // exact null distribution (else the normal approximation)
+  std::optional<double> p;  // two-sided p-value; empty when n = 0
+};
+
+/// The test on `differences` (non-zero ones; zeros are dropped here too: exactly 0.0).
+SignedRankResult wilcoxonSignedRank(const std::vector<double>& differences);
+
+/// P(W+ ≤ w) under the null for n untied ranks 1..n, exactly (n ≤ kExactSignedRankLimit).
+double signedRankLowerTail(std::size_t n, double w);
+
+struct MedianInterval {
+  double low = 0.0, high = 0.0;
+  double coverage = 0.0;  // the interval's exact coverage, ≥ the level asked for
+};
+
+/// The order-statistic interval of the median of `values` (any order) at `level`; empty when
+/// no such interval exists (too few values).
+std::optional<MedianInterval> medianConfidenceInterval(std::vector<double> values,
+                                                       double level = 0.95);
+
+}  // namespace smoothbench

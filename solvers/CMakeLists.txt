@@ -8,14 +8,12 @@ smoothbench_library(smoothbench_solvers solvers
     bezier.cpp
     chain_composite.cpp
     clearance.cpp
-    clearance.cpp
     composite_conditioning.cpp
     composite_energy.cpp
     composite_solver.cpp
     curve_geometry.cpp
     energy_matrices.cpp
     exact_functionals.cpp
-    obstacle_splitting.cpp
     obstacle_splitting.cpp
     parameters.cpp
     path.cpp

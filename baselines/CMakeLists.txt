@@ -3,8 +3,10 @@
 # smoothbench_baselines_internals).
 add_library(smoothbench_baselines STATIC
   arc_length_hessian.cpp
+  bending_objective.cpp
   bezier_variables.cpp
   bounded_curvature.cpp
+  bounded_curvature_nlp.cpp
   cubic_spline.cpp
   curvature_bound_constraint.cpp
   dubins.cpp
@@ -14,16 +16,17 @@ add_library(smoothbench_baselines STATIC
   exact_length.cpp
   graded_rule.cpp
   initial_guess.cpp
-  ipopt_mutex.cpp
-  ipopt_status_name.cpp
+  ipopt_glue.cpp
   leg_chain.cpp
   movable_coordinates.cpp
-  nlopt_result_name.cpp
+  nlopt_glue.cpp
   ompl_smoothing.cpp
   ph_hermite.cpp
   ph_quintic.cpp
   smoothed_length_model.cpp
-  solver_list.cpp)
+  smoothed_length_nlp.cpp
+  solver_list.cpp
+  time_limit.cpp)
 smoothbench_expose(smoothbench_baselines PUBLIC baselines/builtin_solvers.hpp)
 add_library(smoothbench_baselines_internals INTERFACE)
 smoothbench_expose(smoothbench_baselines_internals INTERFACE baselines)

@@ -73,8 +73,14 @@
 // not_converged: Ipopt stopped otherwise, no new parameter could be added (the measured maximum is
 // already enforced), or the feasibility phase ended above K after some curve had met it (no false
 // infeasible); numerical_failure: Ipopt's numerical failures, a non-finite length, or a rule
-// disagreement that re-adapting did not remove. On a status other than ok the path holds the
+// disagreement that re-adapting did not remove; internal_error: an Ipopt error code (an option it
+// rejects, an exception; baselines/ipopt_glue.hpp). On a status other than ok the path holds the
 // last iterate (the message says so).
+//
+// Code: BoundedCurvatureExchange holds the state of one solve and names its steps (solveRound,
+// afterRound, retryFromRoundStart, exchange, switchPhase, claimInfeasibleOrRestart, result); the
+// round's problem is BoundedCurvatureNlp (baselines/bounded_curvature_nlp.hpp), and every Ipopt
+// solve goes through runIpopt (baselines/ipopt_glue.hpp).
 //
 // Diagnostics: init, kappa_bound (K, 1/m), ipopt_status (of the last Ipopt run), iterations
 // (Ipopt iterations over all rounds), exchange_rounds (Ipopt solves, both phases),
@@ -84,27 +90,23 @@
 // final_kappa_max (maxCurvature of the final curve, 1/m) and final_kappa_max_t (where),
 // smallest_kappa_max (least true κmax among the start and the rounds' curves, 1/m), rule_nodes,
 // round_summary ("phase:status:iterations:κmax" per round, phase L or F).
-#include <coin/IpIpoptApplication.hpp>
-#include <coin/IpTNLP.hpp>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "baselines/arc_length_hessian.hpp"
+#include "baselines/bounded_curvature_nlp.hpp"
 #include "baselines/curvature_bound_constraint.hpp"
 #include "baselines/graded_rule.hpp"
 #include "baselines/initial_guess.hpp"
-#include "baselines/ipopt_mutex.hpp"
-#include "baselines/ipopt_status_name.hpp"
+#include "baselines/ipopt_glue.hpp"
 #include "baselines/movable_coordinates.hpp"
+#include "baselines/time_limit.hpp"
 #include "solvers/bezier.hpp"
 #include "solvers/curve_geometry.hpp"
 #include "solvers/exact_functionals.hpp"
@@ -112,8 +114,6 @@
 
 namespace smoothbench {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // ok when the true κmax ≤ K(1 + kBoundSlack).
 constexpr double kBoundSlack = 1e-6;
@@ -162,277 +162,6 @@ constexpr double kRuleAgreement = 1e-10;
 // Start curves (parameter init).
 constexpr std::string_view kInitBending = "composite-bending";
 constexpr std::string_view kInitStretch = "composite-stretch";
-
-enum class Phase { kFeasibility, kLength };
-
-// One enforced parameter: the constraint and its multipliers from the last solve of each phase.
-struct SampledBound {
-  CurvatureBoundConstraint constraint;
-  double length_multiplier = 0.0;
-  double feasibility_multiplier = 0.0;
-};
-
-// One round's problem as Ipopt sees it. Length phase: variables = movable coordinates,
-// objective L_ε, one inequality h_j ≤ 0 per enforced parameter. Feasibility phase: variables =
-// movable coordinates and σ (last), objective σ, inequalities log(2 + h_j) − σ ≤ 0, σ ≥ σ_target.
-class BoundedCurvatureNlp final : public Ipopt::TNLP {
- public:
-  BoundedCurvatureNlp(Phase phase, const ControlPoints& points, const MovableCoordinates& layout,
-                      const ArcLengthHessian& length, double epsilon, double kappa_squared,
-                      double sigma_target, std::vector<SampledBound>& bounds,
-                      std::vector<double> start, bool warm_start, Clock::time_point deadline,
-                      double radius)
-      : radius_(radius),
-        phase_(phase),
-        layout_(layout),
-        length_(length),
-        bounds_(bounds),
-        epsilon_(epsilon),
-        kappa_squared_(kappa_squared),
-        sigma_target_(sigma_target),
-        warm_start_(warm_start),
-        deadline_(deadline),
-        points_(points),
-        start_(std::move(start)),
-        final_x_(start_),
-        gradient_(static_cast<size_t>(layout.size())) {}
-
-  long iterations() const { return iterations_; }
-  bool finalized() const { return finalized_; }
-  bool deadlinePassed() const { return deadline_passed_; }
-  /// Movable coordinates of the last iterate (the start until Ipopt finalizes).
-  std::vector<double> finalX() const {
-    return {final_x_.begin(), final_x_.begin() + layout_.size()};
-  }
-  /// Feasibility phase: σ of the last iterate.
-  double finalSigma() const { return final_sigma_; }
-
-  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
-                    Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
-    n = variables();
-    m = static_cast<Ipopt::Index>(bounds_.size());
-    nnz_jac_g = n * m;
-    nnz_h_lag = layout_.size() * (layout_.size() + 1) / 2;  // σ enters linearly
-    index_style = C_STYLE;
-    return true;
-  }
-
-  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
-                       Ipopt::Number* g_l, Ipopt::Number* g_u) override {
-    for (Ipopt::Index k = 0; k < n; ++k) {
-      x_l[k] = -2e19;  // beyond nlp_lower_bound_inf (−1e19): no bound
-      x_u[k] = 2e19;
-    }
-    if (std::isfinite(radius_)) {
-      for (Ipopt::Index k = 0; k < layout_.size(); ++k) {
-        x_l[k] = start_[static_cast<size_t>(k)] - radius_;
-        x_u[k] = start_[static_cast<size_t>(k)] + radius_;
-      }
-    }
-    if (phase_ == Phase::kFeasibility) x_l[n - 1] = sigma_target_;
-    for (Ipopt::Index j = 0; j < m; ++j) {
-      g_l[j] = -2e19;
-      g_u[j] = 0.0;
-    }
-    return true;
-  }
-
-  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
-                          Ipopt::Number* z_l, Ipopt::Number* z_u, Ipopt::Index m, bool init_lambda,
-                          Ipopt::Number* lambda) override {
-    if (!init_x) return false;
-    for (Ipopt::Index k = 0; k < layout_.size(); ++k) x[k] = start_[static_cast<size_t>(k)];
-    if (phase_ == Phase::kFeasibility) {
-      // σ starts above every sampled value: the start is feasible.
-      layout_.scatter(x, points_);
-      double sigma = sigma_target_;
-      for (const SampledBound& bound : bounds_) {
-        const double h =
-            bound.constraint.evaluate(points_, layout_, kappa_squared_, nullptr, nullptr);
-        sigma = std::max(sigma, std::log(2.0 + h));
-      }
-      x[n - 1] = sigma + 0.1;
-    }
-    if (init_z) {  // only σ has a bound; its multiplier starts at zero
-      for (Ipopt::Index k = 0; k < n; ++k) z_l[k] = z_u[k] = 0.0;
-    }
-    if (init_lambda) {
-      if (!warm_start_) return false;
-      for (Ipopt::Index j = 0; j < m; ++j) {
-        const SampledBound& bound = bounds_[static_cast<size_t>(j)];
-        lambda[j] =
-            phase_ == Phase::kLength ? bound.length_multiplier : bound.feasibility_multiplier;
-      }
-    }
-    return std::isfinite(x[n - 1]);
-  }
-
-  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) override {
-    if (phase_ == Phase::kFeasibility) {
-      obj_value = x[n - 1];
-      return true;
-    }
-    layout_.scatter(x, points_);
-    obj_value = length_.smoothedLength(points_, layout_, epsilon_, nullptr, nullptr);
-    return std::isfinite(obj_value);  // false makes Ipopt back off the step
-  }
-
-  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) override {
-    if (phase_ == Phase::kFeasibility) {
-      std::fill(grad_f, grad_f + n, 0.0);
-      grad_f[n - 1] = 1.0;
-      return true;
-    }
-    layout_.scatter(x, points_);
-    const double value = length_.smoothedLength(points_, layout_, epsilon_, grad_f, nullptr);
-    return std::isfinite(value) && allFinite(grad_f, n);
-  }
-
-  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m,
-              Ipopt::Number* g) override {
-    layout_.scatter(x, points_);
-    for (Ipopt::Index j = 0; j < m; ++j) {
-      const double h = bounds_[static_cast<size_t>(j)].constraint.evaluate(
-          points_, layout_, kappa_squared_, nullptr, nullptr);
-      g[j] = phase_ == Phase::kLength ? h : std::log(2.0 + h) - x[n - 1];
-    }
-    return allFinite(g, m);
-  }
-
-  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m, Ipopt::Index,
-                  Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override {
-    if (values == nullptr) {  // structure: dense, row by row
-      Ipopt::Index entry = 0;
-      for (Ipopt::Index j = 0; j < m; ++j) {
-        for (Ipopt::Index k = 0; k < n; ++k) {
-          iRow[entry] = j;
-          jCol[entry] = k;
-          ++entry;
-        }
-      }
-      return true;
-    }
-    layout_.scatter(x, points_);
-    const Ipopt::Index movable = layout_.size();
-    for (Ipopt::Index j = 0; j < m; ++j) {
-      Ipopt::Number* row = values + static_cast<size_t>(j) * static_cast<size_t>(n);
-      const double h = bounds_[static_cast<size_t>(j)].constraint.evaluate(
-          points_, layout_, kappa_squared_, row, nullptr);
-      if (!std::isfinite(h)) return false;
-      if (phase_ == Phase::kFeasibility) {  // ∇ log(2 + h) = ∇h / (2 + h); ∂/∂σ = −1
-        for (Ipopt::Index k = 0; k < movable; ++k) row[k] /= 2.0 + h;
-        row[n - 1] = -1.0;
-      }
-    }
-    return allFinite(values, n * m);
-  }
-
-  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index m,
-              const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* iRow,
-              Ipopt::Index* jCol, Ipopt::Number* values) override {
-    const Ipopt::Index movable = layout_.size();
-    if (values == nullptr) {  // structure: dense lower triangle of the movable block, row by row
-      Ipopt::Index entry = 0;
-      for (Ipopt::Index r = 0; r < movable; ++r) {
-        for (Ipopt::Index c = 0; c <= r; ++c) {
-          iRow[entry] = r;
-          jCol[entry] = c;
-          ++entry;
-        }
-      }
-      return true;
-    }
-    layout_.scatter(x, points_);
-    if (phase_ == Phase::kLength) {
-      length_.smoothedLength(points_, layout_, epsilon_, nullptr, &hessian_);
-      hessian_ *= obj_factor;
-    } else {
-      hessian_.setZero(movable, movable);  // σ is linear
-    }
-    for (Ipopt::Index j = 0; j < m; ++j) {
-      if (lambda[j] == 0.0) continue;
-      const double h = bounds_[static_cast<size_t>(j)].constraint.evaluate(
-          points_, layout_, kappa_squared_, gradient_.data(), &constraint_hessian_);
-      if (!std::isfinite(h)) return false;
-      if (phase_ == Phase::kLength) {
-        hessian_ += lambda[j] * constraint_hessian_;
-      } else {
-        // ∇² log(2 + h) = ∇²h / (2 + h) − ∇h ∇hᵀ / (2 + h)².
-        const Eigen::Map<const Eigen::VectorXd> grad(gradient_.data(), movable);
-        const double shifted = 2.0 + h;
-        hessian_ += (lambda[j] / shifted) * constraint_hessian_ -
-                    (lambda[j] / (shifted * shifted)) * (grad * grad.transpose());
-      }
-    }
-    Ipopt::Index entry = 0;
-    for (Ipopt::Index r = 0; r < movable; ++r) {
-      for (Ipopt::Index c = 0; c <= r; ++c) values[entry++] = hessian_(r, c);
-    }
-    return allFinite(values, movable * (movable + 1) / 2);
-  }
-
-  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number, Ipopt::Number,
-                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                             Ipopt::Number, Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
-                             Ipopt::IpoptCalculatedQuantities*) override {
-    iterations_ = iter;
-    if (Clock::now() > deadline_) {
-      deadline_passed_ = true;
-      return false;  // Ipopt stops with User_Requested_Stop
-    }
-    return true;
-  }
-
-  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
-                         const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index m,
-                         const Ipopt::Number*, const Ipopt::Number* lambda, Ipopt::Number,
-                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    if (x == nullptr) return;
-    final_x_.assign(x, x + n);
-    if (phase_ == Phase::kFeasibility) final_sigma_ = x[n - 1];
-    if (lambda != nullptr) {
-      for (Ipopt::Index j = 0; j < m; ++j) {
-        SampledBound& bound = bounds_[static_cast<size_t>(j)];
-        (phase_ == Phase::kLength ? bound.length_multiplier : bound.feasibility_multiplier) =
-            lambda[j];
-      }
-    }
-    finalized_ = true;
-  }
-
- private:
-  Ipopt::Index variables() const {
-    return layout_.size() + (phase_ == Phase::kFeasibility ? 1 : 0);
-  }
-
-  static bool allFinite(const Ipopt::Number* values, Ipopt::Index count) {
-    for (Ipopt::Index k = 0; k < count; ++k) {
-      if (!std::isfinite(values[k])) return false;
-    }
-    return true;
-  }
-
-  double radius_;
-  Phase phase_;
-  const MovableCoordinates& layout_;
-  const ArcLengthHessian& length_;
-  std::vector<SampledBound>& bounds_;
-  double epsilon_;
-  double kappa_squared_;
-  double sigma_target_;
-  bool warm_start_;
-  Clock::time_point deadline_;
-  ControlPoints points_;
-  Eigen::MatrixXd hessian_;
-  Eigen::MatrixXd constraint_hessian_;
-  std::vector<double> start_;
-  std::vector<double> final_x_;
-  std::vector<double> gradient_;
-  double final_sigma_ = std::numeric_limits<double>::infinity();
-  long iterations_ = 0;
-  bool finalized_ = false;
-  bool deadline_passed_ = false;
-};
 
 // The fixed quadrature rule with its cached basis derivatives, adapted to a curve's speed.
 struct RoundRule {
@@ -515,14 +244,550 @@ enum class Outcome {
   kFixedPointsExceed,  // κ at a parameter decided by the fixed points alone exceeds K
   kSampledInfeasible,  // the feasibility phase's least sampled max κ exceeds K
   kFeasibilityLost,    // the feasibility phase ended above K after a curve had met it
-  kIterationLimit,     // max_iterations in one solve
+  kIpoptStopped,       // an Ipopt stop that is not retried (its meaning: solveStatusOf)
   kRoundLimit,         // max_exchange_rounds
   kTimeLimit,          // max_time_s
   kStalled,            // no new parameter to add
   kRuleDisagrees,      // fixed-rule L and adaptive L disagree after re-adapting
-  kIpoptNotConverged,  // other Ipopt stops
-  kIpoptNumerical,     // Ipopt numerical failures, or a non-finite length
+  kNonFiniteLength,    // the final curve's fixed-rule L is not finite
 };
+
+// The exchange of one solve (see the top of the file): its state, and its steps by name. run()
+// goes round by round: a round is one Ipopt solve (solveRound); its result calls for a retry from
+// the round's start in a smaller box, an exchange (the violations' parameters join the enforced
+// ones), a phase switch, a restart from another start, or an outcome (afterRound).
+class BoundedCurvatureExchange {
+ public:
+  BoundedCurvatureExchange(const Problem& problem, const ParamValues& params,
+                           const Deadline& deadline, BezierTemplate bezier);
+
+  Outcome run();
+  /// The solve's result for the outcome of run(): status, message, path and diagnostics.
+  Result result(Outcome outcome) const;
+
+ private:
+  // Where a round started and how Ipopt left it.
+  struct Round {
+    std::vector<double> start;
+    double start_peak = 0.0;  // true κmax at the start
+    double final_sigma = 0.0;
+    bool deadline_passed = false;
+  };
+
+  bool enforceInitialSamples();
+  bool addBound(double t);
+  Round solveRound();
+  IpoptSettings ipoptSettings() const;
+  std::optional<Outcome> afterRound(const Round& round);
+  std::optional<Outcome> exchange();
+  std::optional<Outcome> continueBeyondBox();
+  std::optional<Outcome> afterFeasibilityRound(const Round& round);
+  std::optional<Outcome> claimInfeasibleOrRestart();
+  std::optional<Outcome> afterLengthRoundAbove(bool far_above);
+  std::optional<Outcome> afterBoundMet();
+  void retryFromRoundStart(const Round& round);
+  void restartFrom(const std::vector<double>& start);
+  void switchPhase(Phase next);
+  void continueWarm();
+  void moveTo(const std::vector<double>& at);
+  std::optional<std::vector<double>> nextStart();
+  ControlPoints curveAt(const std::vector<double>& at) const;
+  void describe(Outcome outcome, double value, double adaptive_value,
+                const ControlPoints& final_points, Result& result) const;
+
+  // The problem, the parameters and the constants derived from them.
+  const Problem& problem_;
+  const Deadline& deadline_;
+  const std::string init_;
+  const BezierTemplate bezier_;
+  const MovableCoordinates layout_;
+  const double kappa_;
+  const double kappa_squared_;
+  const double accepted_;  // K(1 + kBoundSlack)
+  const double scale_;
+  const double epsilon_;       // the length's smoothing
+  const double sigma_target_;  // log(2 + h) at κ = (1 − kFeasibilityMargin) K, h = κ²/K² − 1
+  const double tolerance_;
+  const long max_iterations_;
+  const long max_rounds_;
+  const long samples_;
+
+  // The current curve: movable coordinates, points, true κmax.
+  std::vector<double> x_;
+  ControlPoints current_;
+  CurveExtremum peak_;
+  double smallest_peak_;
+  // The exchange: enforced parameters, phase, trust box, warm start, rule.
+  std::vector<SampledBound> bounds_;
+  Phase phase_ = Phase::kLength;
+  double radius_;
+  bool warm_ = false;      // warm start from the last solve of the same phase
+  double margin_ = 0.0;    // the length phase enforces κ ≤ K / (1 + margin) at the samples
+  int length_rounds_ = 0;  // converged length rounds that ended above the bound
+  RoundRule round_rule_;
+  // Before an infeasibility claim the feasibility phase also runs from the other starts.
+  std::vector<std::string> other_starts_;
+  int starts_tried_ = 1;
+  // What the outcome's message reports.
+  double deciding_t_ = 0.0;     // kFixedPointsExceed: the parameter in question
+  double sampled_kappa_ = 0.0;  // the feasibility phase's sampled max κ of its last round
+  double least_sampled_kappa_ = std::numeric_limits<double>::infinity();
+  SolveStatus ipopt_stop_ = SolveStatus::kOk;  // kIpoptStopped: solveStatusOf(status_)
+  Ipopt::ApplicationReturnStatus status_ = Ipopt::Solve_Succeeded;  // of the last Ipopt run
+  std::string status_text_ = "not run";
+  long iterations_ = 0;
+  int rounds_ = 0;
+  int feasibility_rounds_ = 0;
+  bool finalized_ = true;
+  std::string round_summary_;
+};
+
+BoundedCurvatureExchange::BoundedCurvatureExchange(const Problem& problem,
+                                                   const ParamValues& params,
+                                                   const Deadline& deadline, BezierTemplate bezier)
+    : problem_(problem),
+      deadline_(deadline),
+      init_(params.choice("init")),
+      bezier_(std::move(bezier)),
+      layout_(bezier_.degree(), bezier_.dim(), bezier_.movable),
+      kappa_(params.real("kappa_max")),  // in (0, 1e9]: resolveParams checked it
+      kappa_squared_(kappa_ * kappa_),
+      accepted_(kappa_ * (1.0 + kBoundSlack)),
+      scale_(fixedPointScale(bezier_)),
+      epsilon_(kSpeedFloorRelative * scale_),
+      sigma_target_(std::log(1.0 + (1.0 - kFeasibilityMargin) * (1.0 - kFeasibilityMargin))),
+      tolerance_(params.real("tolerance")),
+      max_iterations_(params.integer("max_iterations")),
+      max_rounds_(params.integer("max_exchange_rounds")),
+      samples_(params.integer("constraint_samples")),
+      x_(layout_.gather(bezier_.points)),
+      current_(bezier_.points),
+      peak_(maxCurvature(BezierCurve(bezier_.points))),
+      smallest_peak_(peak_.value),
+      radius_(kInitialRadiusRelative * scale_),
+      round_rule_(ruleFor(curveAt(x_))) {
+  for (std::string_view name : {kInitBending, kInitLinear, kInitStretch}) {
+    if (name != init_) other_starts_.emplace_back(name);
+  }
+}
+
+Outcome BoundedCurvatureExchange::run() {
+  if (!enforceInitialSamples()) return Outcome::kFixedPointsExceed;
+  if (layout_.size() == 0) {
+    deciding_t_ = peak_.t;
+    return peak_.value <= accepted_ ? Outcome::kMet : Outcome::kFixedPointsExceed;
+  }
+  phase_ = peak_.value > kFarAbove * kappa_ ? Phase::kFeasibility : Phase::kLength;
+  while (true) {
+    if (rounds_ >= max_rounds_) return Outcome::kRoundLimit;
+    if (deadline_.passed()) return Outcome::kTimeLimit;
+    const Round round = solveRound();
+    if (const std::optional<Outcome> outcome = afterRound(round)) return *outcome;
+  }
+}
+
+// The ends and `constraint_samples` equally spaced interior parameters; false when the fixed
+// points alone violate the bound at one of them.
+bool BoundedCurvatureExchange::enforceInitialSamples() {
+  for (long j = 0; j <= samples_ + 1; ++j) {
+    if (!addBound(static_cast<double>(j) / static_cast<double>(samples_ + 1))) return false;
+  }
+  return true;
+}
+
+// Enforces the bound at t; false (deciding_t_ = t) when the fixed points alone violate it.
+bool BoundedCurvatureExchange::addBound(double t) {
+  CurvatureBoundConstraint constraint(bezier_.degree(), t);
+  if (constraint.isConstant(layout_)) {
+    // κ(t) does not depend on the movable points: a fixed fact of the family.
+    if (curvatureAt(BezierCurve(curveAt(x_)), t) > accepted_) {
+      deciding_t_ = t;
+      return false;
+    }
+    return true;
+  }
+  bounds_.push_back({std::move(constraint), 0.0, 0.0});
+  return true;
+}
+
+// One Ipopt solve from the current curve, in the current phase, box and rule; the current curve
+// becomes its result.
+BoundedCurvatureExchange::Round BoundedCurvatureExchange::solveRound() {
+  Round round;
+  round.start = x_;
+  round.start_peak = peak_.value;
+  const double bound_kappa_squared =
+      phase_ == Phase::kLength ? kappa_squared_ / ((1 + margin_) * (1 + margin_)) : kappa_squared_;
+  Ipopt::SmartPtr<BoundedCurvatureNlp> nlp = new BoundedCurvatureNlp(
+      phase_, bezier_.points, layout_, *round_rule_.length, epsilon_, bound_kappa_squared,
+      sigma_target_, bounds_, x_, warm_, deadline_, radius_);
+  status_ = runIpopt(Ipopt::GetRawPtr(nlp), ipoptSettings());
+  status_text_ = ipoptStatusName(status_);
+  ++rounds_;
+  if (phase_ == Phase::kFeasibility) ++feasibility_rounds_;
+  iterations_ += nlp->iterations();
+  finalized_ = finalized_ && nlp->finalized();
+  if (nlp->finalized()) x_ = nlp->finalX();
+  current_ = curveAt(x_);
+  peak_ = maxCurvature(BezierCurve(current_));
+  smallest_peak_ = std::min(smallest_peak_, peak_.value);
+  round_summary_ += std::string(round_summary_.empty() ? "" : ", ") +
+                    (phase_ == Phase::kLength ? "L:" : "F:") + status_text_ + ":" +
+                    std::to_string(nlp->iterations()) + ":" + formatNumber(peak_.value);
+  round.final_sigma = nlp->finalSigma();
+  round.deadline_passed = nlp->deadlinePassed();
+  return round;
+}
+
+IpoptSettings BoundedCurvatureExchange::ipoptSettings() const {
+  IpoptSettings settings;
+  settings.tolerance = tolerance_;
+  settings.max_iterations = max_iterations_;
+  settings.hessian_approximation = "exact";
+  settings.numeric_options = {{"constr_viol_tol", kConstraintViolationTolerance},
+                              {"acceptable_constr_viol_tol", kConstraintViolationTolerance}};
+  if (warm_) {
+    settings.string_options.emplace_back("warm_start_init_point", "yes");
+    for (const char* push :
+         {"warm_start_bound_push", "warm_start_slack_bound_push", "warm_start_mult_bound_push"}) {
+      settings.numeric_options.emplace_back(push, kWarmStartPush);
+    }
+    settings.numeric_options.emplace_back("mu_init", kWarmStartMu);
+  }
+  return settings;
+}
+
+// What the round's result calls for; an outcome ends the exchange.
+std::optional<Outcome> BoundedCurvatureExchange::afterRound(const Round& round) {
+  if (round.deadline_passed || status_ == Ipopt::Maximum_CpuTime_Exceeded) {
+    return Outcome::kTimeLimit;
+  }
+  const bool converged = ipoptConverged(status_);
+  const bool lost_feasibility =
+      status_ == Ipopt::Infeasible_Problem_Detected || status_ == Ipopt::Restoration_Failed;
+  if (phase_ == Phase::kLength && lost_feasibility && round.start_peak > accepted_) {
+    // Ipopt could not reach the sampled bounds from a curve above them: the feasibility phase
+    // decides.
+    switchPhase(Phase::kFeasibility);
+    return std::nullopt;
+  }
+  const bool far_above = peak_.value > kFarAbove * kappa_;
+  if (phase_ == Phase::kLength && (!converged || far_above) &&
+      round.start_peak <= kFarAbove * kappa_) {
+    // The length round failed or hid a sharp turn (near cusp) between the enforced parameters:
+    // enforce them there and retry from the round's start in a smaller box.
+    if (peak_.value > accepted_ && exchange() == Outcome::kFixedPointsExceed) {
+      return Outcome::kFixedPointsExceed;
+    }
+    retryFromRoundStart(round);
+    return std::nullopt;
+  }
+  if (phase_ == Phase::kFeasibility && !converged &&
+      status_ != Ipopt::Infeasible_Problem_Detected && std::isfinite(round.start_peak)) {
+    // The feasibility round failed (iteration limit, numerical trouble): retry from its start in
+    // a smaller box.
+    retryFromRoundStart(round);
+    return std::nullopt;
+  }
+  if (!converged) {
+    ipopt_stop_ = solveStatusOf(status_);
+    return Outcome::kIpoptStopped;
+  }
+  if (boxActive(x_, round.start, radius_)) return continueBeyondBox();
+  if (phase_ == Phase::kFeasibility) return afterFeasibilityRound(round);
+  if (peak_.value > accepted_) return afterLengthRoundAbove(far_above);
+  return afterBoundMet();
+}
+
+// Enforces the parameters of the current curve's violations (parametersToAdd); an outcome when
+// the exchange cannot go on.
+std::optional<Outcome> BoundedCurvatureExchange::exchange() {
+  std::vector<double> enforced;
+  for (const SampledBound& bound : bounds_) enforced.push_back(bound.constraint.t());
+  const std::vector<double> added =
+      parametersToAdd(BezierCurve(current_), peak_, accepted_, enforced);
+  if (added.empty()) return Outcome::kStalled;
+  for (double t : added) {
+    if (!addBound(t)) return Outcome::kFixedPointsExceed;
+  }
+  return std::nullopt;
+}
+
+// The round ended on its trust box: not a local solution yet, go on from here in a larger box.
+std::optional<Outcome> BoundedCurvatureExchange::continueBeyondBox() {
+  if (peak_.value > accepted_) {
+    if (const std::optional<Outcome> stop = exchange()) return stop;
+  }
+  radius_ *= kRadiusGrowth;
+  if (phase_ == Phase::kFeasibility && peak_.value <= accepted_) {
+    switchPhase(Phase::kLength);
+  } else {
+    continueWarm();
+  }
+  return std::nullopt;
+}
+
+// A converged feasibility round inside its box: the length phase when the bound is met, an
+// infeasibility claim when the sampled relaxation is tight above K, else an exchange.
+std::optional<Outcome> BoundedCurvatureExchange::afterFeasibilityRound(const Round& round) {
+  sampled_kappa_ = kappa_ * std::sqrt(std::max(std::exp(round.final_sigma) - 1.0, 0.0));
+  if (peak_.value <= accepted_) {  // the bound is met: shorten the curve from here
+    switchPhase(Phase::kLength);
+    return std::nullopt;
+  }
+  if (sampled_kappa_ > accepted_ && peak_.value <= sampled_kappa_ * (1.0 + kTightRelaxation)) {
+    return claimInfeasibleOrRestart();
+  }
+  // The sampled maximum misses the true one (a sharp turn between the enforced parameters):
+  // enforce it, and retry from the round's start if that was better.
+  if (const std::optional<Outcome> stop = exchange()) return stop;
+  if (peak_.value > kFarAbove * std::max(kappa_, sampled_kappa_) &&
+      round.start_peak < peak_.value) {
+    retryFromRoundStart(round);
+  } else {
+    continueWarm();
+  }
+  return std::nullopt;
+}
+
+// The least sampled max κ exceeds K and the true κmax is just above it: locally, no curve of the
+// family meets the bound. The other starts are tried before saying so; a curve seen earlier that
+// met the bound contradicts the claim.
+std::optional<Outcome> BoundedCurvatureExchange::claimInfeasibleOrRestart() {
+  least_sampled_kappa_ = std::min(least_sampled_kappa_, sampled_kappa_);
+  if (smallest_peak_ <= accepted_) return Outcome::kFeasibilityLost;
+  const std::optional<std::vector<double>> start = nextStart();
+  if (!start) return Outcome::kSampledInfeasible;
+  restartFrom(*start);
+  return std::nullopt;
+}
+
+// A converged length round inside its box, above the bound: exchange, and after
+// kRoundsBeforeMargin such rounds tighten the sampled bound by a small excess.
+std::optional<Outcome> BoundedCurvatureExchange::afterLengthRoundAbove(bool far_above) {
+  if (const std::optional<Outcome> stop = exchange()) return stop;
+  const double excess = peak_.value / kappa_ - 1.0;
+  if (++length_rounds_ >= kRoundsBeforeMargin && excess <= kLargestMargin) {
+    margin_ += excess;  // the exchange creeps: end it with a sampled bound below K
+  }
+  if (far_above) {
+    switchPhase(Phase::kFeasibility);
+  } else {
+    continueWarm();
+  }
+  return std::nullopt;
+}
+
+// The bound is met: the length must be resolved by the rule Ipopt minimized on, else the round
+// is repeated on a rule adapted to its result.
+std::optional<Outcome> BoundedCurvatureExchange::afterBoundMet() {
+  RoundRule next = ruleFor(current_);
+  const double old_value =
+      round_rule_.length->smoothedLength(current_, layout_, 0.0, nullptr, nullptr);
+  const double new_value = next.length->smoothedLength(current_, layout_, 0.0, nullptr, nullptr);
+  const bool resolved = std::abs(old_value - new_value) <= kRuleAgreement * new_value;
+  round_rule_ = std::move(next);
+  warm_ = true;
+  if (resolved) return Outcome::kMet;
+  return std::nullopt;
+}
+
+// Back to the round's start, in a box kRadiusShrink times the size, cold.
+void BoundedCurvatureExchange::retryFromRoundStart(const Round& round) {
+  moveTo(round.start);
+  radius_ *= kRadiusShrink;
+  warm_ = false;
+  round_rule_ = ruleFor(current_);
+}
+
+// A fresh start curve: its phase by its κmax, the initial box, cold.
+void BoundedCurvatureExchange::restartFrom(const std::vector<double>& start) {
+  ++starts_tried_;
+  moveTo(start);
+  smallest_peak_ = std::min(smallest_peak_, peak_.value);
+  phase_ = peak_.value > kFarAbove * kappa_ ? Phase::kFeasibility : Phase::kLength;
+  radius_ = kInitialRadiusRelative * scale_;
+  warm_ = false;
+  round_rule_ = ruleFor(current_);
+}
+
+// The next round from the current curve in the other phase, cold.
+void BoundedCurvatureExchange::switchPhase(Phase next) {
+  phase_ = next;
+  warm_ = false;
+  round_rule_ = ruleFor(current_);
+}
+
+// The next round from the current curve in the same phase, warm.
+void BoundedCurvatureExchange::continueWarm() {
+  warm_ = true;
+  round_rule_ = ruleFor(current_);
+}
+
+void BoundedCurvatureExchange::moveTo(const std::vector<double>& at) {
+  x_ = at;
+  current_ = curveAt(x_);
+  peak_ = maxCurvature(BezierCurve(current_));
+}
+
+// The movable coordinates of the next start in other_starts_ that can be built; none left: empty.
+std::optional<std::vector<double>> BoundedCurvatureExchange::nextStart() {
+  std::optional<std::vector<double>> start;
+  while (!start && !other_starts_.empty()) {
+    if (auto other = startCurve(problem_, other_starts_.front())) {
+      start = layout_.gather(other->points);
+    }
+    other_starts_.erase(other_starts_.begin());
+  }
+  return start;
+}
+
+ControlPoints BoundedCurvatureExchange::curveAt(const std::vector<double>& at) const {
+  ControlPoints p = bezier_.points;
+  layout_.scatter(at.data(), p);
+  return p;
+}
+
+Result BoundedCurvatureExchange::result(Outcome outcome) const {
+  const ControlPoints final_points = curveAt(x_);
+  const double value =
+      round_rule_.length->smoothedLength(final_points, layout_, 0.0, nullptr, nullptr);
+  const double adaptive_value = arcLength(BezierCurve(final_points)).value;
+  if (outcome == Outcome::kMet && !std::isfinite(value)) outcome = Outcome::kNonFiniteLength;
+  if (outcome == Outcome::kMet &&
+      std::abs(value - adaptive_value) > kRuleAgreement * adaptive_value) {
+    outcome = Outcome::kRuleDisagrees;
+  }
+
+  Result result;
+  result.diagnostics.set("init", init_);
+  result.diagnostics.set("kappa_bound", kappa_);
+  result.diagnostics.set("ipopt_status", status_text_);
+  result.summary.iterations = iterations_;  // Ipopt iterations over all rounds
+  result.diagnostics.set("exchange_rounds", static_cast<std::int64_t>(rounds_));
+  result.diagnostics.set("feasibility_rounds", static_cast<std::int64_t>(feasibility_rounds_));
+  result.diagnostics.set("constraint_count", static_cast<std::int64_t>(bounds_.size()));
+  result.summary.objective = value;  // the final length, fixed rule
+  result.diagnostics.set("adaptive_objective", adaptive_value);
+  result.diagnostics.set("final_kappa_max", peak_.value);
+  result.diagnostics.set("final_kappa_max_t", peak_.t);
+  result.diagnostics.set("smallest_kappa_max", smallest_peak_);
+  result.diagnostics.set("starts_tried", static_cast<std::int64_t>(starts_tried_));
+  result.diagnostics.set("bound_margin", margin_);
+  result.diagnostics.set("rule_nodes", static_cast<std::int64_t>(round_rule_.rule->nodes.size()));
+  result.diagnostics.set("round_summary", round_summary_);
+  result.path.dim = bezier_.dim();
+  result.path.segments.push_back(BezierSegment{BezierCurve(final_points)});
+  // The answer when ok (describe); otherwise the last iterate or the initial guess, kept.
+  result.summary.path_kind = PathKind::kLastIterate;
+  describe(outcome, value, adaptive_value, final_points, result);
+  return result;
+}
+
+// The status and the message of `outcome`.
+void BoundedCurvatureExchange::describe(Outcome outcome, double value, double adaptive_value,
+                                        const ControlPoints& final_points, Result& result) const {
+  const std::string facts = " (K = " + perMetre(kappa_) + ", κmax = " + perMetre(peak_.value) +
+                            ", L = " + formatNumber(value) + ", " + std::to_string(rounds_) +
+                            " rounds, " + std::to_string(bounds_.size()) + " bounds, " +
+                            std::to_string(iterations_) + " iterations, last " + status_text_ + ")";
+  const std::string holds_iterate =
+      finalized_ ? "; the path holds the last iterate" : "; the path holds the initial guess";
+  const std::string reached =
+      "smallest κmax reached " + perMetre(smallest_peak_) + ", K = " + perMetre(kappa_);
+  switch (outcome) {
+    case Outcome::kMet:
+      result.status = SolveStatus::kOk;
+      result.summary.path_kind = PathKind::kAnswer;
+      result.message =
+          layout_.size() == 0
+              ? "no movable control point: the fixed curve meets the bound" + facts
+              : std::string(status_ == Ipopt::Solved_To_Acceptable_Level
+                                ? "converged to Ipopt's acceptable level, not to 'tolerance'"
+                                : "converged") +
+                    "; κmax ≤ K(1 + 1e-6) by the root-found maximum" +
+                    (margin_ > 0.0 ? " (sampled bound tightened by " + formatNumber(margin_) +
+                                         " relative to end the exchange)"
+                                   : std::string()) +
+                    facts;
+      break;
+    case Outcome::kFixedPointsExceed:
+      result.status = SolveStatus::kInfeasible;
+      result.message =
+          "no curve of the family meets the bound: the fixed control points alone "
+          "give κ(" +
+          formatNumber(deciding_t_) +
+          ") = " + perMetre(curvatureAt(BezierCurve(final_points), deciding_t_)) + " > K; " +
+          reached + holds_iterate;
+      break;
+    case Outcome::kSampledInfeasible:
+      result.status = SolveStatus::kInfeasible;
+      result.message = "no curve of the family found with κmax ≤ K: from each of " +
+                       std::to_string(starts_tried_) +
+                       " starts the least largest κ at the enforced parameters is above K (at "
+                       "least " +
+                       perMetre(least_sampled_kappa_) +
+                       "; local minima: no nearby curve does better there); " + reached + facts +
+                       holds_iterate;
+      break;
+    case Outcome::kFeasibilityLost:
+      result.status = SolveStatus::kNotConverged;
+      result.message = "the feasibility phase ended above K (sampled max κ " +
+                       perMetre(sampled_kappa_) + ") although a curve met the bound earlier; " +
+                       reached + facts + holds_iterate;
+      break;
+    case Outcome::kIpoptStopped:
+      result.status = ipopt_stop_;
+      switch (ipopt_stop_) {
+        case SolveStatus::kIterationLimit:
+          result.message =
+              "max_iterations reached in one Ipopt solve; " + reached + facts + holds_iterate;
+          break;
+        case SolveStatus::kNumericalFailure:
+          result.message = "Ipopt failed numerically" + facts + holds_iterate;
+          break;
+        case SolveStatus::kNotConverged:
+          result.message = "Ipopt stopped without convergence" + facts + holds_iterate;
+          break;
+        case SolveStatus::kTimeLimit:  // afterRound reports Maximum_CpuTime_Exceeded first
+          result.message = "Ipopt's max_cpu_time reached" + facts + holds_iterate;
+          break;
+        default:
+          result.message = "Ipopt error" + facts + holds_iterate;
+          break;
+      }
+      break;
+    case Outcome::kRoundLimit:
+      result.status = SolveStatus::kIterationLimit;
+      result.message =
+          "max_exchange_rounds reached with κmax above K; " + reached + facts + holds_iterate;
+      break;
+    case Outcome::kTimeLimit:
+      result.status = SolveStatus::kTimeLimit;
+      result.message = "max_time_s (wall clock) reached; " + reached + facts + holds_iterate;
+      break;
+    case Outcome::kStalled:
+      result.status = SolveStatus::kNotConverged;
+      result.message =
+          "κmax above K at parameters already enforced (Ipopt's tolerance too "
+          "loose for the bound)" +
+          facts + holds_iterate;
+      break;
+    case Outcome::kRuleDisagrees:
+      result.status = SolveStatus::kNumericalFailure;
+      result.message =
+          "the fixed quadrature rule does not resolve the final curve (fixed-rule "
+          "L = " +
+          formatNumber(value) + ", adaptive " + formatNumber(adaptive_value) + ")" + facts +
+          holds_iterate;
+      break;
+    case Outcome::kNonFiniteLength:
+      result.status = SolveStatus::kNumericalFailure;
+      result.message =
+          "the fixed-rule length of the final curve is not finite" + facts + holds_iterate;
+      break;
+  }
+}
 
 class BoundedCurvatureSolver final : public Solver {
  public:
@@ -538,7 +803,7 @@ class BoundedCurvatureSolver final : public Solver {
         "subject to curvature ≤ kappa_max everywhere (the length-curvature frontier)";
     can.method = SolverCapabilities::Method::kIterative;
     // Ipopt 3.11's MUMPS linear solver keeps global state: two solves at once crash, so the
-    // runner serializes this solver (ipoptMutex() also keeps it apart from exact-length).
+    // runner serializes this solver (runIpopt's lock also keeps it apart from exact-length).
     can.thread_safe = false;
     can.explicit_control_points = true;
     can.zero_curvature_ends = true;
@@ -558,8 +823,7 @@ class BoundedCurvatureSolver final : public Solver {
         ParamSpec::integer("constraint_samples", 48, 0, 10000,
                            "equally spaced interior parameters bounded from the start (the two "
                            "ends are always bounded)"),
-        ParamSpec::real("max_time_s", 60.0, ParamRange::openClosed(0.0, 86400.0),
-                        "wall-clock limit in seconds, over all rounds"),
+        maxTimeParam("over all rounds"),
         ParamSpec::choice(
             "init",
             {std::string(kInitBending), std::string(kInitStretch), std::string(kInitLinear)},
@@ -576,437 +840,12 @@ class BoundedCurvatureSolver final : public Solver {
 
  protected:
   Result solveImpl(const Problem& problem, const ParamValues& params) const override {
-    const auto deadline =
-        Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                           std::chrono::duration<double>(params.real("max_time_s")));
-    const double kappa = params.real("kappa_max");  // in (0, 1e9]: resolveParams checked it
-    const std::string& init = params.choice("init");
-    auto bezier_or = startCurve(problem, init);
+    const Deadline deadline(params.real("max_time_s"));
+    auto bezier_or = startCurve(problem, params.choice("init"));
     if (!bezier_or) return Result::failure(SolveStatus::kInvalidInput, bezier_or.error());
-    const BezierTemplate bezier = std::move(bezier_or).value();
-    // Before an infeasibility claim the feasibility phase also runs from the other starts.
-    std::vector<std::string> other_starts;
-    for (std::string_view name : {kInitBending, kInitLinear, kInitStretch}) {
-      if (name != init) other_starts.emplace_back(name);
-    }
-    int starts_tried = 1;
-    double least_sampled_kappa = std::numeric_limits<double>::infinity();
-    const int degree = bezier.degree();
-    const MovableCoordinates layout(degree, bezier.dim(), bezier.movable);
-    const double scale = fixedPointScale(bezier);
-    const double kappa_squared = kappa * kappa;
-    const double accepted = kappa * (1.0 + kBoundSlack);
-    // log(2 + h) at κ = (1 − margin) K, h = κ²/K² − 1.
-    const double sigma_target =
-        std::log(1.0 + (1.0 - kFeasibilityMargin) * (1.0 - kFeasibilityMargin));
-    auto curveAt = [&](const std::vector<double>& at) {
-      ControlPoints p = bezier.points;
-      layout.scatter(at.data(), p);
-      return p;
-    };
-
-    std::vector<double> x = layout.gather(bezier.points);
-    CurveExtremum peak = maxCurvature(BezierCurve(bezier.points));
-    double smallest_peak = peak.value;
-    std::vector<SampledBound> bounds;
-    Outcome outcome = Outcome::kRoundLimit;
-    double deciding_t = 0.0;     // kFixedPointsExceed: the parameter in question
-    double sampled_kappa = 0.0;  // kSampledInfeasible: the least sampled max κ reached
-    // Adds the bound at t; false when the fixed points alone violate it.
-    auto addBound = [&](double t) {
-      CurvatureBoundConstraint constraint(degree, t);
-      if (constraint.isConstant(layout)) {
-        // κ(t) does not depend on the movable points: a fixed fact of the family.
-        if (curvatureAt(BezierCurve(curveAt(x)), t) > accepted) {
-          deciding_t = t;
-          return false;
-        }
-        return true;
-      }
-      bounds.push_back({std::move(constraint), 0.0, 0.0});
-      return true;
-    };
-    const long samples = params.integer("constraint_samples");
-    bool feasible_so_far = true;
-    for (long j = 0; j <= samples + 1 && feasible_so_far; ++j) {
-      feasible_so_far = addBound(static_cast<double>(j) / static_cast<double>(samples + 1));
-    }
-    if (!feasible_so_far) outcome = Outcome::kFixedPointsExceed;
-
-    RoundRule round_rule = ruleFor(curveAt(x));
-    const double epsilon = kSpeedFloorRelative * scale;
-    Ipopt::ApplicationReturnStatus status = Ipopt::Solve_Succeeded;
-    std::string status_text = "not run";
-    long iterations = 0;
-    int rounds = 0;
-    int feasibility_rounds = 0;
-    bool finalized = true;
-    std::string round_summary;
-    const long max_rounds = params.integer("max_exchange_rounds");
-    const long max_iterations = params.integer("max_iterations");
-    const double tolerance = params.real("tolerance");
-
-    if (feasible_so_far && layout.size() == 0) {
-      outcome = peak.value <= accepted ? Outcome::kMet : Outcome::kFixedPointsExceed;
-      deciding_t = peak.t;
-    }
-    Phase phase = peak.value > kFarAbove * kappa ? Phase::kFeasibility : Phase::kLength;
-    bool warm = false;  // warm start from the last solve of the same phase
-    double radius = kInitialRadiusRelative * scale;
-    double margin = 0.0;    // the length phase enforces κ ≤ K / (1 + margin) at the samples
-    int length_rounds = 0;  // converged length rounds that ended above the bound
-    while (feasible_so_far && layout.size() > 0) {
-      if (rounds >= max_rounds) {
-        outcome = Outcome::kRoundLimit;
-        break;
-      }
-      if (Clock::now() > deadline) {
-        outcome = Outcome::kTimeLimit;
-        break;
-      }
-      const std::vector<double> round_start = x;
-      const double round_start_peak = peak.value;
-      Ipopt::SmartPtr<BoundedCurvatureNlp> nlp = new BoundedCurvatureNlp(
-          phase, bezier.points, layout, *round_rule.length, epsilon,
-          phase == Phase::kLength ? kappa_squared / ((1 + margin) * (1 + margin)) : kappa_squared,
-          sigma_target, bounds, x, warm, deadline, radius);
-      status = runIpopt(nlp, tolerance, max_iterations, warm);
-      status_text = ipoptStatusName(status);
-      ++rounds;
-      if (phase == Phase::kFeasibility) ++feasibility_rounds;
-      iterations += nlp->iterations();
-      finalized = finalized && nlp->finalized();
-      if (nlp->finalized()) x = nlp->finalX();
-      ControlPoints current = curveAt(x);
-      peak = maxCurvature(BezierCurve(current));
-      smallest_peak = std::min(smallest_peak, peak.value);
-      round_summary += std::string(round_summary.empty() ? "" : ", ") +
-                       (phase == Phase::kLength ? "L:" : "F:") + status_text + ":" +
-                       std::to_string(nlp->iterations()) + ":" + formatNumber(peak.value);
-
-      if (nlp->deadlinePassed() || status == Ipopt::Maximum_CpuTime_Exceeded) {
-        outcome = Outcome::kTimeLimit;
-        break;
-      }
-      // Adds the parameters of the current curve's violations; false (outcome set) when the
-      // exchange cannot go on.
-      auto exchange = [&]() {
-        std::vector<double> enforced;
-        for (const SampledBound& bound : bounds) enforced.push_back(bound.constraint.t());
-        const std::vector<double> added =
-            parametersToAdd(BezierCurve(current), peak, accepted, enforced);
-        if (added.empty()) {
-          outcome = Outcome::kStalled;
-          return false;
-        }
-        for (double t : added) {
-          if (!addBound(t)) {
-            outcome = Outcome::kFixedPointsExceed;
-            return false;
-          }
-        }
-        return true;
-      };
-      const bool converged =
-          status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
-      const bool far_above = peak.value > kFarAbove * kappa;
-      const bool lost_feasibility =
-          status == Ipopt::Infeasible_Problem_Detected || status == Ipopt::Restoration_Failed;
-      if (phase == Phase::kLength && lost_feasibility && round_start_peak > accepted) {
-        // Ipopt could not reach the sampled bounds from a curve above them: the feasibility
-        // phase decides.
-        phase = Phase::kFeasibility;
-        warm = false;
-        round_rule = ruleFor(current);
-        continue;
-      }
-      if (phase == Phase::kLength && (!converged || far_above) &&
-          round_start_peak <= kFarAbove * kappa) {
-        // The length round failed or hid a sharp turn (near cusp) between the enforced
-        // parameters: enforce them there and retry from the round's start in a smaller box.
-        if (peak.value > accepted && !exchange() && outcome == Outcome::kFixedPointsExceed) break;
-        x = round_start;
-        current = curveAt(x);
-        peak = maxCurvature(BezierCurve(current));
-        radius *= kRadiusShrink;
-        warm = false;
-        round_rule = ruleFor(current);
-        continue;
-      }
-      if (phase == Phase::kFeasibility && !converged &&
-          status != Ipopt::Infeasible_Problem_Detected && std::isfinite(round_start_peak)) {
-        // The feasibility round failed (iteration limit, numerical trouble): retry from its
-        // start in a smaller box.
-        x = round_start;
-        current = curveAt(x);
-        peak = maxCurvature(BezierCurve(current));
-        radius *= kRadiusShrink;
-        warm = false;
-        round_rule = ruleFor(current);
-        continue;
-      }
-      if (status == Ipopt::Maximum_Iterations_Exceeded) {
-        outcome = Outcome::kIterationLimit;
-        break;
-      }
-      if (status == Ipopt::Diverging_Iterates || status == Ipopt::Restoration_Failed ||
-          status == Ipopt::Error_In_Step_Computation || status == Ipopt::Invalid_Number_Detected) {
-        outcome = Outcome::kIpoptNumerical;
-        break;
-      }
-      if (!converged) {
-        outcome = Outcome::kIpoptNotConverged;
-        break;
-      }
-      if (boxActive(x, round_start, radius)) {  // not a local solution yet: go on from here
-        if (peak.value > accepted && !exchange()) break;
-        radius *= kRadiusGrowth;
-        if (phase == Phase::kFeasibility && peak.value <= accepted) {
-          phase = Phase::kLength;
-          warm = false;
-        } else {
-          warm = true;
-        }
-        round_rule = ruleFor(current);
-        continue;
-      }
-      if (phase == Phase::kFeasibility) {
-        const double sigma = nlp->finalSigma();
-        sampled_kappa = kappa * std::sqrt(std::max(std::exp(sigma) - 1.0, 0.0));
-        if (peak.value <= accepted) {  // the bound is met: shorten the curve from here
-          phase = Phase::kLength;
-          warm = false;
-          round_rule = ruleFor(current);
-          continue;
-        }
-        if (sampled_kappa > accepted && peak.value <= sampled_kappa * (1.0 + kTightRelaxation)) {
-          // The least sampled max κ exceeds K and the true κmax is just above it: locally, no
-          // curve of the family meets the bound. Try the other starts before saying so; a curve
-          // seen earlier that met the bound contradicts the claim.
-          least_sampled_kappa = std::min(least_sampled_kappa, sampled_kappa);
-          if (smallest_peak <= accepted) {
-            outcome = Outcome::kFeasibilityLost;
-            break;
-          }
-          std::optional<std::vector<double>> next_start;
-          while (!next_start && !other_starts.empty()) {
-            if (auto other = startCurve(problem, other_starts.front())) {
-              next_start = layout.gather(other->points);
-            }
-            other_starts.erase(other_starts.begin());
-          }
-          if (!next_start) {
-            outcome = Outcome::kSampledInfeasible;
-            break;
-          }
-          ++starts_tried;
-          x = *next_start;
-          current = curveAt(x);
-          peak = maxCurvature(BezierCurve(current));
-          smallest_peak = std::min(smallest_peak, peak.value);
-          phase = peak.value > kFarAbove * kappa ? Phase::kFeasibility : Phase::kLength;
-          radius = kInitialRadiusRelative * scale;
-          warm = false;
-          round_rule = ruleFor(current);
-          continue;
-        }
-        // The sampled maximum misses the true one (a sharp turn between the enforced
-        // parameters): enforce it, and retry from the round's start if that was better.
-        if (!exchange()) break;
-        if (peak.value > kFarAbove * std::max(kappa, sampled_kappa) &&
-            round_start_peak < peak.value) {
-          x = round_start;
-          current = curveAt(x);
-          peak = maxCurvature(BezierCurve(current));
-          radius *= kRadiusShrink;
-          warm = false;
-        } else {
-          warm = true;
-        }
-        round_rule = ruleFor(current);
-        continue;
-      }
-      if (peak.value > accepted) {
-        if (!exchange()) break;
-        const double excess = peak.value / kappa - 1.0;
-        if (phase == Phase::kLength && ++length_rounds >= kRoundsBeforeMargin &&
-            excess <= kLargestMargin) {
-          margin += excess;  // the exchange creeps: end it with a sampled bound below K
-        }
-        const Phase next = far_above ? Phase::kFeasibility : phase;
-        warm = next == phase;
-        phase = next;
-        round_rule = ruleFor(current);
-        continue;
-      }
-      // The bound is met: the length must be resolved by the rule Ipopt minimized on.
-      RoundRule next = ruleFor(current);
-      const double old_value =
-          round_rule.length->smoothedLength(current, layout, 0.0, nullptr, nullptr);
-      const double new_value = next.length->smoothedLength(current, layout, 0.0, nullptr, nullptr);
-      const bool resolved = std::abs(old_value - new_value) <= kRuleAgreement * new_value;
-      round_rule = std::move(next);
-      warm = true;
-      if (resolved) {
-        outcome = Outcome::kMet;
-        break;
-      }
-    }
-
-    const ControlPoints final_points = curveAt(x);
-    const double value =
-        round_rule.length->smoothedLength(final_points, layout, 0.0, nullptr, nullptr);
-    const double adaptive_value = arcLength(BezierCurve(final_points)).value;
-    if (outcome == Outcome::kMet && !std::isfinite(value)) outcome = Outcome::kIpoptNumerical;
-    if (outcome == Outcome::kMet &&
-        std::abs(value - adaptive_value) > kRuleAgreement * adaptive_value) {
-      outcome = Outcome::kRuleDisagrees;
-    }
-
-    Result result;
-    result.diagnostics.set("init", init);
-    result.diagnostics.set("kappa_bound", kappa);
-    result.diagnostics.set("ipopt_status", status_text);
-    result.summary.iterations = iterations;  // Ipopt iterations over all rounds
-    result.diagnostics.set("exchange_rounds", static_cast<std::int64_t>(rounds));
-    result.diagnostics.set("feasibility_rounds", static_cast<std::int64_t>(feasibility_rounds));
-    result.diagnostics.set("constraint_count", static_cast<std::int64_t>(bounds.size()));
-    result.summary.objective = value;  // the final length, fixed rule
-    result.diagnostics.set("adaptive_objective", adaptive_value);
-    result.diagnostics.set("final_kappa_max", peak.value);
-    result.diagnostics.set("final_kappa_max_t", peak.t);
-    result.diagnostics.set("smallest_kappa_max", smallest_peak);
-    result.diagnostics.set("starts_tried", static_cast<std::int64_t>(starts_tried));
-    result.diagnostics.set("bound_margin", margin);
-    result.diagnostics.set("rule_nodes", static_cast<std::int64_t>(round_rule.rule->nodes.size()));
-    result.diagnostics.set("round_summary", round_summary);
-    result.path.dim = bezier.dim();
-    result.path.segments.push_back(BezierSegment{BezierCurve(final_points)});
-    // The answer when ok (below); otherwise the last iterate or the initial guess, kept.
-    result.summary.path_kind = PathKind::kLastIterate;
-
-    const std::string facts = " (K = " + perMetre(kappa) + ", κmax = " + perMetre(peak.value) +
-                              ", L = " + formatNumber(value) + ", " + std::to_string(rounds) +
-                              " rounds, " + std::to_string(bounds.size()) + " bounds, " +
-                              std::to_string(iterations) + " iterations, last " + status_text + ")";
-    const std::string holds_iterate =
-        finalized ? "; the path holds the last iterate" : "; the path holds the initial guess";
-    const std::string reached =
-        "smallest κmax reached " + perMetre(smallest_peak) + ", K = " + perMetre(kappa);
-    switch (outcome) {
-      case Outcome::kMet:
-        result.status = SolveStatus::kOk;
-        result.summary.path_kind = PathKind::kAnswer;
-        result.message =
-            layout.size() == 0
-                ? "no movable control point: the fixed curve meets the bound" + facts
-                : std::string(status == Ipopt::Solved_To_Acceptable_Level
-                                  ? "converged to Ipopt's acceptable level, not to 'tolerance'"
-                                  : "converged") +
-                      "; κmax ≤ K(1 + 1e-6) by the root-found maximum" +
-                      (margin > 0.0 ? " (sampled bound tightened by " + formatNumber(margin) +
-                                          " relative to end the exchange)"
-                                    : std::string()) +
-                      facts;
-        break;
-      case Outcome::kFixedPointsExceed:
-        result.status = SolveStatus::kInfeasible;
-        result.message =
-            "no curve of the family meets the bound: the fixed control points alone "
-            "give κ(" +
-            formatNumber(deciding_t) +
-            ") = " + perMetre(curvatureAt(BezierCurve(final_points), deciding_t)) + " > K; " +
-            reached + holds_iterate;
-        break;
-      case Outcome::kSampledInfeasible:
-        result.status = SolveStatus::kInfeasible;
-        result.message = "no curve of the family found with κmax ≤ K: from each of " +
-                         std::to_string(starts_tried) +
-                         " starts the least largest κ at the enforced parameters is above K (at "
-                         "least " +
-                         perMetre(least_sampled_kappa) +
-                         "; local minima: no nearby curve does better there); " + reached + facts +
-                         holds_iterate;
-        break;
-      case Outcome::kFeasibilityLost:
-        result.status = SolveStatus::kNotConverged;
-        result.message = "the feasibility phase ended above K (sampled max κ " +
-                         perMetre(sampled_kappa) + ") although a curve met the bound earlier; " +
-                         reached + facts + holds_iterate;
-        break;
-      case Outcome::kIterationLimit:
-        result.status = SolveStatus::kIterationLimit;
-        result.message =
-            "max_iterations reached in one Ipopt solve; " + reached + facts + holds_iterate;
-        break;
-      case Outcome::kRoundLimit:
-        result.status = SolveStatus::kIterationLimit;
-        result.message =
-            "max_exchange_rounds reached with κmax above K; " + reached + facts + holds_iterate;
-        break;
-      case Outcome::kTimeLimit:
-        result.status = SolveStatus::kTimeLimit;
-        result.message = "max_time_s (wall clock) reached; " + reached + facts + holds_iterate;
-        break;
-      case Outcome::kStalled:
-        result.status = SolveStatus::kNotConverged;
-        result.message =
-            "κmax above K at parameters already enforced (Ipopt's tolerance too "
-            "loose for the bound)" +
-            facts + holds_iterate;
-        break;
-      case Outcome::kRuleDisagrees:
-        result.status = SolveStatus::kNumericalFailure;
-        result.message =
-            "the fixed quadrature rule does not resolve the final curve (fixed-rule "
-            "L = " +
-            formatNumber(value) + ", adaptive " + formatNumber(adaptive_value) + ")" + facts +
-            holds_iterate;
-        break;
-      case Outcome::kIpoptNotConverged:
-        result.status = SolveStatus::kNotConverged;
-        result.message = "Ipopt stopped without convergence" + facts + holds_iterate;
-        break;
-      case Outcome::kIpoptNumerical:
-        result.status = SolveStatus::kNumericalFailure;
-        result.message = "Ipopt failed numerically" + facts + holds_iterate;
-        break;
-    }
-    return result;
-  }
-
- private:
-  static Ipopt::ApplicationReturnStatus runIpopt(const Ipopt::SmartPtr<BoundedCurvatureNlp>& nlp,
-                                                 double tolerance, long max_iterations,
-                                                 bool warm_start) {
-    const std::lock_guard<std::mutex> lock(ipoptMutex());  // MUMPS: one Ipopt solve at a time
-    try {
-      // Console output off (print_level 0, no banner): the CLI's stdout must stay pure JSON.
-      Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
-      app->Options()->SetIntegerValue("print_level", 0);
-      app->Options()->SetStringValue("sb", "yes");
-      app->Options()->SetNumericValue("tol", tolerance);
-      app->Options()->SetNumericValue("constr_viol_tol", kConstraintViolationTolerance);
-      app->Options()->SetNumericValue("acceptable_constr_viol_tol", kConstraintViolationTolerance);
-      app->Options()->SetIntegerValue("max_iter", static_cast<int>(max_iterations));
-      app->Options()->SetStringValue("hessian_approximation", "exact");
-      if (warm_start) {
-        app->Options()->SetStringValue("warm_start_init_point", "yes");
-        app->Options()->SetNumericValue("warm_start_bound_push", kWarmStartPush);
-        app->Options()->SetNumericValue("warm_start_slack_bound_push", kWarmStartPush);
-        app->Options()->SetNumericValue("warm_start_mult_bound_push", kWarmStartPush);
-        app->Options()->SetNumericValue("mu_init", kWarmStartMu);
-      }
-      // An empty file name: do not read an "ipopt.opt" from the working directory.
-      if (const auto status = app->Initialize(""); status != Ipopt::Solve_Succeeded) {
-        return status;
-      }
-      return app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
-    } catch (const std::bad_alloc&) {
-      return Ipopt::Insufficient_Memory;
-    } catch (...) {
-      return Ipopt::NonIpopt_Exception_Thrown;
-    }
+    BoundedCurvatureExchange exchange(problem, params, deadline, std::move(bezier_or).value());
+    const Outcome outcome = exchange.run();
+    return exchange.result(outcome);
   }
 };
 

@@ -35,24 +35,24 @@
 // gradient_norm and relative_gradient_norm (of L_ε at the last stage; ∂L/∂p is dimensionless),
 // init; for a chain also segments and movable_unknowns (the size of z). On a status other than ok
 // the path holds Ipopt's last iterate (the message says so; summary.path_kind = kLastIterate).
-#include <coin/IpIpoptApplication.hpp>
-#include <coin/IpTNLP.hpp>
-
+//
+// Code: LengthContinuation holds the state of one solve and names its steps (runStages,
+// repeatOnAdaptedRules, runStage, result); a stage's problem is SmoothedLengthNlp
+// (baselines/smoothed_length_nlp.hpp), and every Ipopt solve goes through runIpopt, whose
+// solveStatusOf says what a stop means (baselines/ipopt_glue.hpp).
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <exception>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "baselines/bezier_variables.hpp"
 #include "baselines/initial_guess.hpp"
-#include "baselines/ipopt_mutex.hpp"
-#include "baselines/ipopt_status_name.hpp"
+#include "baselines/ipopt_glue.hpp"
 #include "baselines/smoothed_length_model.hpp"
+#include "baselines/smoothed_length_nlp.hpp"
+#include "baselines/time_limit.hpp"
 #include "solvers/bezier.hpp"
 #include "solvers/exact_functionals.hpp"
 #include "solvers/solver.hpp"
@@ -76,138 +76,225 @@ constexpr int kMaxRuleUpdates = 4;
 // The fixed-rule L must agree with the adaptive arcLength to this (relative).
 constexpr double kRuleAgreement = 1e-11;
 
-using Clock = std::chrono::steady_clock;
-
-// The smoothed arc-length problem of one stage as Ipopt sees it: variables = the model's x, no
-// constraints. Stops Ipopt (User_Requested_Stop) once `deadline` has passed.
-class SmoothedLengthNlp final : public Ipopt::TNLP {
- public:
-  SmoothedLengthNlp(SmoothedLengthModel& model, double epsilon, std::vector<double> start,
-                    Clock::time_point deadline)
-      : model_(model),
-        epsilon_(epsilon),
-        start_(std::move(start)),
-        final_x_(start_),
-        deadline_(deadline) {}
-
-  long iterations() const { return iterations_; }
-  long evaluations() const { return evaluations_; }
-  bool finalized() const { return finalized_; }
-  bool timedOut() const { return timed_out_; }
-  const std::vector<double>& finalX() const { return final_x_; }
-
-  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
-                    Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
-    n = model_.size();
-    m = 0;
-    nnz_jac_g = 0;
-    nnz_h_lag = model_.hessianNonzeros();
-    index_style = C_STYLE;
-    return true;
-  }
-
-  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index,
-                       Ipopt::Number*, Ipopt::Number*) override {
-    for (Ipopt::Index k = 0; k < n; ++k) {
-      x_l[k] = -2e19;  // beyond nlp_lower_bound_inf (−1e19): no bound
-      x_u[k] = 2e19;
-    }
-    return true;
-  }
-
-  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
-                          Ipopt::Number*, Ipopt::Number*, Ipopt::Index, bool init_lambda,
-                          Ipopt::Number*) override {
-    if (!init_x || init_z || init_lambda) return false;
-    for (Ipopt::Index k = 0; k < n; ++k) x[k] = start_[static_cast<size_t>(k)];
-    return true;
-  }
-
-  bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) override {
-    ++evaluations_;
-    obj_value = model_.smoothedLength(x, epsilon_, nullptr, nullptr);
-    return std::isfinite(obj_value);  // false makes Ipopt back off the step
-  }
-
-  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) override {
-    const double value = model_.smoothedLength(x, epsilon_, grad_f, nullptr);
-    bool finite = std::isfinite(value);
-    for (Ipopt::Index k = 0; k < n; ++k) finite = finite && std::isfinite(grad_f[k]);
-    return finite;
-  }
-
-  bool eval_g(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Number*) override {
-    return true;
-  }
-
-  bool eval_jac_g(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Index,
-                  Ipopt::Index*, Ipopt::Index*, Ipopt::Number*) override {
-    return true;  // no constraints: an empty Jacobian
-  }
-
-  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
-              const Ipopt::Number*, bool, Ipopt::Index nele_hess, Ipopt::Index* iRow,
-              Ipopt::Index* jCol, Ipopt::Number* values) override {
-    if (values == nullptr) {  // structure: the model's lower triangle
-      for (Ipopt::Index k = 0; k < nele_hess; ++k) {
-        iRow[k] = model_.hessianRows()[static_cast<size_t>(k)];
-        jCol[k] = model_.hessianColumns()[static_cast<size_t>(k)];
-      }
-      return true;
-    }
-    model_.smoothedLength(x, epsilon_, nullptr, values);
-    for (Ipopt::Index k = 0; k < nele_hess; ++k) {
-      values[k] = obj_factor * values[k];
-      if (!std::isfinite(values[k])) return false;
-    }
-    return true;
-  }
-
-  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number, Ipopt::Number,
-                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                             Ipopt::Number, Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
-                             Ipopt::IpoptCalculatedQuantities*) override {
-    iterations_ = iter;
-    // Called once per iteration, iteration 0 included: the wall-clock limit (max_time_s).
-    timed_out_ = Clock::now() >= deadline_;
-    return !timed_out_;
-  }
-
-  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
-                         const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index,
-                         const Ipopt::Number*, const Ipopt::Number*, Ipopt::Number,
-                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    if (x == nullptr) return;
-    final_x_.assign(x, x + n);
-    finalized_ = true;
-  }
-
- private:
-  SmoothedLengthModel& model_;
-  double epsilon_;
-  std::vector<double> start_;
-  std::vector<double> final_x_;
-  Clock::time_point deadline_;
-  long iterations_ = 0;
-  long evaluations_ = 0;
-  bool finalized_ = false;
-  bool timed_out_ = false;
-};
-
-bool isConvergedStatus(Ipopt::ApplicationReturnStatus status) {
-  return status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
-}
-
 // Ends a run early: limits and failures. (Search_Direction_Becomes_Too_Small is decided by the
 // gradient.)
 bool stopsTheContinuation(Ipopt::ApplicationReturnStatus status) {
-  return !isConvergedStatus(status) && status != Ipopt::Search_Direction_Becomes_Too_Small;
+  return !ipoptConverged(status) && status != Ipopt::Search_Direction_Becomes_Too_Small;
 }
 
 double norm(const std::vector<double>& v) {
   double sum = 0.0;
   for (double x : v) sum += x * x;
   return std::sqrt(sum);
+}
+
+// The continuation of one solve (see the top of the file): its state, and its steps by name.
+// run() goes through the stages in ε (runStages), then repeats the last one while the rules
+// adapted to its result measure a different length (repeatOnAdaptedRules); result() turns how it
+// ended into the outcome.
+class LengthContinuation {
+ public:
+  LengthContinuation(const ParamValues& params, const Deadline& deadline,
+                     const BezierVariables& variables)
+      : params_(params),
+        deadline_(deadline),
+        variables_(variables),
+        scale_(variables.scale()),
+        tolerance_(params.real("tolerance")),
+        max_iterations_(params.integer("max_iterations")),
+        x_(variables.start()),
+        model_(variables),
+        epsilon_(kFinalSmoothingRelative * scale_) {}
+
+  void run() {
+    if (variables_.size() == 0) return;
+    if (runStages()) repeatOnAdaptedRules();
+  }
+  Result result();
+
+ private:
+  bool runStages();
+  void repeatOnAdaptedRules();
+  bool runStage(double stage_epsilon, double tolerance);
+  void describe(double value, double adaptive_value, double gradient_norm, Result& result) const;
+
+  const ParamValues& params_;
+  const Deadline& deadline_;
+  const BezierVariables& variables_;
+  const double scale_;
+  const double tolerance_;
+  const long max_iterations_;  // over all stages
+
+  std::vector<double> x_;
+  SmoothedLengthModel model_;
+  double epsilon_;  // of the last stage run
+  std::string status_text_ = "no movable control point";
+  Ipopt::ApplicationReturnStatus status_ = Ipopt::Solve_Succeeded;  // of the last stage run
+  long iterations_ = 0;
+  long evaluations_ = 0;
+  bool finalized_ = true;
+  bool timed_out_ = false;
+  int stages_ = 0;
+  std::string stage_summary_;
+};
+
+// ε = kFirstSmoothingRelative · scale, a tenth of it, ..., kFinalSmoothingRelative · scale, each
+// stage from the previous one's result on rules adapted to it; false when a stage stopped the
+// continuation.
+bool LengthContinuation::runStages() {
+  for (double relative = kFirstSmoothingRelative; relative >= kFinalSmoothingRelative * 0.5;
+       relative *= 0.1) {
+    const bool last = relative * 0.1 < kFinalSmoothingRelative * 0.5;
+    if (!runStage(relative * scale_, last ? tolerance_ : std::max(tolerance_, kStageTolerance))) {
+      return false;
+    }
+    model_.adaptRules(x_.data());
+  }
+  return true;
+}
+
+// The last stage ran on rules adapted to its start; repeat it while the rules adapted to its
+// result measure a different length.
+void LengthContinuation::repeatOnAdaptedRules() {
+  for (int update = 0; update < kMaxRuleUpdates; ++update) {
+    const double old_value = model_.smoothedLength(x_.data(), 0.0, nullptr, nullptr);
+    model_.adaptRules(x_.data());
+    const double new_value = model_.smoothedLength(x_.data(), 0.0, nullptr, nullptr);
+    if (std::abs(old_value - new_value) <= kRuleAgreement * new_value) return;
+    if (!runStage(epsilon_, tolerance_)) return;
+  }
+}
+
+// One Ipopt run on L_ε from x; false when the continuation must stop.
+bool LengthContinuation::runStage(double stage_epsilon, double tolerance) {
+  Ipopt::SmartPtr<SmoothedLengthNlp> nlp =
+      new SmoothedLengthNlp(model_, stage_epsilon, x_, deadline_);
+  IpoptSettings settings;
+  settings.tolerance = tolerance;
+  settings.max_iterations = std::max(max_iterations_ - iterations_, 0L);
+  settings.hessian_approximation = params_.choice("hessian");
+  status_ = runIpopt(Ipopt::GetRawPtr(nlp), settings);
+  status_text_ = ipoptStatusName(status_);
+  timed_out_ = nlp->timedOut();
+  iterations_ += nlp->iterations();
+  evaluations_ += nlp->evaluations();
+  finalized_ = finalized_ && nlp->finalized();
+  if (nlp->finalized()) x_ = nlp->finalX();
+  epsilon_ = stage_epsilon;
+  ++stages_;
+  stage_summary_ += (stage_summary_.empty() ? "" : ", ") + formatNumber(stage_epsilon) + ":" +
+                    status_text_ + ":" + std::to_string(nlp->iterations());
+  return !stopsTheContinuation(status_);
+}
+
+Result LengthContinuation::result() {
+  const std::vector<ControlPoints> final_segments = variables_.segmentsAt(x_.data());
+  // L on the final rules, evaluated with the basis derivatives (stable, unlike a power-form
+  // evaluation, when a high-degree minimizer has huge alternating control points).
+  const double value = model_.smoothedLength(x_.data(), 0.0, nullptr, nullptr);
+  double adaptive_value = 0.0;
+  for (const ControlPoints& points : final_segments)
+    adaptive_value += arcLength(BezierCurve(points)).value;
+  std::vector<double> gradient(static_cast<size_t>(variables_.size()));
+  model_.smoothedLength(x_.data(), epsilon_, gradient.data(), nullptr);
+  const double gradient_norm = norm(gradient);
+
+  Result result;
+  result.summary.iterations = iterations_;
+  result.summary.evaluations = evaluations_;
+  result.summary.objective = value;
+  result.summary.path_kind = PathKind::kLastIterate;  // kAnswer below when ok
+  result.diagnostics.set("init", params_.choice("init"));
+  result.diagnostics.set("ipopt_status", status_text_);
+  result.diagnostics.set("stages", static_cast<std::int64_t>(stages_));
+  result.diagnostics.set("stage_summary", stage_summary_);
+  result.diagnostics.set("final_smoothing", epsilon_);
+  result.diagnostics.set("rule_nodes", static_cast<std::int64_t>(model_.ruleNodes()));
+  result.diagnostics.set("adaptive_objective", adaptive_value);
+  result.diagnostics.set("gradient_norm", gradient_norm);
+  result.diagnostics.set("relative_gradient_norm", gradient_norm);
+  if (variables_.isChain()) {
+    result.diagnostics.set("segments", static_cast<std::int64_t>(variables_.segmentCount()));
+    result.diagnostics.set("movable_unknowns", static_cast<std::int64_t>(variables_.size()));
+  }
+  result.path = chainPath(final_segments);
+  describe(value, adaptive_value, gradient_norm, result);
+  return result;
+}
+
+// The status and the message.
+void LengthContinuation::describe(double value, double adaptive_value, double gradient_norm,
+                                  Result& result) const {
+  const std::string facts = " (" + status_text_ + ", " + std::to_string(stages_) + " stages, " +
+                            std::to_string(iterations_) +
+                            " iterations, L = " + formatNumber(value) + ", gradient norm of L_ε " +
+                            formatNumber(gradient_norm) + " at ε = " + formatNumber(epsilon_) + ")";
+  const std::string holds_iterate =
+      finalized_ ? "; the path holds Ipopt's last iterate" : "; the path holds the initial guess";
+  if (!std::isfinite(value)) {
+    result.status = SolveStatus::kNumericalFailure;
+    result.message = "the arc length is not finite at the final iterate" + facts;
+    return;
+  }
+  if (variables_.size() == 0) {
+    result.status = SolveStatus::kOk;
+    result.summary.path_kind = PathKind::kAnswer;
+    result.message = "no movable control point: the curve is fixed";
+    return;
+  }
+  if (timed_out_) {
+    result.status = SolveStatus::kTimeLimit;
+    result.message = "max_time_s (wall clock) reached" + facts + holds_iterate;
+    return;
+  }
+  if (stopsTheContinuation(status_)) {
+    result.status = solveStatusOf(status_);
+    switch (result.status) {
+      case SolveStatus::kIterationLimit:
+        result.message = "max_iterations reached" + facts + holds_iterate;
+        break;
+      case SolveStatus::kTimeLimit:  // Ipopt's own CPU-time limit (1e6 s by default)
+        result.message = "Ipopt's max_cpu_time reached" + facts + holds_iterate;
+        break;
+      case SolveStatus::kNumericalFailure:
+        result.message = "Ipopt failed numerically" + facts + holds_iterate;
+        break;
+      case SolveStatus::kNotConverged:
+        result.message = "Ipopt stopped without convergence" + facts + holds_iterate;
+        break;
+      default:
+        result.message = "Ipopt error" + facts + holds_iterate;
+        break;
+    }
+    return;
+  }
+  const bool last_stage_reached = epsilon_ <= kFinalSmoothingRelative * scale_ * (1 + 1e-12);
+  if (!last_stage_reached) {
+    result.status = SolveStatus::kNotConverged;
+    result.message = "the continuation stopped before its last stage" + facts + holds_iterate;
+  } else if (status_ == Ipopt::Search_Direction_Becomes_Too_Small &&
+             gradient_norm > kStationaryRelativeGradient) {
+    // Ipopt stops here when the Newton step is below rounding; the gradient decides.
+    result.status = SolveStatus::kNotConverged;
+    result.message =
+        "search direction too small away from a stationary point" + facts + holds_iterate;
+  } else if (std::abs(value - adaptive_value) > kRuleAgreement * adaptive_value) {
+    result.status = SolveStatus::kNumericalFailure;
+    result.message = "the fixed quadrature rule does not resolve the final curve (fixed-rule L = " +
+                     formatNumber(value) + ", adaptive " + formatNumber(adaptive_value) + ")" +
+                     facts + holds_iterate;
+  } else {
+    result.status = SolveStatus::kOk;
+    result.summary.path_kind = PathKind::kAnswer;
+    result.message =
+        std::string(status_ == Ipopt::Solved_To_Acceptable_Level
+                        ? "converged to Ipopt's acceptable level, not to 'tolerance'"
+                        : "converged") +
+        (variables_.isChain() ? "; within " + std::to_string(variables_.segmentCount()) +
+                                    "·ε of the minimum length (ε per segment)"
+                              : std::string("; within ε of the minimum length")) +
+        facts;
+  }
 }
 
 class ExactLengthSolver final : public Solver {
@@ -224,7 +311,8 @@ class ExactLengthSolver final : public Solver {
         "chain) (Ipopt, Newton's method on a smoothed length, within ε of the minimum)";
     can.method = SolverCapabilities::Method::kIterative;
     // Ipopt 3.11's MUMPS linear solver keeps global state: two solves at once crash (seen with
-    // the runner's --jobs 2), so the runner must serialize this solver.
+    // the runner's --jobs 2), so the runner must serialize this solver (runIpopt's lock also
+    // keeps it apart from bounded-curvature).
     can.thread_safe = false;
     can.planar = true;
     can.spatial = true;
@@ -240,8 +328,7 @@ class ExactLengthSolver final : public Solver {
                         "the (scaled) gradient norm"),
         ParamSpec::integer("max_iterations", 1000, 0, 1000000,
                            "Ipopt 'max_iter', over all continuation stages"),
-        ParamSpec::real("max_time_s", 60.0, ParamRange::openClosed(0.0, 86400.0),
-                        "time limit in seconds, wall clock, over all continuation stages"),
+        maxTimeParam("over all continuation stages"),
         ParamSpec::choice("hessian", {"exact", "limited-memory"}, "exact",
                           "exact Hessian or Ipopt's limited-memory quasi-Newton approximation"),
         initParamSpec("w1=1,w2=0"),
@@ -251,209 +338,15 @@ class ExactLengthSolver final : public Solver {
 
  protected:
   Result solveImpl(const Problem& problem, const ParamValues& params) const override {
-    const std::string& init = params.choice("init");
+    const Deadline deadline(params.real("max_time_s"));
     CompositeWeights stretch_weights;
     stretch_weights.w = {1.0, 0.0, 0.0, 0.0};
-    auto variables_or = startingVariables(problem, init, stretch_weights);
+    auto variables_or = startingVariables(problem, params.choice("init"), stretch_weights);
     if (!variables_or) return Result::failure(SolveStatus::kInvalidInput, variables_or.error());
     const BezierVariables variables = std::move(variables_or).value();
-    const double scale = variables.scale();
-
-    std::vector<double> x = variables.start();
-    SmoothedLengthModel model(variables);
-    std::string status_text = "no movable control point";
-    Ipopt::ApplicationReturnStatus status = Ipopt::Solve_Succeeded;
-    long iterations = 0;
-    long evaluations = 0;
-    bool finalized = true;
-    bool timed_out = false;
-    int stages = 0;
-    double epsilon = kFinalSmoothingRelative * scale;
-    std::string stage_summary;
-    const long max_iterations = params.integer("max_iterations");
-    const auto deadline =
-        Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                           std::chrono::duration<double>(params.real("max_time_s")));
-
-    // One Ipopt run on L_ε from x; false when the continuation must stop.
-    auto runStage = [&](double stage_epsilon, double tolerance) {
-      Ipopt::SmartPtr<SmoothedLengthNlp> nlp =
-          new SmoothedLengthNlp(model, stage_epsilon, x, deadline);
-      status = runIpopt(params, nlp, tolerance, std::max(max_iterations - iterations, 0L));
-      status_text = ipoptStatusName(status);
-      timed_out = nlp->timedOut();
-      iterations += nlp->iterations();
-      evaluations += nlp->evaluations();
-      finalized = finalized && nlp->finalized();
-      if (nlp->finalized()) x = nlp->finalX();
-      epsilon = stage_epsilon;
-      ++stages;
-      stage_summary += (stage_summary.empty() ? "" : ", ") + formatNumber(stage_epsilon) + ":" +
-                       status_text + ":" + std::to_string(nlp->iterations());
-      return !stopsTheContinuation(status);
-    };
-    if (variables.size() > 0) {
-      bool running = true;
-      const double tolerance = params.real("tolerance");
-      for (double relative = kFirstSmoothingRelative;
-           running && relative >= kFinalSmoothingRelative * 0.5; relative *= 0.1) {
-        const bool last = relative * 0.1 < kFinalSmoothingRelative * 0.5;
-        running =
-            runStage(relative * scale, last ? tolerance : std::max(tolerance, kStageTolerance));
-        if (!running) break;
-        model.adaptRules(x.data());
-      }
-      // The last stage ran on rules adapted to its start; repeat it while the rules adapted to
-      // its result measure a different length.
-      for (int update = 0; running && update < kMaxRuleUpdates; ++update) {
-        const double old_value = model.smoothedLength(x.data(), 0.0, nullptr, nullptr);
-        model.adaptRules(x.data());
-        const double new_value = model.smoothedLength(x.data(), 0.0, nullptr, nullptr);
-        if (std::abs(old_value - new_value) <= kRuleAgreement * new_value) break;
-        running = runStage(epsilon, tolerance);
-      }
-    }
-
-    const std::vector<ControlPoints> final_segments = variables.segmentsAt(x.data());
-    // L on the final rules, evaluated with the basis derivatives (stable, unlike a power-form
-    // evaluation, when a high-degree minimizer has huge alternating control points).
-    const double value = model.smoothedLength(x.data(), 0.0, nullptr, nullptr);
-    double adaptive_value = 0.0;
-    for (const ControlPoints& points : final_segments)
-      adaptive_value += arcLength(BezierCurve(points)).value;
-    std::vector<double> gradient(static_cast<size_t>(variables.size()));
-    model.smoothedLength(x.data(), epsilon, gradient.data(), nullptr);
-    const double gradient_norm = norm(gradient);
-
-    Result result;
-    result.summary.iterations = iterations;
-    result.summary.evaluations = evaluations;
-    result.summary.objective = value;
-    result.summary.path_kind = PathKind::kLastIterate;  // kAnswer below when ok
-    result.diagnostics.set("init", init);
-    result.diagnostics.set("ipopt_status", status_text);
-    result.diagnostics.set("stages", static_cast<std::int64_t>(stages));
-    result.diagnostics.set("stage_summary", stage_summary);
-    result.diagnostics.set("final_smoothing", epsilon);
-    result.diagnostics.set("rule_nodes", static_cast<std::int64_t>(model.ruleNodes()));
-    result.diagnostics.set("adaptive_objective", adaptive_value);
-    result.diagnostics.set("gradient_norm", gradient_norm);
-    result.diagnostics.set("relative_gradient_norm", gradient_norm);
-    if (variables.isChain()) {
-      result.diagnostics.set("segments", static_cast<std::int64_t>(variables.segmentCount()));
-      result.diagnostics.set("movable_unknowns", static_cast<std::int64_t>(variables.size()));
-    }
-    result.path = chainPath(final_segments);
-
-    const std::string facts = " (" + status_text + ", " + std::to_string(stages) + " stages, " +
-                              std::to_string(iterations) +
-                              " iterations, L = " + formatNumber(value) +
-                              ", gradient norm of L_ε " + formatNumber(gradient_norm) +
-                              " at ε = " + formatNumber(epsilon) + ")";
-    const std::string holds_iterate =
-        finalized ? "; the path holds Ipopt's last iterate" : "; the path holds the initial guess";
-    if (!std::isfinite(value)) {
-      result.status = SolveStatus::kNumericalFailure;
-      result.message = "the arc length is not finite at the final iterate" + facts;
-      return result;
-    }
-    if (variables.size() == 0) {
-      result.status = SolveStatus::kOk;
-      result.summary.path_kind = PathKind::kAnswer;
-      result.message = "no movable control point: the curve is fixed";
-      return result;
-    }
-    if (timed_out) {
-      result.status = SolveStatus::kTimeLimit;
-      result.message = "max_time_s (wall clock) reached" + facts + holds_iterate;
-      return result;
-    }
-    const bool last_stage_reached = epsilon <= kFinalSmoothingRelative * scale * (1 + 1e-12);
-    switch (status) {
-      case Ipopt::Solve_Succeeded:
-      case Ipopt::Solved_To_Acceptable_Level:
-      case Ipopt::Search_Direction_Becomes_Too_Small:
-        if (!last_stage_reached) {
-          result.status = SolveStatus::kNotConverged;
-          result.message = "the continuation stopped before its last stage" + facts + holds_iterate;
-        } else if (status == Ipopt::Search_Direction_Becomes_Too_Small &&
-                   gradient_norm > kStationaryRelativeGradient) {
-          // Ipopt stops here when the Newton step is below rounding; the gradient decides.
-          result.status = SolveStatus::kNotConverged;
-          result.message =
-              "search direction too small away from a stationary point" + facts + holds_iterate;
-        } else if (std::abs(value - adaptive_value) > kRuleAgreement * adaptive_value) {
-          result.status = SolveStatus::kNumericalFailure;
-          result.message =
-              "the fixed quadrature rule does not resolve the final curve (fixed-rule L = " +
-              formatNumber(value) + ", adaptive " + formatNumber(adaptive_value) + ")" + facts +
-              holds_iterate;
-        } else {
-          result.status = SolveStatus::kOk;
-          result.summary.path_kind = PathKind::kAnswer;
-          result.message =
-              std::string(status == Ipopt::Solved_To_Acceptable_Level
-                              ? "converged to Ipopt's acceptable level, not to "
-                                "'tolerance'"
-                              : "converged") +
-              (variables.isChain() ? "; within " + std::to_string(variables.segmentCount()) +
-                                         "·ε of the minimum length (ε per segment)"
-                                   : std::string("; within ε of the minimum length")) +
-              facts;
-        }
-        break;
-      case Ipopt::Maximum_Iterations_Exceeded:
-        result.status = SolveStatus::kIterationLimit;
-        result.message = "max_iterations reached" + facts + holds_iterate;
-        break;
-      case Ipopt::Maximum_CpuTime_Exceeded:  // Ipopt's own CPU-time limit (1e6 s by default)
-        result.status = SolveStatus::kTimeLimit;
-        result.message = "Ipopt's max_cpu_time reached" + facts + holds_iterate;
-        break;
-      case Ipopt::Diverging_Iterates:
-      case Ipopt::Restoration_Failed:
-      case Ipopt::Error_In_Step_Computation:
-      case Ipopt::Invalid_Number_Detected:
-        result.status = SolveStatus::kNumericalFailure;
-        result.message = "Ipopt failed numerically" + facts + holds_iterate;
-        break;
-      case Ipopt::Infeasible_Problem_Detected:
-      case Ipopt::User_Requested_Stop:
-      case Ipopt::Feasible_Point_Found:
-        result.status = SolveStatus::kNotConverged;
-        result.message = "Ipopt stopped without convergence" + facts + holds_iterate;
-        break;
-      default:
-        result.status = SolveStatus::kInternalError;
-        result.message = "Ipopt error" + facts + holds_iterate;
-        break;
-    }
-    return result;
-  }
-
- private:
-  static Ipopt::ApplicationReturnStatus runIpopt(const ParamValues& params,
-                                                 const Ipopt::SmartPtr<SmoothedLengthNlp>& nlp,
-                                                 double tolerance, long max_iterations) {
-    const std::lock_guard<std::mutex> lock(ipoptMutex());  // MUMPS: one Ipopt solve at a time
-    try {
-      // Console output off (print_level 0, no banner): the CLI's stdout must stay pure JSON.
-      Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
-      app->Options()->SetIntegerValue("print_level", 0);
-      app->Options()->SetStringValue("sb", "yes");
-      app->Options()->SetNumericValue("tol", tolerance);
-      app->Options()->SetIntegerValue("max_iter", static_cast<int>(max_iterations));
-      app->Options()->SetStringValue("hessian_approximation", params.choice("hessian"));
-      // An empty file name: do not read an "ipopt.opt" from the working directory.
-      if (const auto status = app->Initialize(""); status != Ipopt::Solve_Succeeded) {
-        return status;
-      }
-      return app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
-    } catch (const std::bad_alloc&) {
-      return Ipopt::Insufficient_Memory;
-    } catch (...) {
-      return Ipopt::NonIpopt_Exception_Thrown;
-    }
+    LengthContinuation continuation(params, deadline, variables);
+    continuation.run();
+    return continuation.result();
   }
 };
 

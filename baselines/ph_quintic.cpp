@@ -19,21 +19,19 @@
 // only. max_time_s is NLopt's maxtime, which NLopt measures in wall-clock time (gettimeofday).
 // On a status other than ok the path holds the best iterate (summary.path_kind = kLastIterate).
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <new>
 #include <nlopt.hpp>
 #include <numbers>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "baselines/leg_chain.hpp"
-#include "baselines/nlopt_result_name.hpp"
+#include "baselines/nlopt_glue.hpp"
 #include "baselines/ph_hermite.hpp"
+#include "baselines/time_limit.hpp"
 #include "solvers/solver.hpp"
 
 namespace smoothbench {
@@ -175,8 +173,7 @@ class PhQuinticSolver final : public Solver {
                         "relative tolerance on objective and variables (NLopt ftol_rel, xtol_rel)"),
         ParamSpec::integer("max_evaluations", 2000, 1, 10000000,
                            "objective evaluations allowed (NLopt maxeval)"),
-        ParamSpec::real("max_time_s", 60.0, ParamRange::closed(0.0, 3600.0),
-                        "time limit in seconds, wall clock (NLopt maxtime; 0 = unlimited)"),
+        maxTimeParam("of the NLopt run (its maxtime)"),
         ParamSpec::integer("phi1_samples", 8, 1, 360,
                            "3D: number of equally spaced angles phi1 scanned (hermite, and the "
                            "optimizer's start)"),
@@ -250,42 +247,27 @@ class PhQuinticSolver final : public Solver {
       }
     }
 
-    nlopt::opt optimizer(algorithmByName(params.choice("algorithm")), n);
     OptimizationContext context;
     context.data = &data;
-    context.optimizer = &optimizer;
     context.best = start;
     context.best_x = x;
-    optimizer.set_lower_bounds(lower);
-    optimizer.set_upper_bounds(upper);
-    optimizer.set_initial_step(step);
-    optimizer.set_min_objective(&objective, &context);
-    optimizer.set_ftol_rel(params.real("rel_tolerance"));
-    optimizer.set_xtol_rel(params.real("rel_tolerance"));
-    optimizer.set_maxeval(static_cast<int>(params.integer("max_evaluations")));
-    optimizer.set_maxtime(params.real("max_time_s"));
-
-    nlopt::result code = nlopt::FAILURE;
-    std::string library_message;
     double final_value = 0.0;
-    try {
-      code = optimizer.optimize(x, final_value);
-    } catch (const nlopt::roundoff_limited& e) {
-      code = nlopt::ROUNDOFF_LIMITED;
-      library_message = e.what();
-    } catch (const nlopt::forced_stop& e) {
-      code = nlopt::FORCED_STOP;
-      library_message = e.what();
-    } catch (const std::invalid_argument& e) {
-      code = nlopt::INVALID_ARGS;
-      library_message = e.what();
-    } catch (const std::bad_alloc& e) {
-      code = nlopt::OUT_OF_MEMORY;
-      library_message = e.what();
-    } catch (const std::exception& e) {
-      code = nlopt::FAILURE;
-      library_message = e.what();
-    }
+    const NloptStop stop = runNlopt([&] {
+      nlopt::opt optimizer(algorithmByName(params.choice("algorithm")), n);
+      context.optimizer = &optimizer;
+      optimizer.set_lower_bounds(lower);
+      optimizer.set_upper_bounds(upper);
+      optimizer.set_initial_step(step);
+      optimizer.set_min_objective(&objective, &context);
+      optimizer.set_ftol_rel(params.real("rel_tolerance"));
+      optimizer.set_xtol_rel(params.real("rel_tolerance"));
+      optimizer.set_maxeval(static_cast<int>(params.integer("max_evaluations")));
+      optimizer.set_maxtime(params.real("max_time_s"));
+      return optimizer.optimize(x, final_value);
+    });
+    context.optimizer = nullptr;  // it lived in the run
+    const nlopt::result code = stop.code;
+    const std::string& library_message = stop.library_message;
 
     SolveStatus status = SolveStatus::kOk;
     std::string message = "ok";
@@ -294,6 +276,7 @@ class PhQuinticSolver final : public Solver {
       status = SolveStatus::kNumericalFailure;
       message = "bending energy was not finite at an iterate (NaN/Inf); stopped" + best_note;
     } else {
+      status = solveStatusOf(code);
       switch (code) {
         case nlopt::SUCCESS:
         case nlopt::STOPVAL_REACHED:
@@ -301,22 +284,18 @@ class PhQuinticSolver final : public Solver {
         case nlopt::XTOL_REACHED:
           break;
         case nlopt::MAXEVAL_REACHED:
-          status = SolveStatus::kIterationLimit;
           message = "max_evaluations = " + std::to_string(params.integer("max_evaluations")) +
                     " reached before rel_tolerance was met" + best_note;
           break;
         case nlopt::MAXTIME_REACHED:
-          status = SolveStatus::kTimeLimit;
           message = "max_time_s = " + formatNumber(params.real("max_time_s")) +
                     " reached before rel_tolerance was met" + best_note;
           break;
         case nlopt::ROUNDOFF_LIMITED:
-          status = SolveStatus::kNotConverged;
           message = "NLopt stopped: roundoff errors limited progress (" + library_message + ")" +
                     best_note;
           break;
         default:
-          status = SolveStatus::kInternalError;
           message = "NLopt failed with " + nloptResultName(code) + " (" + library_message + ")";
           break;
       }

@@ -123,8 +123,8 @@ class BendingRestarts {
   Result result() const;
 
  private:
-  std::optional<nlopt::result> budgetSpent() const;
-  void runOnce();
+  std::optional<nlopt::result> budgetSpent(double seconds_left) const;
+  void runOnce(double seconds_left);
   bool ruleResolves();
   void switchToFineRule();
   bool onFineRule() const { return objective_.rule == &fine_rule_; }
@@ -148,11 +148,13 @@ class BendingRestarts {
 
 void BendingRestarts::run() {
   while (variables_.size() > 0) {
-    if (const std::optional<nlopt::result> spent = budgetSpent()) {
+    // Read once: NLopt takes a maxtime ≤ 0 as no limit at all.
+    const double seconds_left = deadline_.secondsLeft();
+    if (const std::optional<nlopt::result> spent = budgetSpent(seconds_left)) {
       code_ = *spent;
       return;
     }
-    runOnce();
+    runOnce(seconds_left);
     const bool stall = isStall(code_, objective_.chain);
     if (stall && !onFineRule() && !ruleResolves()) {
       // The optimizer found a curve whose curvature spikes between the nodes (a near-cusp the
@@ -167,18 +169,17 @@ void BendingRestarts::run() {
 }
 
 // MAXEVAL_REACHED or MAXTIME_REACHED when nothing is left of a budget for another run.
-std::optional<nlopt::result> BendingRestarts::budgetSpent() const {
+std::optional<nlopt::result> BendingRestarts::budgetSpent(double seconds_left) const {
   if (max_evaluations_ - objective_.evaluations <= 0) return nlopt::MAXEVAL_REACHED;
-  if (deadline_.passed()) return nlopt::MAXTIME_REACHED;
+  if (seconds_left <= 0.0) return nlopt::MAXTIME_REACHED;
   return std::nullopt;
 }
 
 // One NLopt run from x_ with what is left of the budgets; x_ becomes the best point seen (NLopt's
 // own x may be a rejected trial after a throw).
-void BendingRestarts::runOnce() {
+void BendingRestarts::runOnce(double seconds_left) {
   objective_.value_scale = 1.0 / std::max(std::abs(state_.value), 1.0 / scale_);
   const long evaluations_left = max_evaluations_ - objective_.evaluations;
-  const double seconds_left = deadline_.secondsLeft();
   const NloptStop stop = runNlopt([&] {
     nlopt::opt opt(algorithmFromName(params_.choice("algorithm")),
                    static_cast<unsigned>(x_.size()));

@@ -11,7 +11,8 @@
 #    --jobs 1), so that the serial timing pass of each shard has a core of its own; the tables
 #    are data/tables plus a generated frontier table for claim (8) (see below),
 # 3. merges the shards into reports/reference-families/ (results.csv, results.json, report.md
-#    with the claims section, CSVs, figures of the first 20 scenarios).
+#    with the claims section and the verdicts, CSVs, figures of the first 20 scenarios), and
+#    compresses results.csv and claim_evaluations.csv (.gz: what is committed of them).
 #
 # Timing: --repetitions 1 --min-time-ms 0. Every ok row gets the harness's untimed solve and its
 # calibration (batches doubled until one takes >= 20 us) and then one sample: time_median_us is
@@ -121,5 +122,10 @@ done
 shard_dirs=()
 for ((k = 1; k <= shards; ++k)); do shard_dirs+=("$work/shard-$k"); done
 "$binary" merge --tables "$work/tables" --out "$out" "${shard_dirs[@]}"
+# What is committed of it (reports/README.md): report.md, the claims and the summary tables; the
+# per-row files as deterministic gzip (-n: no name or date in the header), the rest git-ignored.
+for file in results.csv claim_evaluations.csv; do
+  gzip -n -9 -c "$out/$file" >"$out/$file.gz"
+done
 echo "reference-families: $((2 * count)) scenarios, $shards shards, runs and merge took" \
   "$((SECONDS - started)) s; wrote $out"

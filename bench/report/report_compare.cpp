@@ -105,7 +105,9 @@ std::vector<NumberedLine> comparableReportLines(const std::string& text) {
   while (std::getline(in, line)) {
     ++number;
     if (line.rfind("## ", 0) == 0) in_run_section = line.rfind("## Run", 0) == 0;
-    // A subsection whose heading ends "(timing)" rests on solve times as a whole.
+    // A subsection whose heading ends "(timing)" rests on solve times as a whole; it ends at the
+    // next heading, or at the anchor a section starts with.
+    if (line.rfind("<a id=", 0) == 0) in_timing_subsection = false;
     if (line.rfind("## ", 0) == 0 || line.rfind("### ", 0) == 0) {
       in_timing_subsection = line.rfind("### ", 0) == 0 && line.size() >= 8 &&
                              line.compare(line.size() - 8, 8, "(timing)") == 0;

@@ -177,7 +177,14 @@ void renderScenariosSection(const ReportContext& context, SectionOutput& out) {
         "are the larger of start and goal; \"—\" where a row has no measured path or its path "
         "does not define the metric (a kinked polyline's κmax and ∫κ²ds: its discrete κmax is "
         "beside them). Clearance and collision-free are shown for scenarios with obstacles.\n\n";
-  for (std::size_t i = 0; i < context.corpus.size(); ++i) {
+  const std::size_t shown = std::min(context.corpus.size(), kMaxScenarioSections);
+  if (shown < context.corpus.size()) {
+    md += fmt::format(
+        "Sections of the first {} of {} scenarios (name order); results.csv has every row, and "
+        "the verdicts below cover every scenario.\n\n",
+        shown, context.corpus.size());
+  }
+  for (std::size_t i = 0; i < shown; ++i) {
     const ScenarioRows& scenario = context.corpus[i];
     writeScenarioSection(scenario, scenarioFiguresFor(context.options, i), out.files, md);
     std::size_t feasible = 0;

@@ -2,6 +2,7 @@
 // with its numbers, and the figures of its measured paths.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,10 @@
 #include "bench/results/results.hpp"
 
 namespace smoothbench {
+
+/// Scenarios that get a section (and an index entry) of their own: the first ones in name order,
+/// so that a corpus of thousands stays a readable report (its rows are all in results.csv).
+inline constexpr std::size_t kMaxScenarioSections = 100;
 
 /// The rows of one scenario, in results order, with the scenario's identity as recorded.
 struct ScenarioRows {

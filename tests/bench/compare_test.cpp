@@ -292,6 +292,33 @@ TEST(CompareReports, PlanningTimeIsTimingButTheVertexCountIsNot) {
   EXPECT_EQ(changed->size(), 1u);
 }
 
+// Verdicts on solve times: a "### ... (timing)" subsection (present only in a timed run) is left
+// out up to the next heading or section anchor, and CSV rows flagged depends_on_timing = yes are
+// dropped from both files before rows are matched; everything around them still counts.
+TEST(CompareReports, TimingSubsectionsAndTimingRowsAreLeftOut) {
+  const testing::ScopedTempDir temp("compare-verdicts");
+  const auto write = [&](const std::string& side, bool timed, const std::string& length_rank) {
+    std::string md = "# smoothbench report\n\n## Paired tests\n\n### length (m)\n\n| a | 1.5 |\n\n";
+    if (timed) md += "### time median (µs) (timing)\n\n| a | 3.25 |\n| b | 4 |\n\n";
+    md += "<a id=\"trials\"></a>\n\n## Trials\n\nrows: 2\n";
+    ASSERT_TRUE(writeFileAtomically(temp / side / "report.md", md).ok());
+    std::string csv = "scenario,metric,rank,depends_on_timing\ns,length," + length_rank + ",no\n";
+    if (timed) csv += "s,time_median_us,1,yes\ns,time_median_us,2,yes\n";
+    csv += "t,max_curvature,1,no\n";
+    ASSERT_TRUE(writeFileAtomically(temp / side / "ranks.csv", csv).ok());
+  };
+  write("old", true, "1");
+  write("new", false, "1");
+  auto same = compareReports(temp / "old", temp / "new", 1e-6);
+  ASSERT_TRUE(same.ok()) << same.error();
+  EXPECT_TRUE(same->empty()) << same->front().what << ": " << same->front().old_value;
+  write("new", false, "2");
+  auto changed = compareReports(temp / "old", temp / "new", 1e-6);
+  ASSERT_TRUE(changed.ok()) << changed.error();
+  ASSERT_EQ(changed->size(), 1u);
+  EXPECT_EQ((*changed)[0].what, "ranks.csv row 1 rank");
+}
+
 TEST(Compare, CliExitsFourOnARegressionOneOnBadInputAndZeroOtherwise) {
   const testing::ScopedTempDir temp("compare-cli");
   const auto& dir = temp.path();

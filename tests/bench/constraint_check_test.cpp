@@ -141,12 +141,12 @@ TEST(ConstraintCheck, EachSideOfAWaypointIsCheckedOnItsOwnSegment) {
         {point2(x0, 0), point2(x0 + 2.0 / 3, 0), point2(x0 + 4.0 / 3, 0), point2(x0 + 2, 0)});
   };
   const double third = 2.0 / 3;
-  const Path turned{2,
-                    {leg(0).segments[0],
-                     bezierPath({point2(2, 0), point2(2 + third * std::cos(M_PI / 6),
-                                                      third * std::sin(M_PI / 6)),
-                                 point2(2 + 2 * third, 0), point2(4, 0)})
-                         .segments[0]}};
+  const Path turned{
+      2,
+      {leg(0).segments[0],
+       bezierPath({point2(2, 0), point2(2 + third * std::cos(M_PI / 6), third * std::sin(M_PI / 6)),
+                   point2(2 + 2 * third, 0), point2(4, 0)})
+           .segments[0]}};
   const auto errors = constraintViolations(turned, problem, {false, false, true});
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0], "waypoint 0 outgoing heading misses by 30 deg (tolerance 1e-06 rad)");

@@ -2,10 +2,10 @@
 // abort, exit, hang, allocate without bound, throw, return NaN or a path of the wrong dimension.
 // An isolated run over a small corpus survives each with the expected status row, and every other
 // row is the row an in-process run gives; a crash while a row is timed changes only that row.
-#include <cmath>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/mman.h>
+#include <cmath>
 
 #include <chrono>
 #include <cstdlib>
@@ -146,9 +146,9 @@ std::vector<Problem> smallCorpus() {
     // harness checks them: bench/measure/constraint_check.hpp).
     const Point chord = problem->goal.position - problem->start.position;
     const double yaw = std::atan2(chord(1), chord(0)) * 180.0 / M_PI;
-    const double pitch =
-        problem->dim == 3 ? std::atan2(chord(2), std::hypot(chord(0), chord(1))) * 180.0 / M_PI
-                          : 0.0;
+    const double pitch = problem->dim == 3
+                             ? std::atan2(chord(2), std::hypot(chord(0), chord(1))) * 180.0 / M_PI
+                             : 0.0;
     for (Pose* pose : {&problem->start, &problem->goal}) {
       pose->yaw_deg = yaw;
       pose->pitch_deg = pitch;

@@ -16,8 +16,9 @@ namespace smoothbench::testing {
 inline const std::filesystem::path kGoldenDir =
     std::filesystem::path(SMOOTHBENCH_SOURCE_DIR) / "tests/bench/golden/report";
 
-inline const std::vector<std::string> kGoldenFiles = {"report.md", "table3.csv", "sweep.csv",
-                                                      "paired.csv", "failures.csv"};
+inline const std::vector<std::string> kGoldenFiles = {
+    "report.md", "table3.csv",     "sweep.csv",    "paired.csv",       "failures.csv",
+    "ranks.csv", "win_matrix.csv", "profiles.csv", "paired_tests.csv", "trials.csv"};
 
 inline TableDefinition parseOrDie(const std::string& text) {
   auto table = parseTableDefinition(text, "test");

@@ -76,9 +76,11 @@ TEST(Reporter, TwoWritesAreIdentical) {
     const fs::path relative = fs::relative(entry.path(), a);
     EXPECT_EQ(readFile(entry.path()), readFile(b / relative)) << relative;
   }
-  // report.md, 4 CSV files, the table's paths + curvature and the sweep's trade-off figures,
-  // paths + curvature of s-curve (u-turn has no measured path).
-  EXPECT_EQ(files, 10);
+  // report.md; 9 CSV files (table3, sweep, paired, failures, ranks, win_matrix, profiles,
+  // paired_tests, trials); figures: the table's paths + curvature, the sweep's trade-off, paths +
+  // curvature of s-curve (u-turn has no measured path), the 4 performance profiles and the 3 box
+  // plots of the corpus family.
+  EXPECT_EQ(files, 22);
 }
 
 // A minimal XML check: every tag closes in order, attributes are quoted, one root <svg>.

@@ -248,7 +248,7 @@ TEST(ResultsCsv, QuotesFieldsWithCommasQuotesAndLineBreaks) {
   // ..., dim, degree, tags (empty), evaluations, objective, length_error_estimate, inaccuracy,
   // clearance, collision_free, discrete_max_curvature, planning_time_us (absent), feasible 0,
   // trial (absent).
-  EXPECT_EQ(line.substr(line.size() - 17), ",3,7,,,,,,,,,0,\n");
+  EXPECT_EQ(line.substr(line.size() - 17), ",3,7,,,,,,,,,,0,\n");
 }
 
 std::vector<ResultRow> roundTripRows() {

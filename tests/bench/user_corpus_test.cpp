@@ -83,9 +83,9 @@ TEST_F(UserCorpusTest, TwoScenariosGiveTheirNumbersAndFiguresAndNoPaperTables) {
   EXPECT_NE(md.find("  - [my-level](#scenario-my-level): 2D, degree 6, 2 of 2 rows feasible"),
             std::string::npos);
   EXPECT_NE(md.find("### `my-level`"), std::string::npos);
-  // Their numbers: a straight path of 10 m (feasible, length, κmax, ∫κ²ds, jumps, then the pose
-  // errors).
-  EXPECT_NE(md.find("| composite | scenario[0] | w1=0;w2=1 | ok | yes | 10 | 0 | 0 | 0 | "),
+  // Their numbers: a straight path of 10 m (feasible, length, κmax, discrete κmax — the Dubins
+  // path is one line: a polyline —, ∫κ²ds, jumps, then the pose errors).
+  EXPECT_NE(md.find("| composite | scenario[0] | w1=0;w2=1 | ok | yes | 10 | 0 | — | 0 | 0 | "),
             std::string::npos)
       << md;
   // (3D: the Dubins airplane leaves the end pitch free, so its row is marked †.)
@@ -143,8 +143,9 @@ TEST_F(UserCorpusTest, TwoScenariosGiveTheirNumbersAndFiguresAndNoPaperTables) {
   smoothbench("run --corpus " + (dir_ / "my-scenarios").string() + kQuick +
               " --figures none --out " + bare.string());
   EXPECT_FALSE(fs::exists(bare / "figures"));
-  EXPECT_NE(read(bare / "report.md").find("| composite | scenario[0] | w1=0;w2=1 | ok | 10 | "),
-            std::string::npos);
+  EXPECT_NE(
+      read(bare / "report.md").find("| composite | scenario[0] | w1=0;w2=1 | ok | yes | 10 | "),
+      std::string::npos);
   EXPECT_EQ(smoothbench("run --corpus " + (dir_ / "my-scenarios").string() + kQuick +
                         " --figures some --out " + bare.string()),
             1);

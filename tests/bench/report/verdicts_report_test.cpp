@@ -102,11 +102,12 @@ TEST(VerdictsReport, APolylineKappaIsNotComparableAndNeverPrintedAsZero) {
     EXPECT_NE(row.at("length_outcome"), "not_comparable");
   }
   const std::string& md = files.at("report.md");
-  // The polyline's row in the scenario table: κmax "—", discrete κmax 0.8 beside it.
+  // The polyline's row in the scenario table (`free` first, name order): length 4.9, κmax "—",
+  // discrete κmax 0.8 beside it, ∫κ²ds "—".
   const auto line = md.find("| polyline |");
   ASSERT_NE(line, std::string::npos);
   const std::string row = md.substr(line, md.find('\n', line) - line);
-  EXPECT_NE(row.find("| 9 | — | 0.8 | — |"), std::string::npos) << row;
+  EXPECT_NE(row.find("| 4.9 | — | 0.8 | — |"), std::string::npos) << row;
 }
 
 TEST(VerdictsReport, UnsupportedIsNotApplicableNotAWin) {

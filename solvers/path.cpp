@@ -70,7 +70,9 @@ double segmentCurvature(const Segment& segment, double s) {
   return std::visit(Overloaded{[&](const BezierSegment& b) { return curvatureAt(b.curve, s); },
                                [&](const ArcSegment& a) {
                                  // Helix of radius a and rise b per radian: κ = a / (a² + b²).
-                                 const double b = a.sweep != 0.0 ? a.climb / a.sweep : 0.0;
+                                 // Sweep 0 does not turn: a vertical line (b = ∞) or a point.
+                                 if (a.sweep == 0.0) return 0.0;
+                                 const double b = a.climb / a.sweep;
                                  return a.radius / (a.radius * a.radius + b * b);
                                },
                                [&](const LineSegment&) { return 0.0; }},
@@ -82,6 +84,20 @@ double segmentLength(const Segment& segment) {
       Overloaded{[](const BezierSegment& b) { return arcLength(b.curve).value; },
                  [](const ArcSegment& a) { return std::hypot(a.radius * a.sweep, a.climb); },
                  [](const LineSegment& l) { return (l.end - l.start).norm(); }},
+      segment);
+}
+
+bool isZeroLengthSegment(const Segment& segment) {
+  return std::visit(
+      Overloaded{[](const BezierSegment& b) {
+                   const ControlPoints& p = b.curve.controlPoints();
+                   for (Eigen::Index i = 1; i < p.rows(); ++i) {
+                     if (p.row(i) != p.row(0)) return false;
+                   }
+                   return true;
+                 },
+                 [](const ArcSegment& a) { return a.radius * a.sweep == 0.0 && a.climb == 0.0; },
+                 [](const LineSegment& l) { return l.start == l.end; }},
       segment);
 }
 

@@ -65,10 +65,16 @@ int segmentDim(const Segment& segment);
 Point segmentPoint(const Segment& segment, double s);
 /// Unit tangent at s (Bézier: P'/|P'|; undefined, returned as zero, where the speed vanishes).
 Point segmentUnitTangent(const Segment& segment, double s);
-/// Curvature κ(s) = |P'×P''| / |P'|³ (arc: radius/(radius² + b²), b = climb/sweep; line: 0).
+/// Curvature κ(s) = |P'×P''| / |P'|³ (arc: radius/(radius² + b²), b = climb/sweep, and 0 for an
+/// arc of sweep 0, which is a vertical line or a point; line: 0).
 double segmentCurvature(const Segment& segment, double s);
 /// Exact length for arcs and lines; adaptive quadrature for Bézier (see exact_functionals.hpp).
 double segmentLength(const Segment& segment);
+/// True for a piece of length exactly 0: a line whose ends coincide, an arc with radius·sweep = 0
+/// and no climb, a Bézier curve whose control points all coincide. Such a piece has no direction
+/// and no curvature; the harness skips it at joins, for the path's end directions and for the
+/// polyline curvature (bench/measure/metrics.hpp).
+bool isZeroLengthSegment(const Segment& segment);
 
 /// Path helpers: first point, last point, unit tangents at the ends.
 Point pathStartPoint(const Path& path);

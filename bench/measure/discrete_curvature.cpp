@@ -28,14 +28,25 @@ std::optional<double> threePointCurvature(const Point& previous, const Point& ve
 }
 
 std::optional<double> discreteMaxCurvature(const Path& path) {
-  if (path.empty()) return std::nullopt;
   std::vector<Point> vertices;
+  const LineSegment* last_line = nullptr;
   for (const Segment& segment : path.segments) {
+    if (isZeroLengthSegment(segment)) continue;  // no vertex of its own: the polyline goes on
     const auto* line = std::get_if<LineSegment>(&segment);
     if (line == nullptr) return std::nullopt;
     vertices.push_back(line->start);
+    last_line = line;
   }
-  vertices.push_back(std::get<LineSegment>(path.segments.back()).end);
+  if (last_line == nullptr) {
+    // Only zero-length pieces: a polyline (value 0) when they are lines, else not one.
+    const bool all_lines =
+        !path.empty() &&
+        std::all_of(path.segments.begin(), path.segments.end(), [](const Segment& segment) {
+          return std::holds_alternative<LineSegment>(segment);
+        });
+    return all_lines ? std::optional<double>(0.0) : std::nullopt;
+  }
+  vertices.push_back(last_line->end);
   double largest = 0.0;
   for (std::size_t i = 1; i + 1 < vertices.size(); ++i) {
     if (const auto kappa = threePointCurvature(vertices[i - 1], vertices[i], vertices[i + 1])) {

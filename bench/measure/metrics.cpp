@@ -51,13 +51,20 @@ Derivatives segmentDerivatives(const Segment& segment, double s) {
 }
 
 // κ·N = (P'' − (P''·T)T) / |P'|²: its length is κ, its direction the principal normal, so a
-// change of turning direction at equal |κ| is a jump too. Zero where the speed vanishes.
-Point curvatureVector(const Segment& segment, double s) {
+// change of turning direction at equal |κ| is a jump too. Zero where the speed vanishes. `scale`
+// is |P''| / |P'|², what κ would be with P'' normal to P' (0 where the speed vanishes): the size
+// the rounding of κ·N is relative to (~1e−16 of it).
+struct JoinCurvature {
+  Point vector;
+  double scale = 0.0;
+};
+
+JoinCurvature curvatureVector(const Segment& segment, double s) {
   const Derivatives d = segmentDerivatives(segment, s);
   const double speed_squared = d.first.squaredNorm();
-  if (speed_squared == 0.0) return Point::Zero(d.first.size());
+  if (speed_squared == 0.0) return {Point::Zero(d.first.size()), 0.0};
   const Point normal_part = d.second - (d.second.dot(d.first) / speed_squared) * d.first;
-  return normal_part / speed_squared;
+  return {normal_part / speed_squared, d.second.norm() / speed_squared};
 }
 
 // Direction of motion at an end, from the first non-vanishing derivative (a Bézier curve with
@@ -108,6 +115,11 @@ void noteInaccuracy(PathMetrics& metrics, const char* metric, double value, size
 
 }  // namespace
 
+double curvatureJumpThreshold(double kappa_left, double kappa_right, double scale) {
+  return kCurvatureJumpTolerance *
+         std::max({kappa_left, kappa_right, kCurvatureJumpFloorRelative * scale});
+}
+
 PathMetrics computeMetrics(const Path& path, const Problem& problem) {
   PathMetrics metrics;
   if (path.segments.empty()) return metrics;
@@ -115,6 +127,7 @@ PathMetrics computeMetrics(const Path& path, const Problem& problem) {
   bool all_bezier = true;
   double e[3] = {0.0, 0.0, 0.0};
   double max_curvature = -1.0;
+  const Segment* previous_piece = nullptr;  // the last segment of non-zero length
 
   for (size_t index = 0; index < path.segments.size(); ++index) {
     const Segment& segment = path.segments[index];
@@ -122,9 +135,10 @@ PathMetrics computeMetrics(const Path& path, const Problem& problem) {
     double segment_max_t = 0.0;
     if (const auto* b = std::get_if<BezierSegment>(&segment)) {
       const BezierCurve& curve = b->curve;
-      const CurveIntegral length = arcLength(curve);
-      const CurveIntegral bending = bendingEnergy(curve);
-      const CurveIntegral turning = totalCurvature(curve);
+      const CurveFunctionals functionals = curveFunctionals(curve);
+      const CurveIntegral& length = functionals.length;
+      const CurveIntegral& bending = functionals.bending_energy;
+      const CurveIntegral& turning = functionals.total_curvature;
       const CurveExtremum peak = maxCurvature(curve);
       metrics.length += length.value;
       metrics.length_error_estimate += length.error_estimate;
@@ -159,17 +173,25 @@ PathMetrics computeMetrics(const Path& path, const Problem& problem) {
       const Segment& next = path.segments[index + 1];
       metrics.max_join_gap = std::max(
           metrics.max_join_gap, (segmentPoint(segment, 1.0) - segmentPoint(next, 0.0)).norm());
-      const Point left_direction = endDirection(segment, true);
-      const Point right_direction = endDirection(next, false);
+    }
+    // Joins are between pieces of non-zero length: a zero-length piece between two others has
+    // neither direction nor curvature, and the join it hides is the one of its neighbours.
+    if (isZeroLengthSegment(segment)) continue;
+    if (previous_piece) {
+      const Segment& before = *previous_piece;
       metrics.max_tangent_jump_deg =
-          std::max(metrics.max_tangent_jump_deg, angleBetweenDeg(left_direction, right_direction));
-      const Point left_curvature = curvatureVector(segment, 1.0);
-      const Point right_curvature = curvatureVector(next, 0.0);
-      const double jump = (left_curvature - right_curvature).norm();
-      const double larger = std::max(left_curvature.norm(), right_curvature.norm());
-      if (jump > kCurvatureJumpTolerance * (1.0 + larger)) ++metrics.curvature_jumps;
+          std::max(metrics.max_tangent_jump_deg,
+                   angleBetweenDeg(endDirection(before, true), endDirection(segment, false)));
+      const JoinCurvature left = curvatureVector(before, 1.0);
+      const JoinCurvature right = curvatureVector(segment, 0.0);
+      const double jump = (left.vector - right.vector).norm();
+      if (jump > curvatureJumpThreshold(left.vector.norm(), right.vector.norm(),
+                                        std::max(left.scale, right.scale))) {
+        ++metrics.curvature_jumps;
+      }
       metrics.max_curvature_jump = std::max(metrics.max_curvature_jump, jump);
     }
+    previous_piece = &segment;
   }
   metrics.max_curvature = max_curvature;
   if (all_bezier) {
@@ -177,10 +199,18 @@ PathMetrics computeMetrics(const Path& path, const Problem& problem) {
     metrics.e2 = e[1];
     metrics.e3 = e[2];
   }
-  poseErrors(pathStartPoint(path), endDirection(path.segments.front(), false), problem.start, dim,
-             metrics.start_position_error, metrics.start_heading_error_deg);
-  poseErrors(pathEndPoint(path), endDirection(path.segments.back(), true), problem.goal, dim,
-             metrics.goal_position_error, metrics.goal_heading_error_deg);
+  // The end directions come from the first and last pieces of non-zero length (a path of only
+  // zero-length pieces has none: heading errors NaN).
+  const auto solid = [](const Segment& segment) { return !isZeroLengthSegment(segment); };
+  const auto first_piece = std::find_if(path.segments.begin(), path.segments.end(), solid);
+  const auto last_piece = std::find_if(path.segments.rbegin(), path.segments.rend(), solid);
+  const Point no_direction = Point::Zero(dim);
+  poseErrors(pathStartPoint(path),
+             first_piece != path.segments.end() ? endDirection(*first_piece, false) : no_direction,
+             problem.start, dim, metrics.start_position_error, metrics.start_heading_error_deg);
+  poseErrors(pathEndPoint(path),
+             last_piece != path.segments.rend() ? endDirection(*last_piece, true) : no_direction,
+             problem.goal, dim, metrics.goal_position_error, metrics.goal_heading_error_deg);
   // Obstacles: the very function the composite solver's avoidance uses.
   metrics.clearance = pathClearance(path, problem.obstacles).clearance;
   metrics.collision_free = isCollisionFree(metrics.clearance);

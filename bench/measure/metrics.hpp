@@ -17,14 +17,29 @@
 //                    non-Bézier segment (E_k depends on the parametrization and is not defined for
 //                    arcs and lines).
 //  min_speed         min |P'(t)| over Bézier segments (absent when there are none).
-//  curvature_jumps   number of joins where |κ_left − κ_right| > kCurvatureJumpTolerance·(1 +
-//                    max(|κ_left|, |κ_right|)) (a G2 break); max_curvature_jump the largest
-//                    |Δκ|. κ here is the curvature vector κ·N (N the principal normal), so a
-//                    reversal of the turning direction at equal |κ| (an S-join) counts as well.
+//  curvature_jumps   number of joins where |Δ(κN)| = |κ_left·N_left − κ_right·N_right| exceeds
+//                    kCurvatureJumpTolerance·max(κ_left, κ_right, kCurvatureJumpFloorRelative·K)
+//                    (a G2 break), K = max over the two sides of |P''|/|P'|² (what κ would be
+//                    with P'' normal to P'; arcs: K = κ, lines: 0). So the threshold is relative
+//                    to κ however small κ is (a 100 % jump of 5e−7 1/m counts), down to a floor
+//                    of 1e−3 of the pieces' own second-derivative scale, far above the rounding of
+//                    κN (~1e−16·K), which keeps near-straight joins (κ ≈ 0, P'' along P') from
+//                    counting noise; no floor in metres. max_curvature_jump is the largest
+//                    |Δ(κN)|. κN is the curvature vector (N the principal normal), so a reversal
+//                    of the turning direction at equal |κ| (an S-join) counts as well.
+//                    Joins are between pieces of non-zero length (see zero-length pieces below).
 //  max_tangent_jump_deg  largest angle between unit tangents across a join (a G1 break); at an
 //                    end where P' = 0 the tangent is the first non-vanishing derivative's
 //                    direction.
 //  max_join_gap      largest position gap between a segment's end and the next one's start.
+//  zero-length pieces (solvers/path.hpp's isZeroLengthSegment: a line with coinciding ends, an
+//                    arc with radius·sweep = 0 and no climb, a Bézier curve collapsed to a point)
+//                    have no direction and no curvature: the tangent and curvature jumps are taken
+//                    between the pieces of non-zero length on either side, the end headings from
+//                    the first and last pieces of non-zero length, and discrete_max_curvature
+//                    leaves them out (lines and zero-length pieces make a polyline). They still
+//                    count for max_join_gap and min_speed. An arc of sweep 0 with a climb is a
+//                    vertical line: κ = 0.
 //  start/goal errors position error |P − pose| (metres) and heading error (degrees) at both ends;
 //                    NaN when the problem's pose has no position of the path's dimension.
 //  inaccuracy        empty when every metric meets its stated accuracy, else one clause per
@@ -55,7 +70,8 @@
 //  collision_free    clearance > 0: touching an obstacle counts as a collision; true without
 //                    obstacles.
 //  discrete_max_curvature  for a path made only of line segments (a polyline, where κ is 0 on
-//                    every segment and undefined at the vertices): the largest curvature of the
+//                    every segment and undefined at the vertices; zero-length pieces of any type
+//                    are left out, at least one line must remain): the largest curvature of the
 //                    circle through three consecutive vertices (discrete_curvature.hpp), 1/m;
 //                    empty for any other path. A different quantity from max_curvature,
 //                    labelled as such: never compared with a curve's κmax as if it were one.
@@ -71,6 +87,11 @@
 namespace smoothbench {
 
 inline constexpr double kCurvatureJumpTolerance = 1e-6;
+/// Floor of the curvature-jump threshold, relative to the joins' K (see curvature_jumps above).
+inline constexpr double kCurvatureJumpFloorRelative = 1e-3;
+
+/// The size of |Δ(κN)| above which a join counts as a curvature jump (see curvature_jumps).
+double curvatureJumpThreshold(double kappa_left, double kappa_right, double scale);
 
 struct PathMetrics {
   double length = 0.0;

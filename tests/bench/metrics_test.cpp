@@ -353,5 +353,101 @@ TEST(Metrics, CollisionFreeIsTheSignOfClearance) {
   EXPECT_LT(collisions, 35) << "and collision-free paths";
 }
 
+// The three zero-length cases of issue 24 (found by a 50-digit audit), against their true values.
+// An arc of sweep 0 with a climb is a vertical line: κ = 0, not 1/radius.
+TEST(Metrics, ArcOfSweepZeroWithAClimbIsStraight) {
+  Path path;
+  path.dim = 3;
+  path.segments.push_back(ArcSegment{point(0, 0, 0), 1.0, 0.3, 0.0, 5.0});
+  Problem problem;
+  problem.dim = 3;
+  problem.start.position = point(1.0 * std::cos(0.3), 1.0 * std::sin(0.3), 0.0);
+  problem.start.pitch_deg = 90.0;
+  problem.goal.position = point(1.0 * std::cos(0.3), 1.0 * std::sin(0.3), 5.0);
+  problem.goal.pitch_deg = 90.0;
+  const PathMetrics m = computeMetrics(path, problem);
+  EXPECT_EQ(m.max_curvature, 0.0);
+  EXPECT_EQ(m.bending_energy, 0.0);
+  EXPECT_EQ(m.total_curvature, 0.0);
+  EXPECT_NEAR(m.length, 5.0, 1e-15);
+  EXPECT_NEAR(m.goal_position_error, 0.0, 1e-15);
+}
+
+// line (0,0)→(1,0), a zero-length piece at (1,0), line (1,0)→(1,1): the corner is 90° and its
+// three-point curvature √2 (the circle through (0,0), (1,0), (1,1)), whatever the middle piece is.
+TEST(Metrics, ZeroLengthPieceDoesNotHideACorner) {
+  ControlPoints still(5, 2);
+  still.rowwise() = point(1, 0).transpose();
+  const Segment middles[] = {LineSegment{point(1, 0), point(1, 0)},
+                             BezierSegment{BezierCurve(still)}, arc2(1, 0.5, 0.5, -kPi / 2, 0.0)};
+  for (const Segment& middle : middles) {
+    SCOPED_TRACE(std::string(segmentTypeName(middle)));
+    ASSERT_TRUE(isZeroLengthSegment(middle));
+    Path path;
+    path.dim = 2;
+    path.segments.push_back(LineSegment{point(0, 0), point(1, 0)});
+    path.segments.push_back(middle);
+    path.segments.push_back(LineSegment{point(1, 0), point(1, 1)});
+    const PathMetrics m = computeMetrics(path, problem2(point(0, 0), 0, point(1, 1), 90));
+    EXPECT_NEAR(m.max_tangent_jump_deg, 90.0, 1e-12);
+    ASSERT_TRUE(m.discrete_max_curvature);
+    EXPECT_NEAR(*m.discrete_max_curvature, std::sqrt(2.0), 1e-14);
+    EXPECT_EQ(m.max_curvature, 0.0);
+    EXPECT_EQ(m.curvature_jumps, 0);
+    EXPECT_NEAR(m.length, 2.0, 1e-15);
+    EXPECT_LT(m.max_join_gap, 1e-15);  // the arc's ends are at (1, 0) to rounding
+  }
+}
+
+// line, arc of sweep 0 (radius 0.5), line, all along one straight: κ = 0 everywhere, no jumps, no
+// kink; a zero-length piece at either end leaves the end headings to its neighbour.
+TEST(Metrics, ArcOfSweepZeroOnAStraightHasNoCurvature) {
+  Path path;
+  path.dim = 2;
+  path.segments.push_back(LineSegment{point(0, 0), point(1, 0)});
+  path.segments.push_back(arc2(1, 0.5, 0.5, -kPi / 2, 0.0));
+  path.segments.push_back(LineSegment{point(1, 0), point(3, 0)});
+  path.segments.push_back(LineSegment{point(3, 0), point(3, 0)});
+  const PathMetrics m = computeMetrics(path, problem2(point(0, 0), 0, point(3, 0), 0));
+  EXPECT_EQ(m.max_curvature, 0.0);
+  EXPECT_EQ(m.bending_energy, 0.0);
+  EXPECT_EQ(m.curvature_jumps, 0);
+  EXPECT_EQ(m.max_curvature_jump, 0.0);
+  EXPECT_EQ(m.max_tangent_jump_deg, 0.0);
+  EXPECT_NEAR(m.goal_heading_error_deg, 0.0, 1e-12);
+  EXPECT_NEAR(m.length, 3.0, 1e-15);
+}
+
+// Curvatures of order 1e−6 1/m (radii of 1e6 m and more): a 100 % jump counts however small κ is.
+TEST(Metrics, CurvatureJumpThresholdIsRelativeForSmallCurvature) {
+  const double radius = 2e6;  // κ = 5e−7 1/m
+  Path line_arc;
+  line_arc.dim = 2;
+  line_arc.segments.push_back(LineSegment{point(-1, 0), point(0, 0)});
+  line_arc.segments.push_back(arc2(0, radius, radius, -kPi / 2, 1e-6));
+  const PathMetrics a = computeMetrics(line_arc, problem2(point(-1, 0), 0, point(2, 1e-6), 0));
+  EXPECT_EQ(a.curvature_jumps, 1);
+  EXPECT_NEAR(a.max_curvature_jump, 5e-7, 1e-20);
+  EXPECT_LT(a.max_tangent_jump_deg, 1e-12);
+
+  // Radius 1e6 into 2e6, tangent at (0, 0): κ 1e−6 → 5e−7, a jump of 5e−7 (100 % of the smaller).
+  Path arc_arc;
+  arc_arc.dim = 2;
+  arc_arc.segments.push_back(arc2(0, 1e6, 1e6, -kPi / 2 - 1e-6, 1e-6));
+  arc_arc.segments.push_back(arc2(0, radius, radius, -kPi / 2, 1e-6));
+  const PathMetrics b = computeMetrics(arc_arc, problem2(point(-1, 0), 0, point(2, 1e-6), 0));
+  EXPECT_EQ(b.curvature_jumps, 1);
+  EXPECT_NEAR(b.max_curvature_jump, 5e-7, 1e-19);
+  // The same radius on both sides: no jump (only rounding, ~1e−16 of κ).
+  arc_arc.segments[0] = arc2(0, radius, radius, -kPi / 2 - 1e-6, 1e-6);
+  const PathMetrics c = computeMetrics(arc_arc, problem2(point(-1, 0), 0, point(2, 1e-6), 0));
+  EXPECT_EQ(c.curvature_jumps, 0);
+  EXPECT_LT(c.max_curvature_jump, 1e-18);
+  // The rule itself: relative to the larger κ, floored at 1e−3 of the sides' |P''|/|P'|².
+  EXPECT_DOUBLE_EQ(curvatureJumpThreshold(5e-7, 0.0, 5e-7), 5e-13);
+  EXPECT_DOUBLE_EQ(curvatureJumpThreshold(0.0, 0.0, 2.0), 2e-9);
+  EXPECT_EQ(curvatureJumpThreshold(0.0, 0.0, 0.0), 0.0);
+}
+
 }  // namespace
 }  // namespace smoothbench

@@ -25,3 +25,8 @@ smoothbench_library(smoothbench_solvers solvers
     solver.cpp
     solver_registry.cpp
   PUBLIC_DEPS Eigen3::Eigen Boost::headers)
+# The metrics' quadrature evaluates 15 nodes at a time in loops with square roots, divisions and
+# selects; GCC vectorizes them only without math-errno and trapping math. The values are the same
+# (sqrt and / are correctly rounded either way); nothing here reads errno or the FP exception flags.
+set_source_files_properties(exact_functionals.cpp PROPERTIES COMPILE_OPTIONS
+                            "-fno-math-errno;-fno-trapping-math")

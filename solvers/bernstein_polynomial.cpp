@@ -10,24 +10,34 @@ namespace {
 // C(m, i) for m ≤ kTableDegree from Pascal's triangle (exact to m ≈ 56, then rounded to ~1 ulp).
 constexpr int kTableDegree = 200;
 
-double binomialCoefficient(int m, int i) {
-  static const std::vector<std::vector<double>> table = [] {
-    std::vector<std::vector<double>> rows(kTableDegree + 1);
-    for (int row = 0; row <= kTableDegree; ++row) {
-      rows[row].assign(static_cast<size_t>(row) + 1, 1.0);
-      for (int k = 1; k < row; ++k) rows[row][k] = rows[row - 1][k - 1] + rows[row - 1][k];
+// Rows 0..kTableDegree of Pascal's triangle, one after the other (row m starts at m(m+1)/2),
+// built once at load time: the products and evaluators look up a few per coefficient.
+struct BinomialRows {
+  std::vector<double> value;
+  BinomialRows() : value(static_cast<size_t>((kTableDegree + 1) * (kTableDegree + 2) / 2), 1.0) {
+    for (int row = 2; row <= kTableDegree; ++row) {
+      for (int k = 1; k < row; ++k) {
+        value[start(row) + k] = value[start(row - 1) + k - 1] + value[start(row - 1) + k];
+      }
     }
-    return rows;
-  }();
+  }
+  static size_t start(int row) { return static_cast<size_t>(row) * (row + 1) / 2; }
+};
+const BinomialRows kBinomialRows;
+
+double binomialCoefficient(int m, int i) {
   if (i < 0 || i > m) return 0.0;
-  if (m <= kTableDegree) return table[m][i];
+  if (m <= kTableDegree) return kBinomialRows.value[BinomialRows::start(m) + i];
   double result = 1.0;
   const int k = std::min(i, m - i);
   for (int j = 1; j <= k; ++j) result = result * (m - k + j) / j;
   return result;
 }
 
-double maxAbs(const std::vector<double>& values) {
+using Coefficients = BernsteinPolynomial::Coefficients;
+
+template <class Values>
+double maxAbs(const Values& values) {
   double result = 0.0;
   for (double v : values) result = std::max(result, std::abs(v));
   return result;
@@ -37,7 +47,7 @@ int signOf(double v) {
   return (v > 0.0) - (v < 0.0);
 }
 
-int signVariations(const std::vector<double>& c) {
+int signVariations(const Coefficients& c) {
   int variations = 0;
   int previous = 0;
   for (double v : c) {
@@ -51,7 +61,7 @@ int signVariations(const std::vector<double>& c) {
 
 // de Casteljau at ½ in place: `right` starts as the coefficients and ends as those of the right
 // half (entry m−k is final after level k), `left` receives the left half's.
-void splitInHalf(std::vector<double>& right, std::vector<double>& left) {
+void splitInHalf(Coefficients& right, Coefficients& left) {
   const size_t size = right.size();
   left.resize(size);
   left[0] = right[0];
@@ -66,7 +76,7 @@ void splitInHalf(std::vector<double>& right, std::vector<double>& left) {
 // (Σ |a_i| B_i(t)), a fraction of its cost.
 class FastEvaluator {
  public:
-  explicit FastEvaluator(const std::vector<double>& coefficients) : scaled_(coefficients.size()) {
+  explicit FastEvaluator(std::span<const double> coefficients) : scaled_(coefficients.size()) {
     const int m = static_cast<int>(coefficients.size()) - 1;
     for (int i = 0; i <= m; ++i) scaled_[i] = binomialCoefficient(m, i) * coefficients[i];
   }
@@ -94,7 +104,7 @@ class FastEvaluator {
   }
 
  private:
-  std::vector<double> scaled_;
+  Coefficients scaled_;
 };
 
 // A root of p in (a, b) where p(a), p(b) have opposite signs: Illinois false position, with a
@@ -130,7 +140,7 @@ double refineBracketedRoot(const FastEvaluator& p, double a, double b, double fa
 }
 
 // `c` holds p's coefficients on [lo, hi] and is consumed.
-void isolateRoots(const FastEvaluator& p, std::vector<double>& c, double lo, double hi, int depth,
+void isolateRoots(const FastEvaluator& p, Coefficients& c, double lo, double hi, int depth,
                   std::vector<double>& roots) {
   const int variations = signVariations(c);
   if (variations == 0) return;
@@ -147,7 +157,7 @@ void isolateRoots(const FastEvaluator& p, std::vector<double>& c, double lo, dou
     roots.push_back(mid);
     return;
   }
-  std::vector<double> left;
+  Coefficients left;
   splitInHalf(c, left);
   isolateRoots(p, left, lo, mid, depth + 1, roots);
   if (c.front() == 0.0) roots.push_back(mid);
@@ -156,9 +166,15 @@ void isolateRoots(const FastEvaluator& p, std::vector<double>& c, double lo, dou
 
 }  // namespace
 
-BernsteinPolynomial::BernsteinPolynomial(std::vector<double> coefficients)
-    : coefficients_(std::move(coefficients)) {
-  if (coefficients_.empty()) coefficients_.push_back(0.0);
+BernsteinPolynomial::BernsteinPolynomial(const std::vector<double>& coefficients)
+    : BernsteinPolynomial(std::span<const double>(coefficients)) {}
+
+BernsteinPolynomial::BernsteinPolynomial(std::span<const double> coefficients) {
+  if (coefficients.empty()) {
+    coefficients_.assign(1, 0.0);
+  } else {
+    coefficients_.assign(coefficients.begin(), coefficients.end());
+  }
   input_magnitude_ = maxAbs(coefficients_);
 }
 
@@ -184,7 +200,7 @@ BernsteinPolynomial BernsteinPolynomial::derivative() const {
   const int m = degree();
   BernsteinPolynomial result;
   if (m == 0) {
-    result.coefficients_ = {0.0};
+    result.coefficients_.assign(1, 0.0);
   } else {
     result.coefficients_.resize(static_cast<size_t>(m));
     for (int i = 0; i < m; ++i)
@@ -216,8 +232,8 @@ BernsteinPolynomial operator*(const BernsteinPolynomial& a, const BernsteinPolyn
   const int m = a.degree();
   const int n = b.degree();
   // In the scaled basis C(m,i) t^i (1−t)^(m−i) a product is a plain convolution.
-  std::vector<double> scaled_a(a.coefficients_.size());
-  std::vector<double> scaled_b(b.coefficients_.size());
+  Coefficients scaled_a(a.coefficients_.size());
+  Coefficients scaled_b(b.coefficients_.size());
   for (int i = 0; i <= m; ++i) scaled_a[i] = binomialCoefficient(m, i) * a.coefficients_[i];
   for (int j = 0; j <= n; ++j) scaled_b[j] = binomialCoefficient(n, j) * b.coefficients_[j];
   BernsteinPolynomial result;
@@ -255,16 +271,18 @@ std::vector<double> BernsteinPolynomial::rootsInUnitInterval() const {
   const double magnitude = maxAbs(coefficients_);
   if (magnitude == 0.0 || magnitude <= kZeroTolerance * input_magnitude_) return roots;
   if (coefficients_.front() == 0.0) roots.push_back(0.0);
-  std::vector<double> work = coefficients_;
-  isolateRoots(FastEvaluator(coefficients_), work, 0.0, 1.0, 0, roots);
+  Coefficients work = coefficients_;
+  isolateRoots(FastEvaluator(coefficients()), work, 0.0, 1.0, 0, roots);
   if (coefficients_.back() == 0.0) roots.push_back(1.0);
   std::sort(roots.begin(), roots.end());
-  // A root found both at a split point and by refinement next to it is one root.
-  std::vector<double> unique;
-  for (double r : roots) {
-    if (unique.empty() || r - unique.back() > 1e-14) unique.push_back(r);
+  // A root found both at a split point and by refinement next to it is one root (kept: the
+  // first of a run of roots each within 1e−14 of the last one kept).
+  std::size_t kept = 0;
+  for (const double r : roots) {
+    if (kept == 0 || r - roots[kept - 1] > 1e-14) roots[kept++] = r;
   }
-  return unique;
+  roots.resize(kept);
+  return roots;
 }
 
 }  // namespace smoothbench

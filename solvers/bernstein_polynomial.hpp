@@ -4,7 +4,10 @@
 // refinement to full precision.
 #pragma once
 
+#include <span>
 #include <vector>
+
+#include <boost/container/small_vector.hpp>
 
 namespace smoothbench {
 
@@ -12,10 +15,18 @@ class BernsteinPolynomial {
  public:
   BernsteinPolynomial() = default;
   /// coefficients.size() = degree + 1 (at least 1).
-  explicit BernsteinPolynomial(std::vector<double> coefficients);
+  explicit BernsteinPolynomial(const std::vector<double>& coefficients);
+  explicit BernsteinPolynomial(std::span<const double> coefficients);
+
+  /// Inline capacity of the coefficients: the products the curvature extrema of planar curves up
+  /// to degree 12 build (degree 4n − 6) and spatial ones up to degree 9 (6n − 9) stay off the heap.
+  static constexpr std::size_t kInlineCoefficients = 48;
+  using Coefficients = boost::container::small_vector<double, kInlineCoefficients>;
 
   int degree() const { return static_cast<int>(coefficients_.size()) - 1; }
-  const std::vector<double>& coefficients() const { return coefficients_; }
+  std::span<const double> coefficients() const {
+    return {coefficients_.data(), coefficients_.size()};
+  }
 
   double evaluate(double t) const;  // de Casteljau
   BernsteinPolynomial derivative() const;
@@ -41,7 +52,7 @@ class BernsteinPolynomial {
   double inputMagnitude() const { return input_magnitude_; }
 
  private:
-  std::vector<double> coefficients_;
+  Coefficients coefficients_;
   double input_magnitude_ = 0.0;
 };
 

@@ -2,9 +2,12 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
+#include <span>
 #include <vector>
 
 #include "solvers/bernstein_polynomial.hpp"
@@ -22,9 +25,10 @@ constexpr Wide kParallelRelative = 1e-6L;
 // One coordinate of a hodograph as a scalar Bernstein polynomial.
 BernsteinPolynomial coordinate(const BezierCurve& curve, int c) {
   const ControlPoints& p = curve.controlPoints();
-  std::vector<double> coefficients(static_cast<size_t>(p.rows()));
+  std::array<double, kMaxDegree + 1> coefficients;
   for (int i = 0; i < p.rows(); ++i) coefficients[i] = p(i, c);
-  return BernsteinPolynomial(std::move(coefficients));
+  return BernsteinPolynomial(
+      std::span<const double>(coefficients.data(), static_cast<size_t>(p.rows())));
 }
 
 double curvatureFromDerivatives(const Point& d1, const Point& d2) {
@@ -39,11 +43,19 @@ double curvatureFromDerivatives(const Point& d1, const Point& d2) {
   return cross / (speed * speed * speed);
 }
 
-// S = |P'|² from the first hodograph's coordinates.
-BernsteinPolynomial speedSquared(const std::vector<BernsteinPolynomial>& d1) {
+// S = |P'|² from the first `dim` coordinates of the first hodograph.
+BernsteinPolynomial speedSquared(const std::array<BernsteinPolynomial, kMaxDim>& d1, int dim) {
   BernsteinPolynomial s = d1[0] * d1[0];
-  for (size_t c = 1; c < d1.size(); ++c) s = s + d1[c] * d1[c];
+  for (int c = 1; c < dim; ++c) s = s + d1[c] * d1[c];
   return s;
+}
+
+// The first hodograph's coordinates as scalar polynomials.
+std::array<BernsteinPolynomial, kMaxDim> firstHodographCoordinates(const BezierCurve& curve) {
+  const BezierCurve first = curve.hodograph(1);
+  std::array<BernsteinPolynomial, kMaxDim> d1;
+  for (int c = 0; c < curve.dim(); ++c) d1[c] = coordinate(first, c);
+  return d1;
 }
 
 Wide norm(const WideVector& v) {
@@ -176,10 +188,8 @@ std::vector<SpeedMinimum> findSpeedMinima(const BezierCurve& curve, const Precis
   }
   std::vector<Wide> at;
   if (speedSlope(d, 0.0L) >= 0.0L) at.push_back(0.0L);
-  const BezierCurve first = curve.hodograph(1);
-  std::vector<BernsteinPolynomial> d1;
-  for (int c = 0; c < curve.dim(); ++c) d1.push_back(coordinate(first, c));
-  for (double root : speedSquared(d1).derivative().rootsInUnitInterval()) {
+  const auto d1 = firstHodographCoordinates(curve);
+  for (double root : speedSquared(d1, curve.dim()).derivative().rootsInUnitInterval()) {
     Wide t;
     if (refineSpeedMinimum(d, root, t)) at.push_back(t);
   }
@@ -192,22 +202,29 @@ std::vector<SpeedMinimum> findSpeedMinima(const BezierCurve& curve, const Precis
   return minima;
 }
 
-std::vector<SpeedMinimum> findSlowSpeedMinima(const BezierCurve& curve,
-                                              const PreciseDerivatives& d) {
+// True when no speed minimum can be slow: |P'(t)| ≥ u·P'(t) ≥ min_i u·h_i for any unit u (P' is a
+// convex combination of the h_i), here u along the chord, against kSlowSpeedRelative·H. All in
+// double; the 1 % margin covers the rounding of h_i and H (long double in PreciseDerivatives).
+bool cannotBeSlow(const BezierCurve& curve) {
   const int n = curve.degree();
-  if (n < 1) return {};
-  // |P'(t)| ≥ u·P'(t) ≥ min_i u·h_i for any unit u, as P' is a convex combination of the h_i.
+  if (n < 1) return true;
   const ControlPoints& p = curve.controlPoints();
   const Point chord = p.row(n).transpose() - p.row(0).transpose();
   const double chord_norm = chord.norm();
-  if (chord_norm > 0.0) {
-    double lowest = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < n; ++i) {
-      lowest = std::min(lowest, n * (p.row(i + 1) - p.row(i)).dot(chord.transpose()) / chord_norm);
-    }
-    // The margin covers the rounding of h_i in double against H in long double.
-    if (lowest >= 1.01 * kSlowSpeedRelative * static_cast<double>(d.speedScale())) return {};
+  if (!(chord_norm > 0.0)) return false;
+  double lowest = std::numeric_limits<double>::infinity();
+  double scale = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxDim> leg =
+        n * (p.row(i + 1) - p.row(i));
+    lowest = std::min(lowest, leg.dot(chord.transpose()) / chord_norm);
+    scale = std::max(scale, leg.norm());
   }
+  return lowest >= 1.01 * kSlowSpeedRelative * scale;
+}
+
+std::vector<SpeedMinimum> findSlowSpeedMinima(const BezierCurve& curve,
+                                              const PreciseDerivatives& d) {
   std::vector<SpeedMinimum> slow = findSpeedMinima(curve, d);
   std::erase_if(slow, [](const SpeedMinimum& m) { return !(m.relative < kSlowSpeedRelative); });
   return slow;
@@ -267,6 +284,7 @@ std::vector<SpeedMinimum> speedMinima(const BezierCurve& curve) {
 }
 
 std::vector<SpeedMinimum> slowSpeedMinima(const BezierCurve& curve) {
+  if (curve.degree() < 1 || cannotBeSlow(curve)) return {};
   return findSlowSpeedMinima(curve, PreciseDerivatives(curve.controlPoints()));
 }
 
@@ -318,8 +336,12 @@ CurveExtremum maxCurvature(const BezierCurve& curve) {
   const int n = curve.degree();
   const int dim = curve.dim();
   if (n < 2 || isStraight(curve)) return {0.0, 0.0, ""};
-  const PreciseDerivatives precise(curve.controlPoints());
-  const std::vector<SpeedMinimum> slow = findSlowSpeedMinima(curve, precise);
+  // The long double derivatives only where a slow speed minimum can be (see cannotBeSlow).
+  const bool maybe_slow = !cannotBeSlow(curve);
+  const std::optional<PreciseDerivatives> precise =
+      maybe_slow ? std::optional<PreciseDerivatives>(curve.controlPoints()) : std::nullopt;
+  const std::vector<SpeedMinimum> slow =
+      maybe_slow ? findSlowSpeedMinima(curve, *precise) : std::vector<SpeedMinimum>{};
   for (const SpeedMinimum& m : slow) {
     if (m.stop) {
       return {std::numeric_limits<double>::infinity(), static_cast<double>(m.t),
@@ -329,22 +351,22 @@ CurveExtremum maxCurvature(const BezierCurve& curve) {
 
   const BezierCurve first = curve.hodograph(1);
   const BezierCurve second = curve.hodograph(2);
-  std::vector<BernsteinPolynomial> d1;
-  std::vector<BernsteinPolynomial> d2;
+  std::array<BernsteinPolynomial, kMaxDim> d1;
+  std::array<BernsteinPolynomial, kMaxDim> d2;
   for (int c = 0; c < dim; ++c) {
-    d1.push_back(coordinate(first, c));
-    d2.push_back(coordinate(second, c));
+    d1[c] = coordinate(first, c);
+    d2[c] = coordinate(second, c);
   }
   // P'×P'' (one component in 2D, three in 3D).
-  std::vector<BernsteinPolynomial> cross;
+  std::array<BernsteinPolynomial, kMaxDim> cross;
   if (dim == 2) {
-    cross.push_back(d1[0] * d2[1] - d1[1] * d2[0]);
+    cross[0] = d1[0] * d2[1] - d1[1] * d2[0];
   } else {
-    cross.push_back(d1[1] * d2[2] - d1[2] * d2[1]);
-    cross.push_back(d1[2] * d2[0] - d1[0] * d2[2]);
-    cross.push_back(d1[0] * d2[1] - d1[1] * d2[0]);
+    cross[0] = d1[1] * d2[2] - d1[2] * d2[1];
+    cross[1] = d1[2] * d2[0] - d1[0] * d2[2];
+    cross[2] = d1[0] * d2[1] - d1[1] * d2[0];
   }
-  const BernsteinPolynomial s = speedSquared(d1);
+  const BernsteinPolynomial s = speedSquared(d1, dim);
   // Stationary points of κ (2D, N = x'y'' − y'x'') or κ² (3D, C = |P'×P''|²).
   BernsteinPolynomial numerator;
   if (dim == 2) {
@@ -355,7 +377,7 @@ CurveExtremum maxCurvature(const BezierCurve& curve) {
   }
   std::vector<Wide> candidates{0.0L, 1.0L};
   for (double t : numerator.rootsInUnitInterval()) candidates.push_back(t);
-  for (const SpeedMinimum& m : slow) addSpikeCandidates(precise, m, candidates);
+  for (const SpeedMinimum& m : slow) addSpikeCandidates(*precise, m, candidates);
 
   // Without slow points double evaluation is accurate to a few ulps (and keeps the values of
   // earlier versions bit for bit); with them every candidate is valued in long double.
@@ -365,7 +387,7 @@ CurveExtremum maxCurvature(const BezierCurve& curve) {
     const Wide kappa =
         slow.empty() ? curvatureFromDerivatives(first.evaluate(static_cast<double>(t)),
                                                 second.evaluate(static_cast<double>(t)))
-                     : curvatureFrom(precise.derivative(t, 1), precise.derivative(t, 2), dim);
+                     : curvatureFrom(precise->derivative(t, 1), precise->derivative(t, 2), dim);
     if (kappa > best_value) {
       best_value = kappa;
       best_t = t;
@@ -377,10 +399,23 @@ CurveExtremum maxCurvature(const BezierCurve& curve) {
 CurveExtremum minSpeed(const BezierCurve& curve) {
   if (curve.degree() < 1) return {0.0, 0.0, ""};
   CurveExtremum slowest{std::numeric_limits<double>::infinity(), 0.0, ""};
-  for (const SpeedMinimum& m : speedMinima(curve)) {
-    if (m.speed < slowest.value) slowest = {m.speed, static_cast<double>(m.t), ""};
+  if (curve.degree() >= 2 && cannotBeSlow(curve)) {
+    // Every speed minimum is above kSlowSpeedRelative·H: double is accurate to ~1e−13 there
+    // (evaluation error ~nεH against a speed ≥ 0.05·H), and the speed is flat at a root of S'
+    // (an error δ in t changes it by O(δ²)). So the minimum over the roots of S' in double.
+    const BezierCurve first = curve.hodograph(1);
+    std::array<BernsteinPolynomial, kMaxDim> d1;
+    for (int c = 0; c < curve.dim(); ++c) d1[c] = coordinate(first, c);
+    for (double t : speedSquared(d1, curve.dim()).derivative().rootsInUnitInterval()) {
+      const double speed = first.evaluate(t).norm();
+      if (speed < slowest.value) slowest = {speed, t, ""};
+    }
+  } else {
+    for (const SpeedMinimum& m : speedMinima(curve)) {
+      if (m.speed < slowest.value) slowest = {m.speed, static_cast<double>(m.t), ""};
+    }
   }
-  for (double t : {0.0, 1.0}) {  // in case the root isolation left the minimum out
+  for (double t : {0.0, 1.0}) {  // the ends, and in case the root isolation left one out
     const double speed = speedAt(curve, t);
     if (speed < slowest.value) slowest = {speed, t, ""};
   }

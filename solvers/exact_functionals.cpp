@@ -6,8 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
+
+#include <boost/container/small_vector.hpp>
 
 #include "solvers/bernstein_polynomial.hpp"
 #include "solvers/curve_geometry.hpp"
@@ -149,33 +152,42 @@ void chainToControlPoints(const Hodographs& h,
   }
 }
 
-// Stationary points of C = |P'×P''|² in (0, 1). |P'×P''| has a kink where C touches zero (an
-// inflection), which hides from the Gauss–Kronrod error estimate; integrating piecewise between
-// these points keeps every panel smooth.
+// Where |P'×P''| may have a kink in (0, 1), which hides from the Gauss–Kronrod error estimate:
+// integrating piecewise between these points keeps every panel smooth. 2D: the roots of
+// N = x'y'' − y'x'' (the inflections); 3D: the stationary points of C = |P'×P''|² (C touches zero
+// only at some of them).
 std::vector<double> crossStationaryPoints(const BezierCurve& curve) {
   if (curve.degree() < 3) return {};
   const BezierCurve first = curve.hodograph(1);
   const BezierCurve second = curve.hodograph(2);
   auto coordinate = [](const BezierCurve& c, int k) {
-    std::vector<double> coefficients(static_cast<size_t>(c.degree()) + 1);
+    std::array<double, kMaxPoints> coefficients;
     for (int i = 0; i <= c.degree(); ++i) coefficients[i] = c.controlPoints()(i, k);
-    return BernsteinPolynomial(std::move(coefficients));
+    return BernsteinPolynomial(
+        std::span<const double>(coefficients.data(), static_cast<size_t>(c.degree()) + 1));
   };
-  std::vector<BernsteinPolynomial> a, b;
+  std::array<BernsteinPolynomial, 3> a, b;
   for (int k = 0; k < curve.dim(); ++k) {
-    a.push_back(coordinate(first, k));
-    b.push_back(coordinate(second, k));
+    a[k] = coordinate(first, k);
+    b[k] = coordinate(second, k);
   }
-  BernsteinPolynomial c = (a[0] * b[1] - a[1] * b[0]) * (a[0] * b[1] - a[1] * b[0]);
-  if (curve.dim() == 3) {
-    const BernsteinPolynomial x = a[1] * b[2] - a[2] * b[1];
-    const BernsteinPolynomial y = a[2] * b[0] - a[0] * b[2];
-    c = c + x * x + y * y;
-  }
+  const BernsteinPolynomial z = a[0] * b[1] - a[1] * b[0];
   std::vector<double> points;
-  for (double t : c.derivative().rootsInUnitInterval()) {
-    if (t > 1e-12 && t < 1.0 - 1e-12) points.push_back(t);
+  const auto keep = [&points](const std::vector<double>& roots) {
+    for (double t : roots) {
+      if (t > 1e-12 && t < 1.0 - 1e-12) points.push_back(t);
+    }
+  };
+  if (curve.dim() == 2) {
+    // C = N², C' = 2NN': of its roots only those of N (the inflections) are kinks of
+    // |P'×P''| = |N|; at the roots of N' it is smooth, and a panel edge there buys nothing.
+    keep(z.rootsInUnitInterval());
+    return points;
   }
+  const BernsteinPolynomial x = a[1] * b[2] - a[2] * b[1];
+  const BernsteinPolynomial y = a[2] * b[0] - a[0] * b[2];
+  const BernsteinPolynomial c = z * z + x * x + y * y;
+  keep(c.derivative().rootsInUnitInterval());
   return points;
 }
 
@@ -351,6 +363,230 @@ CurveIntegral integrateOverCurve(const BezierCurve& curve, Integrand integrand,
   return total;
 }
 
+// P' and P'' as scaled Bernstein coefficients C(m, i)·q_i per coordinate, for evaluation in O(m)
+// as s^m Σ C(m,i) q_i (t/s)^i for t ≤ ½ (s = 1 − t) and t^m Σ C(m,i) q_i (s/t)^(m−i) above: the
+// same rounding bound as de Casteljau (relative to Σ |q_i| B_i(t)), a fraction of the work.
+struct ScaledHodographs {
+  int m1 = -1;  // degree of P' (−1: none)
+  int m2 = -1;  // degree of P'' (−1: none)
+  int dim = 2;
+  std::array<std::array<double, kMaxPoints>, 3> first{};
+  std::array<std::array<double, kMaxPoints>, 3> second{};
+
+  explicit ScaledHodographs(const Hodographs& h) : dim(h.dim) {
+    m1 = h.degree - 1;
+    m2 = h.degree - 2;
+    for (int c = 0; c < dim; ++c) {
+      for (int i = 0; i <= m1; ++i) first[c][i] = kBinomial.value[m1][i] * h.first[i][c];
+      for (int i = 0; i <= m2; ++i) second[c][i] = kBinomial.value[m2][i] * h.second[i][c];
+    }
+  }
+};
+
+// Which of the three functionals an integration computes (bit k: functional k, in the order of
+// allIntegrands).
+enum FunctionalMask : unsigned { kLengthBit = 1u, kBendingBit = 2u, kTurningBit = 4u };
+
+struct TriplePanel {
+  double a = 0.0;
+  double b = 0.0;
+  std::array<double, 3> value{};
+  std::array<double, 3> error{};
+};
+
+// One 7–15 panel of the three integrands |P'|, κ²|P'| = |P'×P''|²/|P'|⁵ and κ|P'| = |P'×P''|/|P'|²
+// (0 where P'×P'' = 0). The 15 nodes are evaluated together, loop by loop over the nodes (which
+// the compiler vectorizes): P' and P'' from ScaledHodographs, the nodes up to ½ by Horner in t/s
+// from the top coefficient, the others in s/t from the bottom one.
+template <bool kSecond>
+TriplePanel kronrodTriple(const ScaledHodographs& h, double a, double b) {
+  constexpr int kNodes = 15;
+  const GaussKronrod15& rule = gaussKronrod15();
+  const double center = 0.5 * (a + b);
+  const double half = 0.5 * (b - a);
+  double t[kNodes], r[kNodes], power1[kNodes], power2[kNodes];
+  int split = 0;  // nodes [0, split) are ≤ ½ (the nodes ascend)
+  for (int j = 0; j < kNodes; ++j) {
+    t[j] = center + half * rule.nodes[j];
+    if (t[j] <= 0.5) split = j + 1;
+  }
+  double base[kNodes];
+  for (int j = 0; j < split; ++j) {
+    base[j] = 1.0 - t[j];
+    r[j] = t[j] / base[j];
+  }
+  for (int j = split; j < kNodes; ++j) {
+    base[j] = t[j];
+    r[j] = (1.0 - t[j]) / t[j];
+  }
+  for (int j = 0; j < kNodes; ++j) power2[j] = 1.0;
+  for (int i = 0; i < h.m2; ++i) {
+    for (int j = 0; j < kNodes; ++j) power2[j] *= base[j];
+  }
+  for (int j = 0; j < kNodes; ++j) power1[j] = h.m2 >= 0 ? power2[j] * base[j] : 1.0;
+  // Horner over the nodes: sum_j ← sum_j·r_j + q_i, with q from the top for the low nodes and
+  // from the bottom for the others.
+  using NodeValues = std::array<double, kNodes>;
+  const auto horner = [&](const std::array<double, kMaxPoints>& q, int m) {
+    NodeValues out;
+    for (int j = 0; j < split; ++j) out[j] = q[m];
+    for (int j = split; j < kNodes; ++j) out[j] = q[0];
+    for (int i = 1; i <= m; ++i) {
+      const double top = q[m - i];
+      const double bottom = q[i];
+      for (int j = 0; j < split; ++j) out[j] = out[j] * r[j] + top;
+      for (int j = split; j < kNodes; ++j) out[j] = out[j] * r[j] + bottom;
+    }
+    return out;
+  };
+  NodeValues d1[3], d2[3];
+  for (int c = 0; c < 3; ++c) {
+    d1[c].fill(0.0);
+    d2[c].fill(0.0);
+  }
+  if (h.m1 >= 0) {
+    for (int c = 0; c < h.dim; ++c) {
+      d1[c] = horner(h.first[c], h.m1);
+      for (int j = 0; j < kNodes; ++j) d1[c][j] *= power1[j];
+      if (kSecond && h.m2 >= 0) {
+        d2[c] = horner(h.second[c], h.m2);
+        for (int j = 0; j < kNodes; ++j) d2[c][j] *= power2[j];
+      }
+    }
+  }
+  // The integrands of allIntegrands, node by node in the same arithmetic, as loops over the nodes.
+  double speed_squared[kNodes], cross[kNodes], f[3][kNodes];
+  for (int j = 0; j < kNodes; ++j) {
+    speed_squared[j] = d1[0][j] * d1[0][j] + d1[1][j] * d1[1][j];
+    const double z = d1[0][j] * d2[1][j] - d1[1][j] * d2[0][j];
+    cross[j] = z * z;
+  }
+  if (h.dim == 3) {
+    for (int j = 0; j < kNodes; ++j) {
+      speed_squared[j] += d1[2][j] * d1[2][j];
+      const double x = d1[1][j] * d2[2][j] - d1[2][j] * d2[1][j];
+      const double y = d1[2][j] * d2[0][j] - d1[0][j] * d2[2][j];
+      cross[j] = x * x + y * y + cross[j];
+    }
+  }
+  for (int j = 0; j < kNodes; ++j) {
+    const double speed = std::sqrt(speed_squared[j]);
+    f[0][j] = speed;
+    // P'×P'' = 0 exactly where P' = 0: dividing by 1 there gives the integrands' 0 without a
+    // branch (so the loop vectorizes); elsewhere 0/positive is 0 as well.
+    const double safe_squared = speed_squared[j] > 0.0 ? speed_squared[j] : 1.0;
+    const double safe = speed_squared[j] > 0.0 ? speed : 1.0;
+    f[1][j] = cross[j] / (safe_squared * safe_squared * safe);
+    f[2][j] = std::sqrt(cross[j]) / safe_squared;
+  }
+  // Σ_j w_j f_k(t_j) for the Kronrod and the Gauss weights, the three functionals side by side.
+  double kronrod[3] = {0.0, 0.0, 0.0}, gauss[3] = {0.0, 0.0, 0.0};
+  for (int j = 0; j < kNodes; ++j) {
+    for (int k = 0; k < 3; ++k) {
+      kronrod[k] += rule.kronrod[j] * f[k][j];
+      gauss[k] += rule.gauss[j] * f[k][j];
+    }
+  }
+  TriplePanel panel{a, b, {}, {}};
+  for (int k = 0; k < 3; ++k) {
+    panel.value[k] = half * kronrod[k];
+    panel.error[k] = std::abs(half * (kronrod[k] - gauss[k]));
+  }
+  return panel;
+}
+
+// Relative tolerance of the adaptive integrals, on the summed |G7 − K15| estimates.
+constexpr double kAdaptiveRelativeTolerance = 1e-13;
+constexpr int kMaxPanels = 400;
+// Initial panels per unit of t, n + 2 for degree n: the integrands of a degree-n curve need
+// about that many 7–15 panels at 1e−13 in any case (measured: 15 on [0, 1] at degree 6), and
+// bisecting down to them from one panel evaluates every parent in vain.
+double initialPanelsPerUnit(int degree) {
+  return degree + 2.0;
+}
+
+// The functionals of `mask` over [0, 1] for a curve without slow points (plain double
+// evaluation is accurate there), adaptive Gauss–Kronrod 7–15 from one evaluation of P' and P''
+// per node for all of them: the panels start as the pieces between `breaks`, cut into at most
+// 1/initialPanelsPerUnit, and the panel with the largest error relative to its functional's
+// tolerance is bisected until every functional's summed estimate is within
+// kAdaptiveRelativeTolerance of its value (or kMaxPanels, or a panel too narrow to halve).
+std::array<CurveIntegral, 3> integrateFunctionals(const BezierCurve& curve,
+                                                  const std::vector<double>& breaks,
+                                                  unsigned mask) {
+  std::array<CurveIntegral, 3> result{};
+  const Hodographs h(curve.controlPoints());
+  if (h.degree < 1) return result;
+  const ScaledHodographs scaled(h);
+  const bool second = (mask & (kBendingBit | kTurningBit)) != 0;
+  const auto panel = [&](double a, double b) {
+    return second ? kronrodTriple<true>(scaled, a, b) : kronrodTriple<false>(scaled, a, b);
+  };
+  boost::container::small_vector<TriplePanel, 64> panels;
+  double lo = 0.0;
+  for (size_t piece = 0; piece <= breaks.size(); ++piece) {
+    const double hi = piece < breaks.size() ? breaks[piece] : 1.0;
+    if (hi > lo) {
+      const int count =
+          std::max(1, static_cast<int>(std::ceil((hi - lo) * initialPanelsPerUnit(h.degree))));
+      for (int j = 0; j < count; ++j) {
+        const double a = j == 0 ? lo : lo + (hi - lo) * j / count;
+        const double b = j + 1 == count ? hi : lo + (hi - lo) * (j + 1) / count;
+        panels.push_back(panel(a, b));
+      }
+    }
+    lo = std::max(lo, hi);
+  }
+  int evaluations = 15 * static_cast<int>(panels.size());
+  std::array<double, 3> value{}, error{};
+  while (true) {
+    value = {0.0, 0.0, 0.0};
+    error = {0.0, 0.0, 0.0};
+    for (const TriplePanel& p : panels) {
+      for (int k = 0; k < 3; ++k) {
+        value[k] += p.value[k];
+        error[k] += p.error[k];
+      }
+    }
+    std::array<double, 3> tolerance{};
+    bool done = true;
+    bool finite = true;
+    for (int k = 0; k < 3; ++k) {
+      if (!(mask & (1u << k))) continue;
+      tolerance[k] = kAdaptiveRelativeTolerance * std::abs(value[k]);
+      if (!std::isfinite(value[k])) finite = false;
+      if (error[k] > tolerance[k]) done = false;
+    }
+    if (done || !finite || static_cast<int>(panels.size()) >= kMaxPanels) break;
+    size_t worst = 0;
+    double worst_score = -1.0;
+    for (size_t i = 0; i < panels.size(); ++i) {
+      double score = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        if (!(mask & (1u << k)) || panels[i].error[k] == 0.0) continue;
+        score = std::max(score, tolerance[k] > 0.0 ? panels[i].error[k] / tolerance[k]
+                                                   : std::numeric_limits<double>::infinity());
+      }
+      if (score > worst_score) {
+        worst_score = score;
+        worst = i;
+      }
+    }
+    const TriplePanel split = panels[worst];
+    const double middle = 0.5 * (split.a + split.b);
+    if (!(middle > split.a && middle < split.b)) break;  // cannot be halved any more
+    panels[worst] = panel(split.a, middle);
+    panels.push_back(panel(middle, split.b));
+    evaluations += 30;
+  }
+  for (int k = 0; k < 3; ++k) {
+    result[k].value = value[k];
+    result[k].error_estimate = error[k];
+    result[k].evaluations = evaluations;
+  }
+  return result;
+}
+
 // Marks an imprecise result: an unresolved near-cusp, or the quadrature's subdivision limit.
 void markAccuracy(CurveIntegral& result, std::string near_cusp) {
   if (!near_cusp.empty()) {
@@ -367,15 +603,18 @@ void markAccuracy(CurveIntegral& result, std::string near_cusp) {
 }  // namespace
 
 CurveIntegral arcLength(const BezierCurve& curve) {
-  CurveIntegral result =
-      integrateOverCurve<false>(curve, SpeedIntegrand{}, {}, slowSpeedMinima(curve));
+  const std::vector<SpeedMinimum> slow = slowSpeedMinima(curve);
+  CurveIntegral result = slow.empty()
+                             ? integrateFunctionals(curve, {}, kLengthBit)[0]
+                             : integrateOverCurve<false>(curve, SpeedIntegrand{}, {}, slow);
   markAccuracy(result, "");
   return result;
 }
 
-CurveIntegral bendingEnergy(const BezierCurve& curve) {
-  if (curve.degree() < 2 || isStraight(curve)) return CurveIntegral{};
-  const std::vector<SpeedMinimum> slow = slowSpeedMinima(curve);
+namespace {
+
+// ∫κ² ds of a curve with slow speed minima (found by the caller).
+CurveIntegral bendingEnergyWith(const BezierCurve& curve, const std::vector<SpeedMinimum>& slow) {
   for (const SpeedMinimum& m : slow) {
     // κ ~ 1/|t − t0| at a cusp or stop, so κ²|P'| ~ 1/|t − t0|: the integral diverges.
     if (m.stop) {
@@ -387,15 +626,65 @@ CurveIntegral bendingEnergy(const BezierCurve& curve) {
   return result;
 }
 
-CurveIntegral totalCurvature(const BezierCurve& curve) {
-  if (curve.degree() < 2 || isStraight(curve)) return CurveIntegral{};
-  std::vector<SpeedMinimum> slow = slowSpeedMinima(curve);
+// ∫|κ| ds of a curve with slow speed minima (a copy: its stops are filtered here).
+CurveIntegral totalCurvatureWith(const BezierCurve& curve, std::vector<SpeedMinimum> slow) {
   CurveIntegral result =
       integrateOverCurve<true>(curve, TurningIntegrand{}, crossStationaryPoints(curve), slow);
   // The integrand stays bounded at a cusp (a stop where κ is unbounded, P''×P''' ≠ 0).
   std::erase_if(slow, [](const SpeedMinimum& m) { return m.stop && m.curvature_unbounded; });
   markAccuracy(result, nearCuspInaccuracy(slow));
   return result;
+}
+
+}  // namespace
+
+CurveIntegral bendingEnergy(const BezierCurve& curve) {
+  if (curve.degree() < 2 || isStraight(curve)) return CurveIntegral{};
+  const std::vector<SpeedMinimum> slow = slowSpeedMinima(curve);
+  if (!slow.empty()) return bendingEnergyWith(curve, slow);
+  CurveIntegral result = integrateFunctionals(curve, {}, kBendingBit)[1];
+  markAccuracy(result, "");
+  return result;
+}
+
+CurveIntegral totalCurvature(const BezierCurve& curve) {
+  if (curve.degree() < 2 || isStraight(curve)) return CurveIntegral{};
+  const std::vector<SpeedMinimum> slow = slowSpeedMinima(curve);
+  if (!slow.empty()) return totalCurvatureWith(curve, slow);
+  CurveIntegral result = integrateFunctionals(curve, crossStationaryPoints(curve), kTurningBit)[2];
+  markAccuracy(result, "");
+  return result;
+}
+
+CurveFunctionals curveFunctionals(const BezierCurve& curve) {
+  CurveFunctionals out;
+  const std::vector<SpeedMinimum> slow = slowSpeedMinima(curve);
+  const bool straight = curve.degree() < 2 || isStraight(curve);
+  if (!slow.empty()) {
+    out.length = integrateOverCurve<false>(curve, SpeedIntegrand{}, {}, slow);
+    markAccuracy(out.length, "");
+    if (!straight) {
+      out.bending_energy = bendingEnergyWith(curve, slow);
+      out.total_curvature = totalCurvatureWith(curve, slow);
+    }
+    return out;
+  }
+  if (straight) {
+    out.length = integrateFunctionals(curve, {}, kLengthBit)[0];
+    markAccuracy(out.length, "");
+    return out;
+  }
+  // One pass for all three, split at the stationary points of |P'×P''| that ∫|κ| ds needs (the
+  // other two integrands are smooth there: extra panel edges cost them nothing in accuracy).
+  const std::array<CurveIntegral, 3> all = integrateFunctionals(
+      curve, crossStationaryPoints(curve), kLengthBit | kBendingBit | kTurningBit);
+  out.length = all[0];
+  out.bending_energy = all[1];
+  out.total_curvature = all[2];
+  markAccuracy(out.length, "");
+  markAccuracy(out.bending_energy, "");
+  markAccuracy(out.total_curvature, "");
+  return out;
 }
 
 // The fixed-rule functionals regularize the speed as √(|P'|² + ε²), ε = kSpeedFloorRelative ×

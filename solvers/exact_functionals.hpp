@@ -37,6 +37,17 @@ CurveIntegral arcLength(const BezierCurve& curve);
 CurveIntegral bendingEnergy(const BezierCurve& curve);
 CurveIntegral totalCurvature(const BezierCurve& curve);
 
+/// The three above of one curve, as the harness measures them: the same definitions, rules and
+/// tolerances, but the slow speed minima found once and, for a curve without them, one adaptive
+/// pass whose every node evaluates P' and P'' once for all three integrands (each functional's
+/// error estimate within 1e−13 of its value; the panels split where ∫|κ| ds needs it).
+struct CurveFunctionals {
+  CurveIntegral length;
+  CurveIntegral bending_energy;
+  CurveIntegral total_curvature;
+};
+CurveFunctionals curveFunctionals(const BezierCurve& curve);
+
 /// Speed floor of the fixed-rule functionals, relative to the control-polygon length: they use
 /// √(|P'|² + floor²) for |P'|, smooth and finite (values and gradients) as |P'| → 0, and a
 /// relative change of ~floor²/|P'|² (≈ 1e−18) elsewhere. A curve collapsed to one point gives 0.

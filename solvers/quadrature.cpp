@@ -108,6 +108,24 @@ Piece kronrod15(const std::function<double(double)>& f, double a, double b) {
 
 }  // namespace
 
+const GaussKronrod15& gaussKronrod15() {
+  static const GaussKronrod15 rule = [] {
+    GaussKronrod15 r{};
+    for (int i = 0; i < 7; ++i) {  // kKronrodNodes descend from the largest abscissa
+      r.nodes[i] = -kKronrodNodes[i];
+      r.nodes[14 - i] = kKronrodNodes[i];
+      r.kronrod[i] = r.kronrod[14 - i] = kKronrodWeights[i];
+      const double gauss = i % 2 == 1 ? kGaussWeights[i / 2] : 0.0;
+      r.gauss[i] = r.gauss[14 - i] = gauss;
+    }
+    r.nodes[7] = 0.0;
+    r.kronrod[7] = kKronrodWeights[7];
+    r.gauss[7] = kGaussWeights[3];
+    return r;
+  }();
+  return rule;
+}
+
 const QuadratureRule& gaussLegendreRule(int points, int intervals) {
   // Rules live for the whole program, so the returned references stay valid.
   static std::mutex mutex;

@@ -23,11 +23,20 @@ struct QuadratureEstimate {
   int evaluations = 0;
 };
 
+/// The Gauss–Kronrod 7–15 pair on [−1, 1] that integrateAdaptive uses: the 15 Kronrod nodes in
+/// ascending order with their Kronrod weights, and the Gauss weights of the same nodes (0 at the
+/// 8 nodes that are not Gauss nodes). For integrators of several functions at once.
+struct GaussKronrod15 {
+  double nodes[15];
+  double kronrod[15];
+  double gauss[15];
+};
+const GaussKronrod15& gaussKronrod15();
+
 /// ∫a^b f, adaptive Gauss–Kronrod 7–15, bisecting the worst subinterval until the estimated error
 /// ≤ max(absolute_tolerance, relative_tolerance·|value|) or max_subintervals is reached.
 QuadratureEstimate integrateAdaptive(const std::function<double(double)>& f, double a, double b,
                                      double relative_tolerance = 1e-14,
-                                     double absolute_tolerance = 0.0,
-                                     int max_subintervals = 400);
+                                     double absolute_tolerance = 0.0, int max_subintervals = 400);
 
 }  // namespace smoothbench

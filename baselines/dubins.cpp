@@ -58,6 +58,22 @@ std::string text(double value) {
   return formatNumber(value);
 }
 
+// Appends text(value) to `out` without a temporary string (the same characters: shortest
+// round-trip form, "nan", "inf", "-inf").
+void appendNumber(std::string& out, double value) {
+  if (!std::isfinite(value)) {
+    out += text(value);
+    return;
+  }
+  char buffer[32];
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  if (error == std::errc()) {
+    out.append(buffer, end);
+  } else {
+    out += text(value);
+  }
+}
+
 // Numbers in messages: six significant digits.
 std::string shortText(double value) {
   char buffer[32];
@@ -110,7 +126,8 @@ struct PieceList {
   const Piece& operator[](int i) const { return pieces[static_cast<std::size_t>(i)]; }
 };
 
-void addWord(PieceList& list, const DubinsPath2D& planar) {
+template <class Planar>  // DubinsPath2D or DubinsShortest
+void addWord(PieceList& list, const Planar& planar) {
   for (int i = 0; i < 3; ++i) {
     list.add({dubinsPieceTurn(planar.word, i), planar.radius,
               planar.normalized[static_cast<std::size_t>(i)]});
@@ -269,8 +286,8 @@ class DubinsSolver final : public Solver {
   static Result solvePlanar(const Problem& problem, double radius) {
     const Point& p0 = problem.start.position;
     const Point& p1 = problem.goal.position;
-    const DubinsPath2D planar =
-        shortestDubinsPath({p0(0), p0(1), problem.start.yaw_deg * kDegToRad},
+    const DubinsShortest planar =
+        shortestDubinsWord({p0(0), p0(1), problem.start.yaw_deg * kDegToRad},
                            {p1(0), p1(1), problem.goal.yaw_deg * kDegToRad}, radius);
     if (!std::isfinite(planar.length)) {
       return Result::failure(SolveStatus::kNumericalFailure,
@@ -285,9 +302,13 @@ class DubinsSolver final : public Solver {
     result.summary.objective = planar.length;  // a closed form: no iterations
     result.summary.path_kind = PathKind::kAnswer;
     result.diagnostics.set("word", std::string(dubinsWordName(planar.word)));
-    result.diagnostics.set("segment_lengths", text(planar.pieceLength(0)) + "," +
-                                                  text(planar.pieceLength(1)) + "," +
-                                                  text(planar.pieceLength(2)));
+    std::string lengths;
+    lengths.reserve(3 * 25);
+    for (int i = 0; i < 3; ++i) {
+      if (i > 0) lengths += ',';
+      appendNumber(lengths, planar.pieceLength(i));
+    }
+    result.diagnostics.set("segment_lengths", std::move(lengths));
     result.diagnostics.set("length", planar.length);
     result.diagnostics.set("horizontal_length", planar.length);
     return result;
@@ -405,6 +426,7 @@ class DubinsSolver final : public Solver {
 
     Path path;
     path.dim = problem.dim;
+    path.segments.reserve(static_cast<std::size_t>(pieces.count));  // one allocation
 
     // Pieces before the join, forward from the start pose; `forward` is where the join begins.
     PathPose forward = start;

@@ -59,10 +59,29 @@ struct DubinsPath2D {
   double pieceLength(int i) const { return radius * normalized[static_cast<std::size_t>(i)]; }
 };
 
+/// The shortest word alone (what a solver needs).
+struct DubinsShortest {
+  double radius = 0.0;                 // ρ, metres
+  DubinsWord word = DubinsWord::kLSL;  // the shortest word
+  std::array<double, 3> normalized{};  // its piece lengths / ρ
+  double length = 0.0;                 // its length, metres (+∞ only for bad input)
+
+  /// Piece i's length in metres.
+  double pieceLength(int i) const { return radius * normalized[static_cast<std::size_t>(i)]; }
+};
+
 /// The six candidates and the shortest. Requires radius finite and > 0 and finite poses (the
 /// caller checks; with bad input the result holds NaN or +∞ lengths, it never crashes). At least
 /// one of LSL/RSR/LSR/RSL is always feasible, so a valid input always has a finite answer.
 /// Coincident poses give the zero-length LSL.
 DubinsPath2D shortestDubinsPath(const PlanarPose& start, const PlanarPose& goal, double radius);
+
+/// The shortest word of shortestDubinsPath, bit for bit the same word, pieces and length (ties
+/// included), without the words that cannot win: every word gets a cheap lower bound of its length
+/// (no atan2 or acos; see dubins_geometry.cpp), the words are solved in ascending order of bound,
+/// and the search stops at the first bound above the best length found (in the spirit of the set
+/// classification of Shkel & Lumelsky 2001, by bounds instead of a table of regions). Usually one
+/// or two words are solved instead of six.
+DubinsShortest shortestDubinsWord(const PlanarPose& start, const PlanarPose& goal, double radius);
 
 }  // namespace smoothbench

@@ -515,5 +515,102 @@ TEST(DubinsAirplane, LevelFlightIsThePlanarPathIn3D) {
   }
 }
 
+// The solver's word search (bounds, words solved in ascending order of bound, early stop) must
+// choose exactly what the six-word comparison chooses: same word, pieces and length, bit for
+// bit, ties included. Random pairs, a share of them close together (CCC words), and the
+// degenerate families where the bounds are tight or words tie: coincident positions, equal or
+// opposite headings, goals on a start circle or straight ahead, circles tangent (d = 2, 4).
+TEST(DubinsGeometry, ShortestWordIsTheSixWordChoiceBitForBit) {
+  std::mt19937_64 rng(24);
+  std::uniform_real_distribution<double> coordinate(-10.0, 10.0);
+  std::uniform_real_distribution<double> heading(-kPi, kPi);
+  std::uniform_real_distribution<double> log_radius(std::log(0.05), std::log(20.0));
+  std::uniform_int_distribution<int> family(0, 9);
+  const double quarter[] = {0.0, kPi / 2, kPi, -kPi / 2, 2 * kPi, -kPi};
+  int checked = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    PlanarPose a{coordinate(rng), coordinate(rng), heading(rng)};
+    PlanarPose b{coordinate(rng), coordinate(rng), heading(rng)};
+    double radius = std::exp(log_radius(rng));
+    switch (family(rng)) {
+      case 0:  // close together
+        b.x = a.x + 0.1 * (b.x - a.x);
+        b.y = a.y + 0.1 * (b.y - a.y);
+        break;
+      case 1:  // coincident positions
+        b.x = a.x;
+        b.y = a.y;
+        break;
+      case 2:  // equal or opposite headings, axis-aligned
+        a.heading = quarter[trial % 6];
+        b.heading = quarter[(trial / 6) % 6];
+        b.x = std::round(b.x);
+        b.y = std::round(a.y);
+        a.x = std::round(a.x);
+        radius = 1.0;
+        break;
+      case 3: {  // the goal at distance 2ρ or 4ρ (tangent circles)
+        const double angle = heading(rng);
+        const double d = (trial % 2 == 0 ? 2.0 : 4.0) * radius;
+        b.x = a.x + d * std::cos(angle);
+        b.y = a.y + d * std::sin(angle);
+        break;
+      }
+      case 4:  // straight ahead
+        b.heading = a.heading;
+        b.x = a.x + 3.0 * radius * std::cos(a.heading);
+        b.y = a.y + 3.0 * radius * std::sin(a.heading);
+        break;
+      default:
+        break;
+    }
+    const DubinsPath2D full = shortestDubinsPath(a, b, radius);
+    const DubinsShortest fast = shortestDubinsWord(a, b, radius);
+    ASSERT_EQ(fast.word, full.word) << "trial " << trial;
+    ASSERT_EQ(fast.length, full.length) << "trial " << trial;
+    for (int i = 0; i < 3; ++i) {
+      ASSERT_EQ(fast.normalized[static_cast<std::size_t>(i)],
+                full.normalized[static_cast<std::size_t>(i)])
+          << "trial " << trial;
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 200000);
+}
+
+// Our lengths equal OMPL's DubinsStateSpace::dubins (ρ·(t + p + q) of its shortest word) to 1e−12
+// relative on random pairs (ties between words may give different words: the lengths agree).
+TEST(DubinsGeometry, LengthsEqualOmplTo1e12) {
+  std::mt19937_64 rng(1014);
+  std::uniform_real_distribution<double> coordinate(-10.0, 10.0);
+  std::uniform_real_distribution<double> heading(-kPi, kPi);
+  std::uniform_real_distribution<double> log_radius(std::log(0.2), std::log(5.0));
+  ompl::base::DubinsStateSpace space(1.0);
+  ompl::base::State* sa = space.allocState();
+  ompl::base::State* sb = space.allocState();
+  double worst = 0.0;
+  for (int trial = 0; trial < 100000; ++trial) {
+    const PlanarPose a{coordinate(rng), coordinate(rng), heading(rng)};
+    const double spread = trial % 4 == 0 ? 0.2 : 1.0;
+    const PlanarPose b{a.x + spread * coordinate(rng), a.y + spread * coordinate(rng),
+                       heading(rng)};
+    const double radius = std::exp(log_radius(rng));
+    // OMPL normalizes by its ρ; scale the poses instead of building a space per radius.
+    sa->as<ompl::base::SE2StateSpace::StateType>()->setXY(a.x / radius, a.y / radius);
+    sa->as<ompl::base::SE2StateSpace::StateType>()->setYaw(a.heading);
+    sb->as<ompl::base::SE2StateSpace::StateType>()->setXY(b.x / radius, b.y / radius);
+    sb->as<ompl::base::SE2StateSpace::StateType>()->setYaw(b.heading);
+    const double ompl_length = radius * space.dubins(sa, sb).length();
+    const double ours = shortestDubinsWord(a, b, radius).length;
+    const double relative = std::abs(ours - ompl_length) / std::max(radius, ompl_length);
+    worst = std::max(worst, relative);
+    ASSERT_LE(relative, 1e-12) << "trial " << trial << ": ours " << ours << ", OMPL "
+                               << ompl_length;
+  }
+  space.freeState(sa);
+  space.freeState(sb);
+  RecordProperty("worst_relative_difference", std::to_string(worst));
+}
+
 }  // namespace
 }  // namespace smoothbench

@@ -52,8 +52,10 @@ Derivatives segmentDerivatives(const Segment& segment, double s) {
 
 // κ·N = (P'' − (P''·T)T) / |P'|²: its length is κ, its direction the principal normal, so a
 // change of turning direction at equal |κ| is a jump too. Zero where the speed vanishes. `scale`
-// is |P''| / |P'|², what κ would be with P'' normal to P' (0 where the speed vanishes): the size
-// the rounding of κ·N is relative to (~1e−16 of it).
+// is K = |P''| / |P'|², what κ would be with P'' normal to P' (0 where the speed vanishes), with
+// |P''| taken at least n(n−1)·max_i |p_{i+1} − p_i| on a Bézier curve (its control polygon's scale
+// of second derivative: a P'' that vanishes at the join, as at a zero-curvature end, is rounding
+// noise of that size): the size the rounding of κ·N is relative to.
 struct JoinCurvature {
   Point vector;
   double scale = 0.0;
@@ -63,8 +65,16 @@ JoinCurvature curvatureVector(const Segment& segment, double s) {
   const Derivatives d = segmentDerivatives(segment, s);
   const double speed_squared = d.first.squaredNorm();
   if (speed_squared == 0.0) return {Point::Zero(d.first.size()), 0.0};
+  double second = d.second.norm();
+  if (const auto* b = std::get_if<BezierSegment>(&segment)) {
+    const ControlPoints& p = b->curve.controlPoints();
+    const int n = b->curve.degree();
+    double leg = 0.0;
+    for (int i = 0; i < n; ++i) leg = std::max(leg, (p.row(i + 1) - p.row(i)).norm());
+    second = std::max(second, n * (n - 1) * leg);
+  }
   const Point normal_part = d.second - (d.second.dot(d.first) / speed_squared) * d.first;
-  return {normal_part / speed_squared, d.second.norm() / speed_squared};
+  return {normal_part / speed_squared, second / speed_squared};
 }
 
 // Direction of motion at an end, from the first non-vanishing derivative (a Bézier curve with

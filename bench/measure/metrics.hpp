@@ -20,11 +20,13 @@
 //  curvature_jumps   number of joins where |Δ(κN)| = |κ_left·N_left − κ_right·N_right| exceeds
 //                    kCurvatureJumpTolerance·max(κ_left, κ_right, kCurvatureJumpFloorRelative·K)
 //                    (a G2 break), K = max over the two sides of |P''|/|P'|² (what κ would be
-//                    with P'' normal to P'; arcs: K = κ, lines: 0). So the threshold is relative
-//                    to κ however small κ is (a 100 % jump of 5e−7 1/m counts), down to a floor
-//                    of 1e−3 of the pieces' own second-derivative scale, far above the rounding of
-//                    κN (~1e−16·K), which keeps near-straight joins (κ ≈ 0, P'' along P') from
-//                    counting noise; no floor in metres. max_curvature_jump is the largest
+//                    with P'' normal to P'; arcs: K = κ, lines: 0), where a Bézier side's |P''|
+//                    counts as at least n(n−1)·max_i |p_{i+1} − p_i| (its control polygon's scale;
+//                    a zero-curvature end has P'' = 0 up to rounding of that size). So the
+//                    threshold is relative to κ however small κ is (a 100 % jump of 5e−7 1/m
+//                    counts), down to a floor of 1e−3 of the pieces' own second-derivative scale,
+//                    far above the rounding of κN (~1e−16·K), which keeps near-straight joins
+//                    (κ ≈ 0, P'' along P' or vanishing) from counting noise; no floor in metres. max_curvature_jump is the largest
 //                    |Δ(κN)|. κN is the curvature vector (N the principal normal), so a reversal
 //                    of the turning direction at equal |κ| (an S-join) counts as well.
 //                    Joins are between pieces of non-zero length (see zero-length pieces below).

@@ -1,7 +1,9 @@
 // Microbenchmarks of the composite chain through waypoints (issue 8), 2D, degree 8, w1 = 0.2,
 // w2 = 0.8, on a zig-zag path whose every third waypoint has a given heading (the rest free):
 //  - BM_ChainJointSolve: the joint solve with the parametrization built once: assemble the banded
-//    normal equations, banded Cholesky, solve, apply z ↦ control points of every segment.
+//    normal equations, banded Cholesky, solve, apply z ↦ control points of every segment; 10 to
+//    10⁶ segments, items = segments (so items_per_second is segments per second), counter
+//    bytes_per_segment = peak heap of one solve (heap_peak.hpp) / segments.
 //  - BM_ChainBuild: ChainParametrization::build from the problem (validation included).
 //  - BM_ChainJointBuildAndSolve: both, i.e. from the problem to control points.
 //  - BM_ChainCompositeSolver: Solver::solve of "composite" end to end (Result with one path
@@ -17,6 +19,7 @@
 #include <cmath>
 #include <vector>
 
+#include "heap_peak.hpp"
 #include "solvers/bezier_chain.hpp"
 #include "solvers/chain_composite.hpp"
 #include "solvers/composite_solver.hpp"
@@ -70,6 +73,9 @@ void BM_ChainJointSolve(benchmark::State& state) {
   }
   CompositeWeights weights = benchmarkWeights();
   std::vector<ControlPoints> segments;
+  // One solve before timing, so that `segments` has its storage (at 10⁶ segments its first touch,
+  // 520 MB, would otherwise be timed in the one iteration Google Benchmark runs).
+  if (auto z = solveChainJoint(*chain, weights, nullptr)) chain->apply(*z, segments);
   for (auto _ : state) {
     benchmark::DoNotOptimize(weights);
     auto z = solveChainJoint(*chain, weights, nullptr);
@@ -81,7 +87,21 @@ void BM_ChainJointSolve(benchmark::State& state) {
     benchmark::DoNotOptimize(segments.data());
     benchmark::ClobberMemory();
   }
+  const double segment_count = static_cast<double>(state.range(0));
+  state.SetItemsProcessed(state.iterations() * state.range(0));  // items = segments
   state.counters["free_points"] = chain->freePointCount();
+  // Peak heap of one more solve, into fresh storage: the normal equations, their factor, z and
+  // the control points of every segment (std::vector<ControlPoints>, 520 bytes each, what the
+  // composite solver returns), per segment.
+  std::size_t peak = 0;
+  {
+    const HeapPeak measuring;
+    std::vector<ControlPoints> fresh;
+    auto z = solveChainJoint(*chain, weights, nullptr);
+    if (z) chain->apply(*z, fresh);
+    peak = measuring.bytes();
+  }
+  state.counters["bytes_per_segment"] = static_cast<double>(peak) / segment_count;
 }
 
 void BM_ChainBuild(benchmark::State& state) {
@@ -179,7 +199,13 @@ void segmentCounts(benchmark::internal::Benchmark* benchmark) {
   for (int segments : {10, 20, 100, 1000}) benchmark->Arg(segments);
 }
 
-BENCHMARK(BM_ChainJointSolve)->Apply(segmentCounts);
+// The joint solve also at 10⁴ … 10⁶ segments (issue 24: linear cost and memory to a million).
+void jointSegmentCounts(benchmark::internal::Benchmark* benchmark) {
+  benchmark->ArgName("segments");
+  for (int segments : {10, 20, 100, 1000, 10000, 100000, 1000000}) benchmark->Arg(segments);
+}
+
+BENCHMARK(BM_ChainJointSolve)->Apply(jointSegmentCounts);
 BENCHMARK(BM_ChainBuild)->Apply(segmentCounts);
 BENCHMARK(BM_ChainJointBuildAndSolve)->Apply(segmentCounts);
 BENCHMARK(BM_ChainCompositeSolver)->Apply(segmentCounts);

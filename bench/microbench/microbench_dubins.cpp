@@ -1,4 +1,5 @@
-// Microbenchmarks of the dubins baseline (target ≤ 2 µs per query), through Solver::solve exactly
+// Microbenchmarks of the dubins baseline (issue 24: ≤ 0.5× OMPL's BM_OmplDubinsRandom2D in the same
+// run), through Solver::solve exactly
 // as the runner calls it (parameters resolved once, outside the loop), which includes building the
 // path (arcs and lines) and the diagnostics: on 256 random planar pose pairs taken in turn, on
 // ex-basic-2d-deg6 and on ex-basic-3d-deg7 (Dubins airplane, end_pitch=path since its end pitches
@@ -9,6 +10,7 @@
 // Problems are built in code with the scenario files' values.
 // Run: smoothbench_microbench --benchmark_filter=Dubins
 #include <benchmark/benchmark.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
 
 #include <cmath>
 #include <memory>
@@ -52,9 +54,9 @@ Problem basicProblem(int dim) {
   return problem;
 }
 
-// Solver::solve on 256 random planar pose pairs taken in turn (every word occurs).
-void BM_DubinsSolveRandom2D(benchmark::State& state) {
-  const auto solver = makeDubinsSolver();
+// 256 random planar pose pairs (every word occurs), radius 1.5: the inputs of both
+// BM_DubinsSolveRandom2D and BM_OmplDubinsRandom2D.
+std::vector<Problem> randomPlanarProblems() {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> coordinate(-10.0, 10.0);
   std::uniform_real_distribution<double> heading(-180.0, 180.0);
@@ -67,6 +69,13 @@ void BM_DubinsSolveRandom2D(benchmark::State& state) {
     problem.goal.yaw_deg = heading(rng);
     problem.turning_radius = 1.5;
   }
+  return problems;
+}
+
+// Solver::solve on the random planar pose pairs taken in turn.
+void BM_DubinsSolveRandom2D(benchmark::State& state) {
+  const auto solver = makeDubinsSolver();
+  const std::vector<Problem> problems = randomPlanarProblems();
   const auto params = resolveParams(solver->parameters(), solver->scenarioSettings(problems[0])[0]);
   if (!params.ok()) {
     state.SkipWithError(params.error().c_str());
@@ -80,6 +89,37 @@ void BM_DubinsSolveRandom2D(benchmark::State& state) {
   }
 }
 
+// OMPL's path computation, ompl::base::DubinsStateSpace::dubins (the six words, the shortest
+// kept), on the same pose pairs in the same order: the states are allocated and set outside the
+// loop, the yaw converted as our solver does (degrees · π/180).
+void BM_OmplDubinsRandom2D(benchmark::State& state) {
+  const std::vector<Problem> problems = randomPlanarProblems();
+  const ompl::base::DubinsStateSpace space(problems[0].turning_radius);
+  std::vector<ompl::base::State*> starts, goals;
+  const auto make = [&](const Pose& pose) {
+    ompl::base::State* s = space.allocState();
+    auto* se2 = s->as<ompl::base::SE2StateSpace::StateType>();
+    se2->setXY(pose.position(0), pose.position(1));
+    se2->setYaw(pose.yaw_deg * (std::numbers::pi / 180.0));
+    return s;
+  };
+  for (const Problem& problem : problems) {
+    starts.push_back(make(problem.start));
+    goals.push_back(make(problem.goal));
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ & 255u;
+    const ompl::base::DubinsStateSpace::DubinsPath path = space.dubins(starts[k], goals[k]);
+    benchmark::DoNotOptimize(path.length());
+    benchmark::ClobberMemory();
+  }
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    space.freeState(starts[k]);
+    space.freeState(goals[k]);
+  }
+}
+
 // ex-basic-3d-deg7 with the goal height set so that L_req = |Δz| / tan γ̄ = L_d + extra·2πρ, L_d
 // the planar Dubins length (from the planar solve, through the public interface).
 Problem raisedProblem(double extra_turns) {
@@ -90,8 +130,7 @@ Problem raisedProblem(double extra_turns) {
   planar.goal.position = problem.goal.position.head(2);
   planar.start.pitch_deg = planar.goal.pitch_deg = 0.0;
   const auto solver = makeDubinsSolver();
-  const auto params =
-      resolveParams(solver->parameters(), solver->scenarioSettings(planar).front());
+  const auto params = resolveParams(solver->parameters(), solver->scenarioSettings(planar).front());
   double planar_length = 0.0;
   if (params.ok()) {
     for (const Segment& segment : solver->solve(planar, *params).path.segments) {
@@ -140,6 +179,7 @@ void BM_DubinsSolveHigh3D(benchmark::State& state) {
 }
 
 BENCHMARK(BM_DubinsSolveRandom2D);
+BENCHMARK(BM_OmplDubinsRandom2D);
 BENCHMARK(BM_DubinsSolveBasic2D);
 BENCHMARK(BM_DubinsSolveBasic3D);
 BENCHMARK(BM_DubinsSolveMedium3D);

@@ -1,5 +1,7 @@
 // Microbenchmarks of the exact geometry: max curvature + arc length of one degree-6 curve (target
-// ≤ 20 µs together), full path metrics, and the fixed-rule bending energy with its gradient.
+// ≤ 20 µs together), full path metrics (issue 24: BM_ComputeMetricsDegree6Path/2 ≤ 55× the cold
+// composite solve BM_CompositeCold/n:6/dim:2 of the same run), and the fixed-rule bending energy
+// with its gradient.
 #include <benchmark/benchmark.h>
 
 #include "bench/measure/metrics.hpp"

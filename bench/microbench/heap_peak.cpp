@@ -17,20 +17,33 @@ void* __libc_realloc(void* p, std::size_t size);
 void* __libc_memalign(std::size_t alignment, std::size_t size);
 }
 
+// Under AddressSanitizer (the debug preset) the sanitizer owns malloc: no replacement then, and
+// HeapPeak::bytes() stays 0.
+#if defined(__SANITIZE_ADDRESS__)
+#define SMOOTHBENCH_HEAP_PEAK_REPLACES_MALLOC 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SMOOTHBENCH_HEAP_PEAK_REPLACES_MALLOC 0
+#endif
+#endif
+#ifndef SMOOTHBENCH_HEAP_PEAK_REPLACES_MALLOC
+#define SMOOTHBENCH_HEAP_PEAK_REPLACES_MALLOC 1
+#endif
+
 namespace {
 
 std::atomic<bool> g_measuring{false};
 std::atomic<std::size_t> g_live{0};
 std::atomic<std::size_t> g_peak{0};
 
-void counted(void* p) {
+[[maybe_unused]] void counted(void* p) {
   if (p == nullptr || !g_measuring.load(std::memory_order_relaxed)) return;
   const std::size_t size = malloc_usable_size(p);
   const std::size_t live = g_live.fetch_add(size, std::memory_order_relaxed) + size;
   if (live > g_peak.load(std::memory_order_relaxed)) g_peak.store(live, std::memory_order_relaxed);
 }
 
-void uncounted(void* p) {
+[[maybe_unused]] void uncounted(void* p) {
   if (p == nullptr || !g_measuring.load(std::memory_order_relaxed)) return;
   // Blocks allocated before the measurement started are not in g_live: never go below 0.
   const std::size_t size = malloc_usable_size(p);
@@ -40,6 +53,7 @@ void uncounted(void* p) {
 
 }  // namespace
 
+#if SMOOTHBENCH_HEAP_PEAK_REPLACES_MALLOC
 extern "C" {
 
 void* malloc(std::size_t size) {
@@ -84,6 +98,7 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
 }
 
 }  // extern "C"
+#endif
 
 namespace smoothbench {
 

@@ -2,7 +2,8 @@
 // relatives are replaced (heap_peak.cpp, forwarding to glibc's __libc_* functions) to keep the live
 // byte count (malloc_usable_size of every block) and its maximum while a HeapPeak is measuring.
 // One measurement at a time, on one thread (the benchmarks run single-threaded); when none is
-// measuring the replacement costs one relaxed load per call.
+// measuring the replacement costs one relaxed load per call. Under AddressSanitizer (which owns
+// malloc) nothing is replaced and bytes() is 0.
 #pragma once
 
 #include <cstddef>

@@ -14,7 +14,10 @@
 #   run       -> tables, plan    work list, measuring a solve into a row, quality and timing passes
 #   report    -> tables, claims  report.md, table CSVs, figures, comparing two reports
 #   external  -> scenario        solvers that are executables (manifest, JSON Lines protocol)
-#   cli, microbench  (executables) -> run, report, scenario, external, and baselines/
+#   cli                -> run, report, scenario, external, and baselines/ (privately): the
+#                         subcommands; the executable smoothbench is its main.cpp
+#   python             -> cli: the Python module smoothbench (SMOOTHBENCH_PYTHON)
+#   microbench         (executable) -> run, report, baselines/
 #
 # Every library stands on solvers/ only below it. No library here links baselines/: the
 # executables do, and hand the runner a SolverRegistry. A new file goes in the lowest folder whose
@@ -30,6 +33,9 @@ add_subdirectory(claims)
 add_subdirectory(run)
 add_subdirectory(report)
 add_subdirectory(cli)
+if(SMOOTHBENCH_PYTHON)
+  add_subdirectory(python)
+endif()
 if(SMOOTHBENCH_BUILD_MICROBENCHMARKS)
   add_subdirectory(microbench)
 endif()

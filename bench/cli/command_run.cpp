@@ -72,23 +72,29 @@ extern "C" void requestStop(int signal_number) {
   std::signal(signal_number, SIG_DFL);
 }
 
-// Installs requestStop for SIGINT and SIGTERM while it lives.
+// Installs requestStop for SIGINT and SIGTERM while it lives, then restores the handlers found
+// (a program that embeds the command, such as the Python interpreter, keeps its own).
 class StopOnSignals {
  public:
   StopOnSignals() {
+    stop_requested.store(false);
+    stop_signal = 0;
     struct sigaction action {};
     action.sa_handler = requestStop;
     sigemptyset(&action.sa_mask);
-    for (int signal_number : {SIGINT, SIGTERM}) {
-      ::sigaction(signal_number, &action, nullptr);
-    }
+    ::sigaction(SIGINT, &action, &previous_interrupt_);
+    ::sigaction(SIGTERM, &action, &previous_terminate_);
   }
   ~StopOnSignals() {
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
+    ::sigaction(SIGINT, &previous_interrupt_, nullptr);
+    ::sigaction(SIGTERM, &previous_terminate_, nullptr);
   }
   StopOnSignals(const StopOnSignals&) = delete;
   StopOnSignals& operator=(const StopOnSignals&) = delete;
+
+ private:
+  struct sigaction previous_interrupt_ {};
+  struct sigaction previous_terminate_ {};
 };
 
 // Content hash of the table definition files (as the corpus version is of the scenario files).

@@ -1,6 +1,5 @@
 // `smoothbench solve`: one scenario, one solver, one parameter setting; prints the result.
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <memory>
@@ -12,13 +11,12 @@
 
 #include "bench/cli/commands.hpp"
 #include "bench/cli/solve_output.hpp"
+#include "bench/cli/solve_scenario.hpp"
 #include "bench/cli/solver_options.hpp"
 #include "bench/io/json_output.hpp"
 #include "bench/io/path_json.hpp"
 #include "bench/io/solver_json.hpp"
-#include "bench/plan/plan_scenario.hpp"
 #include "bench/results/result_schema.hpp"
-#include "bench/run/measure_result.hpp"
 #include "bench/scenario/scenario_loader.hpp"
 #include "solvers/solver_registry.hpp"
 
@@ -34,10 +32,6 @@ struct SolveOptions {
   std::string format = "json";
   std::vector<std::string> external;  // --external manifests
 };
-
-std::string knownSolverNames(const SolverRegistry& registry) {
-  return fmt::format("{}", fmt::join(registry.names(), ", "));
-}
 
 std::string diagnosticText(const DiagnosticValue& value) {
   if (const auto* i = std::get_if<std::int64_t>(&value)) return std::to_string(*i);
@@ -69,8 +63,8 @@ OutputJson summaryToJson(const ResultRow& row) {
 
 }  // namespace
 
-void printSolveJson(const ResultRow& row, const ParamSettings& setting,
-                    std::optional<double> time_us) {
+OutputJson solveResultJson(const ResultRow& row, const ParamSettings& setting,
+                           std::optional<double> time_us) {
   OutputJson out;
   out["scenario"] = row.scenario;
   out["solver"] = row.solver;
@@ -89,7 +83,12 @@ void printSolveJson(const ResultRow& row, const ParamSettings& setting,
     out["planning_time_us"] = numberToJson(*row.planning_time_us);
     out["planned_path"] = pathToJson(row.planned_path);
   }
-  std::printf("%s\n", dumpOneMemberPerLine(out).c_str());
+  return out;
+}
+
+void printSolveJson(const ResultRow& row, const ParamSettings& setting,
+                    std::optional<double> time_us) {
+  std::printf("%s\n", dumpOneMemberPerLine(solveResultJson(row, setting, time_us)).c_str());
 }
 
 void printSolveText(const ResultRow& row, const ParamSettings& setting,
@@ -163,66 +162,39 @@ int runSolve(const SolveOptions& options) {
     reportError(kCommand, problem.error());
     return kExitInputError;
   }
-  // The planning stage, as in `run`: the plan's polyline gives the waypoints.
-  const std::optional<PlanOutcome> plan = planScenario(*problem);
-  if (plan && !plan->ok()) {
-    reportError(kCommand, plan->error);
-    return kExitSolveFailed;
-  }
   auto registry = makeSolverRegistry(options.external);
   if (!registry) {
     reportError(kCommand, registry.error());
     return kExitInputError;
   }
-  const Solver* solver = (*registry)->find(options.solver_name);
-  if (!solver) {
-    reportError(kCommand, "--solver '" + options.solver_name +
-                              "': unknown solver; known solvers: " + knownSolverNames(**registry));
+  auto solved =
+      solveScenario(std::move(*problem), **registry, options.solver_name, options.assignments);
+  if (!solved) {
+    reportError(kCommand, solved.error());
     return kExitInputError;
   }
-
-  // The scenario's first setting (for composite: its first weights entry), then --set key by key.
-  const std::vector<ParamSettings> scenario_settings = solver->scenarioSettings(*problem);
-  ParamSettings setting = scenario_settings.empty() ? ParamSettings{} : scenario_settings.front();
-  for (const auto& assignment : options.assignments) {
-    if (auto status = parseParamAssignment(solver->parameters(), assignment, setting); !status) {
-      reportError(kCommand, status.error());
-      return kExitInputError;
-    }
+  if (!solved->plan_error.empty()) {
+    reportError(kCommand, solved->plan_error);
+    return kExitSolveFailed;
   }
-  auto resolved = resolveParams(solver->parameters(), setting);
-  if (!resolved) {
-    reportError(kCommand, "solver '" + options.solver_name + "': " + resolved.error());
-    return kExitInputError;
-  }
-
-  const auto start = std::chrono::steady_clock::now();
-  Result result = solver->solve(*problem, *resolved);
-  const auto stop = std::chrono::steady_clock::now();
-  const double time_us = std::chrono::duration<double, std::micro>(stop - start).count();
-
-  // Measured exactly as `run` measures a row (path checks, NaN checks, metrics).
-  ResultRow row = measureResult(*problem, solver->capabilities(), std::move(result),
-                                identityRow(*solver, *problem, formatParams(setting), ""));
-  if (plan) {
-    row.planning_time_us = plan->planning_time_us;
-    row.planned_path = plan->polyline;
-  }
+  const ResultRow& row = solved->row;
+  const ParamSettings& setting = solved->setting;
+  const double time_us = solved->time_us;
 
   if (options.format == "json") {
     printSolveJson(row, setting, time_us);
   } else {
-    printSolveText(row, setting, resolved->all(), time_us);
+    printSolveText(row, setting, solved->resolved, time_us);
   }
   std::fflush(stdout);
   if (row.status == "error") {
     reportError(kCommand, "internal error: the harness could not measure the result of solver '" +
-                              options.solver_name + "' on scenario '" + problem->name +
+                              options.solver_name + "' on scenario '" + row.scenario +
                               "': " + row.message);
     return kExitInternalError;
   }
   if (row.status != "ok") {
-    reportError(kCommand, "solver '" + options.solver_name + "' on scenario '" + problem->name +
+    reportError(kCommand, "solver '" + options.solver_name + "' on scenario '" + row.scenario +
                               "' returned status " + row.status + ": " + row.message);
     return kExitSolveFailed;
   }

@@ -7,6 +7,19 @@
 #include <vector>
 
 namespace smoothbench {
+namespace {
+
+std::vector<std::string>* captured_errors = nullptr;  // ErrorCapture's lines, if one lives
+
+}  // namespace
+
+ErrorCapture::ErrorCapture(std::vector<std::string>& lines) : previous_(captured_errors) {
+  captured_errors = &lines;
+}
+
+ErrorCapture::~ErrorCapture() {
+  captured_errors = previous_;
+}
 
 void reportError(std::string_view command, std::string_view message) {
   std::string line = "smoothbench";
@@ -18,6 +31,7 @@ void reportError(std::string_view command, std::string_view message) {
   for (char c : message) line += (c == '\n' || c == '\r') ? ' ' : c;
   std::fprintf(stderr, "%s\n", line.c_str());
   std::fflush(stderr);
+  if (captured_errors != nullptr) captured_errors->push_back(std::move(line));
 }
 
 namespace {

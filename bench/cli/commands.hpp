@@ -33,6 +33,20 @@ inline constexpr int kExitRegression = 4;
 /// Prints "smoothbench <command>: <message>" as one line on stderr (newlines become spaces).
 void reportError(std::string_view command, std::string_view message);
 
+/// While it lives, reportError also appends each line it prints to `lines`: a program that runs
+/// a command in its own process (the Python module) gives the user the command's messages.
+/// Not thread-safe: one capture at a time, on the thread that runs the command.
+class ErrorCapture {
+ public:
+  explicit ErrorCapture(std::vector<std::string>& lines);
+  ~ErrorCapture();
+  ErrorCapture(const ErrorCapture&) = delete;
+  ErrorCapture& operator=(const ErrorCapture&) = delete;
+
+ private:
+  std::vector<std::string>* previous_;
+};
+
 /// "unknown command 'solvee'; did you mean 'solve'? (commands: solve, list, ...)": the suggestion
 /// is the command at the smallest edit distance, when that distance is at most 2.
 std::string unknownCommandMessage(std::string_view given, const std::vector<std::string>& commands);

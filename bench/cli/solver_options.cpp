@@ -1,11 +1,24 @@
 #include "bench/cli/solver_options.hpp"
 
 #include <CLI/CLI.hpp>
+#include <utility>
 
 #include "baselines/builtin_solvers.hpp"
 #include "bench/external/external_solver.hpp"
 
 namespace smoothbench {
+namespace {
+
+EmbeddedSolvers& embeddedSolvers() {
+  static EmbeddedSolvers add;
+  return add;
+}
+
+}  // namespace
+
+void setEmbeddedSolvers(EmbeddedSolvers add) {
+  embeddedSolvers() = std::move(add);
+}
 
 void addExternalOption(CLI::App* command, std::vector<std::string>& files) {
   command
@@ -21,6 +34,9 @@ Expected<std::unique_ptr<SolverRegistry>> makeSolverRegistry(
     const std::vector<std::string>& files) {
   auto registry = std::make_unique<SolverRegistry>();
   registerBuiltinSolvers(*registry);
+  if (embeddedSolvers()) {
+    if (auto status = embeddedSolvers()(*registry); !status) return Error{status.error()};
+  }
   if (auto status = registerExternalSolvers(files, *registry); !status) {
     return Error{"--external " + status.error()};
   }

@@ -14,7 +14,9 @@ project(smoothbench VERSION 0.1.0 LANGUAGES CXX)
 #   smoothbench_claims     bench/claims    the paper's claims as data (data/claims.json)
 #   smoothbench_run        bench/run       the runner: work list, quality pass, timing pass
 #   smoothbench_report     bench/report    report.md, table CSVs, SVG figures
-# Executables: smoothbench (bench/cli), smoothbench_microbench (bench/microbench), tests.
+#   smoothbench_cli        bench/cli       the subcommands (the executable is bench/cli/main.cpp)
+# Executables: smoothbench (bench/cli), smoothbench_microbench (bench/microbench), tests; the
+# Python module smoothbench (bench/python, pybind11) when SMOOTHBENCH_PYTHON is on.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -36,6 +38,36 @@ if(SMOOTHBENCH_BUILD_FUZZERS)
   # Coverage feedback for libFuzzer in every library the targets reach (the tests of the same
   # build carry the counters too; they cost little next to the sanitizers).
   add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
+# The Python module (bench/python): on by default when pybind11 and Python's headers are found,
+# except in sanitizer builds (an instrumented module does not load into an uninstrumented
+# python3). The interpreter is the system's python3 (Debian's, which imports python3-numpy,
+# -pandas and -pytest), not one earlier on PATH such as pyenv's; -DPython_EXECUTABLE=... picks
+# another.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3 QUIET COMPONENTS Interpreter Development.Module)
+if(Python_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+set(smoothbench_python_default OFF)
+if(pybind11_FOUND AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(smoothbench_python_default ON)
+endif()
+option(SMOOTHBENCH_PYTHON "Build the Python module smoothbench (bench/python, pybind11)"
+       ${smoothbench_python_default})
+if(SMOOTHBENCH_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "SMOOTHBENCH_PYTHON needs pybind11 and Python 3's headers (Debian: "
+                        "pybind11-dev python3-dev; bash .ci/install-deps installs them), or "
+                        "-DSMOOTHBENCH_PYTHON=OFF")
+  endif()
+  # Every static library is linked into the module, a shared object. Without semantic
+  # interposition the position-independent code inlines and calls as the executables' does.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
 endif()
 
 add_library(smoothbench_warnings INTERFACE)

@@ -65,3 +65,25 @@ set_tests_properties(${reference_test} PROPERTIES TIMEOUT 600)
 if(SMOOTHBENCH_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
+
+# The Python module's tests (tests/python, pytest), one ctest test per file, with the module of
+# this build on PYTHONPATH and the executable they compare it with.
+if(SMOOTHBENCH_PYTHON)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(python_test ${python_tests})
+    get_filename_component(python_test_name ${python_test} NAME_WE)
+    add_test(NAME Python.${python_test_name}
+      COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${python_test}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(Python.${python_test_name} PROPERTIES TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;SMOOTHBENCH_CLI=$<TARGET_FILE:smoothbench>")
+  endforeach()
+  add_test(NAME Python.Tour
+    COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/python/examples/tour.py
+            --corpus ${PROJECT_SOURCE_DIR}/data/scenarios/paper-ex4.json
+            --corpus ${PROJECT_SOURCE_DIR}/data/scenarios/paper-ex1.json
+            --out ${CMAKE_CURRENT_BINARY_DIR}/python-tour
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(Python.Tour PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -33,6 +33,7 @@
 #include "bench/results/result_schema.hpp"
 #include "bench/results/results_io.hpp"
 #include "bench/run/measure_result.hpp"
+#include "bench/run/worker_pool.hpp"
 #include "bench/scenario/scenario_loader.hpp"
 #include "bench/scenario/scenario_writer.hpp"
 #include "python_json.hpp"
@@ -289,6 +290,25 @@ py::tuple readResultColumns(const std::filesystem::path& location) {
   return py::make_tuple(schema, values);
 }
 
+// An isolated run forks its workers on the thread that holds the GIL (run_command keeps it): the
+// interpreter's own fork protocol then makes the worker's copy of it consistent (its locks, the
+// threading module, os.register_at_fork callbacks), as os.fork() does. A fork without the GIL
+// (none happens: an in-process run forks nothing) skips it.
+bool fork_holds_gil = false;
+
+void beforeFork() {
+  fork_holds_gil = PyGILState_Check() != 0;
+  if (fork_holds_gil) PyOS_BeforeFork();
+}
+
+void afterForkInParent() {
+  if (fork_holds_gil) PyOS_AfterFork_Parent();
+}
+
+void afterForkInChild() {
+  if (fork_holds_gil) PyOS_AfterFork_Child();
+}
+
 }  // namespace
 }  // namespace smoothbench::python
 
@@ -323,9 +343,11 @@ PYBIND11_MODULE(_core, m) {
   m.def("read_result_columns", &readResultColumns, py::arg("location"));
 
   setEmbeddedSolvers(addRegisteredSolvers);
+  setForkHooks({beforeFork, afterForkInParent, afterForkInChild});
   // The Python solvers drop their callables while the interpreter still runs.
   py::module_::import("atexit").attr("register")(py::cpp_function([] {
     setEmbeddedSolvers({});
+    setForkHooks({});
     registered().registry.reset();
     registered().definitions.clear();
   }));

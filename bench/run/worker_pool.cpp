@@ -34,6 +34,8 @@ namespace smoothbench {
 namespace {
 
 constexpr int kHandlerErrorExitCode = 87;
+
+ForkHooks fork_hooks;
 constexpr std::size_t kLengthBytes = 8;
 // How often the resident size of a busy worker is read (reading /proc costs ~10 us: not per
 // answer).
@@ -160,6 +162,10 @@ std::size_t WorkerPool::busyWorkers() const {
       std::count_if(workers_.begin(), workers_.end(), [](const Worker& w) { return w.busy; }));
 }
 
+void setForkHooks(ForkHooks hooks) {
+  fork_hooks = hooks;
+}
+
 std::optional<WorkerProcess> forkWorker(const WorkerLimits& limits,
                                         const std::function<void(int socket)>& body,
                                         const std::vector<int>& close_in_child) {
@@ -167,7 +173,10 @@ std::optional<WorkerProcess> forkWorker(const WorkerLimits& limits,
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0) return std::nullopt;
   std::fflush(nullptr);  // buffered output would otherwise be written twice
   const pid_t parent = ::getpid();
+  if (fork_hooks.before) fork_hooks.before();
   const pid_t pid = ::fork();
+  if (pid != 0 && fork_hooks.parent) fork_hooks.parent();
+  if (pid == 0 && fork_hooks.child) fork_hooks.child();
   if (pid < 0) {
     ::close(sockets[0]);
     ::close(sockets[1]);

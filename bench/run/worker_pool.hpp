@@ -12,7 +12,9 @@
 //
 // Fork safety: workers are forked lazily, when a request finds no live idle worker, and the
 // parent must not have started any thread (a forked child would hold a copy of another thread's
-// locks). The runner uses threads only when isolation is off.
+// locks). The runner uses threads only when isolation is off. A program that embeds the runner
+// in an interpreter (the Python module) sets ForkHooks, which run around each fork as the
+// interpreter's own fork does (CPython: PyOS_BeforeFork, PyOS_AfterFork_Parent/_Child).
 //
 // Limits, per request: `timeout_s` of wall time from sending the request (then SIGKILL, status
 // time_limit); `memory_mb` (0: none) of address space set with setrlimit(RLIMIT_AS) in the worker,
@@ -55,6 +57,16 @@ long defaultWorkerMemoryMb();
 
 /// "SIGSEGV (Segmentation fault)" for 11, and so on; "signal N" for one without a known name.
 std::string describeSignal(int signal_number);
+
+/// Called around every fork of a worker: `before` in the parent, then `parent` in it or `child`
+/// in the worker (before anything else runs there). Each may be null.
+struct ForkHooks {
+  void (*before)() = nullptr;
+  void (*parent)() = nullptr;
+  void (*child)() = nullptr;
+};
+/// Sets the hooks of every later fork (default: none). Not thread-safe; set before a run.
+void setForkHooks(ForkHooks hooks);
 
 // The pieces of the pool, for a caller that gives a worker one long job (the timing pass).
 

@@ -4,6 +4,7 @@ external process), a raised exception is an internal_error row naming it, a wron
 flagged constraint_violation, a crash in an isolated run is a crashed row, and its ok rows are
 timed."""
 import importlib.util
+import json
 import os
 
 import pytest
@@ -157,3 +158,30 @@ def test_the_python_solver_gives_the_external_process_rows(registered, corpus_di
     metrics = [c["name"] for c in smoothbench.result_columns() if c["source"] == "metric"]
     for column in ["scenario", "params", "status"] + metrics:
         assert list(python[column].astype(str)) == list(external[column].astype(str)), column
+
+
+IN_WORKER = {"forked": 0}
+os.register_at_fork(after_in_child=lambda: IN_WORKER.update(forked=1))
+
+
+@pytest.mark.parametrize("isolate", ["on", "off"])
+def test_an_isolated_worker_runs_the_interpreters_fork_protocol(hermite_cubic, corpus_dir,
+                                                                tmp_path, isolate):
+    """Workers are forked as os.fork() forks (PyOS_AfterFork_Child): the at-fork callbacks run
+    in each worker, none in process."""
+    def fork_aware(request):
+        status, message, points = hermite_cubic.solve(request["scenario"], request["params"])
+        return {"status": status, "message": message,
+                "segments": [{"type": "bezier", "control_points": points}],
+                "diagnostics": {"forked": IN_WORKER["forked"], "pid": os.getpid()}}
+
+    smoothbench.register_solver("py-fork-aware", fork_aware, "reports whether it was forked")
+    out = smoothbench.run(corpus_dir / "paper-ex4.json", tmp_path / "out",
+                          solvers="py-fork-aware", repetitions=0, tables=False, no_report=True,
+                          progress="never", isolate=isolate)
+    rows = json.loads((out / "results.json").read_text())["rows"]
+    assert [row["status"] for row in rows] == ["ok"]
+    diagnostics = rows[0]["diagnostics"]
+    assert diagnostics["forked"] == (1 if isolate == "on" else 0)
+    assert (diagnostics["pid"] != os.getpid()) == (isolate == "on")
+    assert IN_WORKER["forked"] == 0  # the parent's copy is untouched

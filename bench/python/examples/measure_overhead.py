@@ -95,11 +95,14 @@ def main():
         core = composite.loc[name].time_median_us
         total = per_call_us(lambda: smoothbench.solve(scenario, "composite"))
         bare = per_call_us(lambda: smoothbench._core.solve(scenario, "composite", []))
-        measured = per_call_us(lambda: smoothbench.measure(scenario, smoothbench.solve(
-            scenario, "composite"))) - total
-        line = (f"   {name}: Solver::solve {core:.3f} us (run's time_median_us); "
-                f"smoothbench.solve {total:.1f} us, of which _core.solve {bare:.1f} us; "
-                f"measure() {measured:.1f} us")
+        document = smoothbench._core.solve(scenario, "composite", [])
+        wrap = per_call_us(lambda: smoothbench.Result(document))
+        segments = document["segments"]
+        metrics = per_call_us(lambda: smoothbench._core.measure(scenario, segments, "x"))
+        line = (f"   {name}: Solver::solve {core:.3f} us (the run's time_median_us); "
+                f"smoothbench.solve {total:.1f} us = _core.solve {bare:.1f} us + Result "
+                f"{wrap:.1f} us; _core.measure of the same path (the harness's metrics, the "
+                f"JSON object, its conversion) {metrics:.1f} us")
         if args.cli:
             process = per_call_us(lambda: subprocess.run(
                 [args.cli, "solve", "--scenario", str(file), "--solver", "composite"],

@@ -10,6 +10,7 @@ Names of this module are a contract: added to, never renamed (issue 22).
 """
 
 import dataclasses
+import functools
 import math
 import os
 import pathlib
@@ -84,8 +85,9 @@ def result_columns() -> List[Dict[str, str]]:
     return _core.result_columns()
 
 
-def _real_columns() -> set:
-    return {c["name"] for c in _core.result_columns() if c["type"] == "real"}
+@functools.lru_cache(maxsize=None)
+def _real_columns() -> frozenset:
+    return frozenset(c["name"] for c in _core.result_columns() if c["type"] == "real")
 
 
 def _numbers(values: Optional[Dict[str, Any]], reals: set) -> Optional[Dict[str, Any]]:

@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "baselines/builtin_solvers.hpp"
@@ -38,6 +39,7 @@
 #include "bench/scenario/scenario_writer.hpp"
 #include "python_json.hpp"
 #include "python_solver.hpp"
+#include "solvers/overloaded.hpp"
 
 namespace py = pybind11;
 
@@ -241,11 +243,13 @@ py::tuple runCommand(const std::vector<std::string>& words, bool release_gil) {
   return py::make_tuple(exit_code, errors);
 }
 
+// Every alternative of CellValue by name: a new one does not compile until it is handled here.
 py::object cellToPython(const CellValue& cell) {
-  if (const auto* text = std::get_if<std::string>(&cell)) return py::str(*text);
-  if (const auto* real = std::get_if<double>(&cell)) return py::float_(*real);
-  if (const auto* integer = std::get_if<long>(&cell)) return py::int_(*integer);
-  return py::none();
+  return std::visit(Overloaded{[](std::monostate) -> py::object { return py::none(); },
+                               [](const std::string& text) -> py::object { return py::str(text); },
+                               [](double real) -> py::object { return py::float_(real); },
+                               [](long integer) -> py::object { return py::int_(integer); }},
+                    cell);
 }
 
 py::list schemaToPython() {

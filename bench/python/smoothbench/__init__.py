@@ -326,7 +326,8 @@ def read_results(directory: PathLike):
     for column, cells in zip(schema, values):
         if column["type"] == "real":
             cells = [math.nan if cell is None else cell for cell in cells]
-        data[column["name"]] = pandas.array(cells, dtype=_PANDAS_TYPES[column["type"]])
+        # A column type this package does not know yet keeps its Python values (object).
+        data[column["name"]] = pandas.array(cells, dtype=_PANDAS_TYPES.get(column["type"], object))
     frame = pandas.DataFrame(data, columns=names)
     frame.attrs["units"] = {column["name"]: column["unit"] for column in schema}
     frame.attrs["schema"] = schema

@@ -16,7 +16,10 @@
 #                                ranks, performance profiles, paired tests, trial distributions
 #   report    -> verdicts        report.md, table CSVs, figures, comparing two reports
 #   external  -> scenario        solvers that are executables (manifest, JSON Lines protocol)
-#   cli, microbench  (executables) -> run, report, scenario, external, and baselines/
+#   cli                -> run, report, scenario, external, and baselines/ (privately): the
+#                         subcommands; the executable smoothbench is its main.cpp
+#   python             -> cli: the Python module smoothbench (SMOOTHBENCH_PYTHON)
+#   microbench         (executable) -> run, report, baselines/
 #
 # Every library stands on solvers/ only below it. No library here links baselines/: the
 # executables do, and hand the runner a SolverRegistry. A new file goes in the lowest folder whose
@@ -33,6 +36,9 @@ add_subdirectory(run)
 add_subdirectory(verdicts)
 add_subdirectory(report)
 add_subdirectory(cli)
+if(SMOOTHBENCH_PYTHON)
+  add_subdirectory(python)
+endif()
 if(SMOOTHBENCH_BUILD_MICROBENCHMARKS)
   add_subdirectory(microbench)
 endif()

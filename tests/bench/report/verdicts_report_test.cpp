@@ -2,6 +2,7 @@
 // through an obstacle never wins, a polyline's κmax is never compared (nor printed as 0), an
 // unsupported answer is not a win, the reference is chosen as asked, derived rows are no
 // baselines, and the CSV files have the columns the contract names.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <map>

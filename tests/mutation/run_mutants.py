@@ -5,7 +5,9 @@ at the first failure) and restores the file. A mutant is caught when the suite f
 when it passes, invalid when it does not build (never counted). Prints one line per mutant and
 the totals; the same table goes to <scratch>/results.txt.
 
-Usage: tests/mutation/run_mutants.sh [--list] [--check] [--rev=REV] [ID ...]
+Usage: tests/mutation/run_mutants.sh [--mutants=FILE] [--list] [--check] [--rev=REV] [ID ...]
+  --mutants=FILE  the mutant file (default tests/mutation/mutants.txt; e.g.
+             tests/mutation/mutants-issue25.txt, the set written before reading the tests)
   --list     print the mutants and exit
   --check    check that every original snippet occurs exactly once in its file, and exit
   --rev=REV  test the tree of git revision REV instead of the working tree (e.g. the suite before
@@ -176,7 +178,9 @@ def suite(log, later=None):
 
 
 def main(argv):
-    mutants = parse_mutants(MUTANTS.read_text())
+    files = [Path(a.split("=", 1)[1]) for a in argv if a.startswith("--mutants=")]
+    mutant_file = files[0].resolve() if files else MUTANTS
+    mutants = parse_mutants(mutant_file.read_text())
     if "--list" in argv:
         for m in mutants:
             print(f"{m.ident:5} {m.path:40} {m.why}")
@@ -194,7 +198,7 @@ def main(argv):
     revs = [a.split("=", 1)[1] for a in argv if a.startswith("--rev=")]
     root = export_revision(revs[0]) if revs else REPO
     if check(mutants, root):
-        sys.exit("fix mutants.txt first (see --check)")
+        sys.exit(f"fix {mutant_file.name} first (see --check)")
 
     os.environ.setdefault("CCACHE_BASEDIR", str(REPO.parent))  # hits shared with the checkout
     started = time.time()
@@ -245,7 +249,8 @@ def main(argv):
     total += (f"; survived {counts['survived']}, invalid {counts['invalid']};"
               f" {time.time() - started:.0f} s")
     print(total)
-    (SCRATCH / "results.txt").write_text("\n".join(lines + [total]) + "\n")
+    results = "results.txt" if mutant_file == MUTANTS else f"results-{mutant_file.stem}.txt"
+    (SCRATCH / results).write_text("\n".join(lines + [total]) + "\n")
     return 0
 
 

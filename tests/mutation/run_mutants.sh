@@ -4,5 +4,6 @@
 #   tests/mutation/run_mutants.sh            all mutants
 #   tests/mutation/run_mutants.sh M03 M17    these only
 #   tests/mutation/run_mutants.sh --check    every original snippet found exactly once
+#   tests/mutation/run_mutants.sh --mutants=tests/mutation/mutants-issue25.txt   another set
 set -euo pipefail
 exec python3 "$(dirname "${BASH_SOURCE[0]}")/run_mutants.py" "$@"

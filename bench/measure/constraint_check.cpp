@@ -17,25 +17,65 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-// Unit tangent at one end of a segment: at a Bézier end the first non-vanishing derivative's
-// direction (sign-corrected at the far end), zero when the curve is a point.
-Point endTangent(const Segment& segment, bool at_end) {
-  if (const auto* bezier = std::get_if<BezierSegment>(&segment)) {
-    for (int k = 1; k <= bezier->curve.degree(); ++k) {
-      const Point d = at_end ? bezier->curve.endDerivative(k) : bezier->curve.startDerivative(k);
-      const double norm = d.norm();
-      if (norm > 0.0) return (at_end && k % 2 == 0 ? -1.0 : 1.0) * d / norm;
-    }
-    return Point::Zero(bezier->curve.dim());
-  }
-  return segmentUnitTangent(segment, at_end ? 1.0 : 0.0);
+constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
+
+// Largest norm of control points first..last of `curve` (the ones an end quantity is built from).
+double largestNorm(const BezierCurve& curve, int first, int last) {
+  double largest = 0.0;
+  for (int i = first; i <= last; ++i) largest = std::max(largest, curve.controlPoint(i).norm());
+  return largest;
 }
 
-// |P'| at one end of a Bézier segment; empty for arcs and lines (arc-length parametrized).
-std::optional<double> endSpeed(const Segment& segment, bool at_end) {
+// The unit tangent at one end of a segment and the relative rounding of the vector it is the
+// direction of (ε · that vector's rounding bound / its length, before kRoundingFactor).
+struct EndTangent {
+  Point direction;
+  double rounding = 0.0;
+};
+
+// At a Bézier end the first non-vanishing derivative's direction (sign-corrected at the far end),
+// zero when the curve is a point; its k-th derivative n!/(n−k)! Δ^k p has a rounding bound of
+// n!/(n−k)! · 2^k · the largest of its k + 1 control points' norms.
+EndTangent endTangent(const Segment& segment, bool at_end) {
+  if (const auto* bezier = std::get_if<BezierSegment>(&segment)) {
+    const BezierCurve& curve = bezier->curve;
+    const int n = curve.degree();
+    double factor = 1.0;
+    for (int k = 1; k <= n; ++k) {
+      factor *= 2.0 * (n - k + 1);
+      const Point d = at_end ? curve.endDerivative(k) : curve.startDerivative(k);
+      const double norm = d.norm();
+      if (norm > 0.0) {
+        const double points = at_end ? largestNorm(curve, n - k, n) : largestNorm(curve, 0, k);
+        return {(at_end && k % 2 == 0 ? -1.0 : 1.0) * d / norm, kEpsilon * factor * points / norm};
+      }
+    }
+    return {Point::Zero(curve.dim()), 0.0};
+  }
+  const Point direction = segmentUnitTangent(segment, at_end ? 1.0 : 0.0);
+  if (const auto* line = std::get_if<LineSegment>(&segment)) {
+    const double length = (line->end - line->start).norm();
+    const double points = std::max(line->start.norm(), line->end.norm());
+    return {direction, length > 0.0 ? kEpsilon * points / length : 0.0};
+  }
+  return {direction, 0.0};  // an arc's tangent is a function of its angle: no cancellation
+}
+
+// |P'| at one end of a Bézier segment, P'(0) = n (p1 − p0), P'(1) = n (p_n − p_{n−1}), and the
+// rounding bound of that difference, n · max(|p|) of the two points; empty for arcs and lines
+// (arc-length parametrized).
+struct EndSpeed {
+  double speed = 0.0;
+  double rounding_scale = 0.0;
+};
+
+std::optional<EndSpeed> endSpeed(const Segment& segment, bool at_end) {
   const auto* bezier = std::get_if<BezierSegment>(&segment);
   if (!bezier) return std::nullopt;
-  return (at_end ? bezier->curve.endDerivative(1) : bezier->curve.startDerivative(1)).norm();
+  const BezierCurve& curve = bezier->curve;
+  const int n = curve.degree();
+  const double points = at_end ? largestNorm(curve, n - 1, n) : largestNorm(curve, 0, 1);
+  return EndSpeed{(at_end ? curve.endDerivative(1) : curve.startDerivative(1)).norm(), n * points};
 }
 
 Point segmentStart(const Segment& segment) {
@@ -75,30 +115,33 @@ class Checker {
 
   void position(const std::string& what, const Point& got, const Point& wanted) {
     const double error = (got - wanted).norm();
-    if (!(error <= position_tolerance_)) {
-      out_.push_back(fmt::format("{} misses by {:.6g} m (tolerance {:.6g} m)", what, error,
-                                 position_tolerance_));
+    const double tolerance = positionTolerance(std::max(got.norm(), wanted.norm()));
+    if (!(error <= tolerance)) {
+      out_.push_back(
+          fmt::format("{} misses by {:.6g} m (tolerance {:.6g} m)", what, error, tolerance));
     }
   }
 
-  void heading(const std::string& what, const Point& tangent, const Heading& wanted) {
+  void heading(const std::string& what, const EndTangent& tangent, const Heading& wanted) {
     const bool yaw_only = checks_.free_end_pitch && problem_.dim == 3;
     const double error =
-        headingError(tangent, wanted.yaw_deg, wanted.pitch_deg, problem_.dim, yaw_only);
-    if (!(error <= kHeadingToleranceRad)) {
-      out_.push_back(fmt::format("{} {} misses by {:.6g} deg (tolerance {} rad)", what,
-                                 yaw_only ? "yaw" : "heading", error * kRadToDeg,
-                                 formatNumber(kHeadingToleranceRad)));
+        headingError(tangent.direction, wanted.yaw_deg, wanted.pitch_deg, problem_.dim, yaw_only);
+    const double tolerance = kHeadingToleranceRad + kRoundingFactor * tangent.rounding;
+    if (!(error <= tolerance)) {
+      out_.push_back(fmt::format("{} {} misses by {:.6g} deg (tolerance {:.6g} rad)", what,
+                                 yaw_only ? "yaw" : "heading", error * kRadToDeg, tolerance));
     }
   }
 
-  void speed(const std::string& what, std::optional<double> got, double wanted) {
+  void speed(const std::string& what, std::optional<EndSpeed> got, double wanted) {
     if (!got || checks_.free_end_speed) return;
-    const double error = std::abs(*got - wanted) / wanted;
-    if (!(error <= kSpeedToleranceRelative)) {
-      out_.push_back(
-          fmt::format("{} speed |P'| is {:.9g}, the scenario's {:.9g} (relative tolerance {})",
-                      what, *got, wanted, formatNumber(kSpeedToleranceRelative)));
+    const double tolerance = kSpeedToleranceRelative * wanted +
+                             kRoundingFactor * kEpsilon * (got->rounding_scale + wanted);
+    if (!(std::abs(got->speed - wanted) <= tolerance)) {
+      out_.push_back(fmt::format(
+          "{} speed |P'| is {:.9g}, the scenario's {:.9g} (tolerance {:.6g}: {} relative, and the "
+          "rounding of its control points)",
+          what, got->speed, wanted, tolerance, formatNumber(kSpeedToleranceRelative)));
     }
   }
 
@@ -139,14 +182,15 @@ class Checker {
     for (std::size_t w = 0; w < problem_.waypoints.size(); ++w) {
       const Waypoint& waypoint = problem_.waypoints[w];
       std::size_t found = join;
-      while (found < joins && !((segmentEnd(path.segments[found]) - waypoint.position).norm() <=
-                                position_tolerance_)) {
+      const double tolerance = positionTolerance(waypoint.position.norm());
+      while (found < joins &&
+             !((segmentEnd(path.segments[found]) - waypoint.position).norm() <= tolerance)) {
         ++found;
       }
       const std::string what = fmt::format("waypoint {}", w);
       if (found >= joins) {
         out_.push_back(fmt::format("{} is not a join of the path (within {:.6g} m, in order)", what,
-                                   position_tolerance_));
+                                   tolerance));
         continue;
       }
       const Segment& left = path.segments[found];
@@ -166,6 +210,11 @@ class Checker {
   std::vector<std::string> take() { return std::move(out_); }
 
  private:
+  // Positions of norm up to `magnitude` are compared: the scale's part plus their rounding.
+  double positionTolerance(double magnitude) const {
+    return position_tolerance_ + kRoundingFactor * kEpsilon * magnitude;
+  }
+
   const Problem& problem_;
   const ConstraintChecks& checks_;
   double position_tolerance_;

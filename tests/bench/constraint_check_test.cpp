@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -48,13 +49,17 @@ TEST(ConstraintCheck, AnExactAnswerMeetsEveryConstraint) {
 
 TEST(ConstraintCheck, PositionHeadingAndSpeedAreCheckedToTheirTolerances) {
   const Problem problem = straightProblem();
-  // The goal 1e−3 m off (tolerance 4e−9 m): its position, and its heading (p4 → p5 turns by
-  // atan(1e−3 / 0.8)); p1 untouched, so the start is exact.
+  // The goal 1e−3 m off (tolerance 4e−9 m plus the rounding of coordinates of norm 4.0000001,
+  // 8 ε × 4.0000001): its position, and its heading (p4 → p5 turns by atan(1e−3 / 0.8)); p1
+  // untouched, so the start is exact.
   auto points = straightPoints();
   points[5] = point2(4, 1e-3);
   auto errors = constraintViolations(bezierPath(points), problem, {});
   ASSERT_EQ(errors.size(), 3u);
-  EXPECT_EQ(errors[0], "goal position misses by 0.001 m (tolerance 4e-09 m)");
+  const double rounding = 8 * std::numeric_limits<double>::epsilon() * std::hypot(4.0, 1e-3);
+  EXPECT_EQ(errors[0], fmt::format("goal position misses by 0.001 m (tolerance {:.6g} m)",
+                                   4e-9 + rounding));
+  EXPECT_EQ(errors[0], "goal position misses by 0.001 m (tolerance 4.00001e-09 m)");
   EXPECT_EQ(errors[1], "goal heading misses by " +
                            fmt::format("{:.6g}", std::atan(1e-3 / 0.8) * 180 / M_PI) +
                            " deg (tolerance 1e-06 rad)");
@@ -141,15 +146,47 @@ TEST(ConstraintCheck, EachSideOfAWaypointIsCheckedOnItsOwnSegment) {
         {point2(x0, 0), point2(x0 + 2.0 / 3, 0), point2(x0 + 4.0 / 3, 0), point2(x0 + 2, 0)});
   };
   const double third = 2.0 / 3;
-  const Path turned{2,
-                    {leg(0).segments[0],
-                     bezierPath({point2(2, 0), point2(2 + third * std::cos(M_PI / 6),
-                                                      third * std::sin(M_PI / 6)),
-                                 point2(2 + 2 * third, 0), point2(4, 0)})
-                         .segments[0]}};
+  const Path turned{
+      2,
+      {leg(0).segments[0],
+       bezierPath({point2(2, 0), point2(2 + third * std::cos(M_PI / 6), third * std::sin(M_PI / 6)),
+                   point2(2 + 2 * third, 0), point2(4, 0)})
+           .segments[0]}};
   const auto errors = constraintViolations(turned, problem, {false, false, true});
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0], "waypoint 0 outgoing heading misses by 30 deg (tolerance 1e-06 rad)");
+}
+
+// A waypoint's given speed on each side: straight cubic legs along +x with |P'| = 3 × the control
+// step; the waypoint asks for 2. Only the side whose speed differs is reported, as that side.
+TEST(ConstraintCheck, EachSideOfAWaypointHasItsSpeedCheckedOnItsOwnSegment) {
+  Problem problem = straightProblem();
+  problem.degree = 3;
+  Waypoint waypoint;
+  waypoint.position = point2(2, 0);
+  waypoint.heading = Heading{0, 0};
+  waypoint.speed = 2.0;
+  problem.waypoints.push_back(waypoint);
+  // Cubic from x0 to x0 + 2 along +x with P'(0) = start_speed, P'(1) = end_speed.
+  const auto leg = [](double x0, double start_speed, double end_speed) {
+    return bezierPath({point2(x0, 0), point2(x0 + start_speed / 3, 0),
+                       point2(x0 + 2 - end_speed / 3, 0), point2(x0 + 2, 0)})
+        .segments[0];
+  };
+  const ConstraintChecks all_checked{false, false, false};
+  // The end speeds (the chords, 2) met; only the waypoint's sides vary.
+  const Path outgoing_off{2, {leg(0, 2, 2), leg(2, 3, 2)}};
+  const auto outgoing = constraintViolations(outgoing_off, problem, all_checked);
+  ASSERT_EQ(outgoing.size(), 1u);
+  EXPECT_EQ(outgoing[0].rfind("waypoint 0 outgoing speed |P'| is 3, the scenario's 2", 0), 0u)
+      << outgoing[0];
+  const Path incoming_off{2, {leg(0, 2, 3), leg(2, 2, 2)}};
+  const auto incoming = constraintViolations(incoming_off, problem, all_checked);
+  ASSERT_EQ(incoming.size(), 1u);
+  EXPECT_EQ(incoming[0].rfind("waypoint 0 incoming speed |P'| is 3, the scenario's 2", 0), 0u)
+      << incoming[0];
+  const Path both_met{2, {leg(0, 2, 2), leg(2, 2, 2)}};
+  EXPECT_TRUE(constraintViolations(both_met, problem, all_checked).empty());
 }
 
 TEST(ConstraintCheck, FixedControlPointsReplaceThePosesForASolverThatHonoursThem) {

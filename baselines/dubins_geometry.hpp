@@ -62,7 +62,8 @@ struct DubinsPath2D {
 /// The six candidates and the shortest. Requires radius finite and > 0 and finite poses (the
 /// caller checks; with bad input the result holds NaN or +∞ lengths, it never crashes). At least
 /// one of LSL/RSR/LSR/RSL is always feasible, so a valid input always has a finite answer.
-/// Coincident poses give the zero-length LSL.
+/// Coincident poses give the zero-length LSL. Ties: among words of exactly equal length the first
+/// in DubinsWord order wins (straight ahead, LSL and RSR are the same line: the word is LSL).
 DubinsPath2D shortestDubinsPath(const PlanarPose& start, const PlanarPose& goal, double radius);
 
 }  // namespace smoothbench

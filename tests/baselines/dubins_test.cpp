@@ -213,6 +213,38 @@ TEST(DubinsGeometry, StraightAheadIsOneLine) {
   EXPECT_NEAR(pathLength(result.path), 5.0, 1e-12);
 }
 
+// The documented tie rule (dubins_geometry.hpp): among words of exactly equal length the first in
+// DubinsWord order wins. Straight ahead by d = 1.5 ρ (a 3-4-5 triangle, so every formula is
+// exact: the cross words' inner tangent has p = √(d² + 4 − 4) = 1.5 bit for bit), LSL, RSR, LSR
+// and RSL are all the one line of length 1.5 ρ; the answer is LSL, not a mirror or a cross word;
+// in 3D (low altitude) too.
+TEST(DubinsGeometry, AnExactTieKeepsTheFirstWord) {
+  const DubinsPath2D path = shortestDubinsPath({0.0, 0.0, 0.0}, {3.0, 0.0, 0.0}, 2.0);
+  for (DubinsWord word : {DubinsWord::kLSL, DubinsWord::kRSR, DubinsWord::kLSR, DubinsWord::kRSL}) {
+    const auto& candidate = path.candidates[static_cast<std::size_t>(word)];
+    ASSERT_TRUE(candidate.feasible) << dubinsWordName(word);
+    ASSERT_EQ(candidate.length, 3.0) << dubinsWordName(word) << ": the case must be an exact tie";
+  }
+  EXPECT_EQ(path.word, DubinsWord::kLSL);
+  EXPECT_EQ(path.length, 3.0);
+
+  const Result planar = solveWith(planarProblem({0.0, 0.0, 0.0}, {3.0, 0.0, 0.0}, 2.0));
+  ASSERT_TRUE(planar.ok()) << planar.message;
+  const DiagnosticValue* word = planar.diagnostics.find("word");
+  ASSERT_NE(word, nullptr);
+  EXPECT_EQ(std::get<std::string>(*word), "LSL");
+
+  Problem climb = planarProblem({0.0, 0.0, 0.0}, {3.0, 0.0, 0.0}, 2.0);
+  climb.dim = 3;
+  climb.start.position = point({0.0, 0.0, 0.0});
+  climb.goal.position = point({3.0, 0.0, 0.4});
+  const Result spatial = solveWith(climb);
+  ASSERT_TRUE(spatial.ok()) << spatial.message;
+  const DiagnosticValue* spatial_word = spatial.diagnostics.find("word");
+  ASSERT_NE(spatial_word, nullptr);
+  EXPECT_EQ(std::get<std::string>(*spatial_word), "LSL");
+}
+
 TEST(DubinsGeometry, MatchesOmplAndEveryCandidateReachesTheGoal) {
   std::mt19937_64 rng(20250703);
   std::uniform_real_distribution<double> coordinate(-10.0, 10.0);

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <variant>
@@ -14,6 +15,7 @@
 
 #include "baselines/builtin_solvers.hpp"
 #include "baselines/ph_hermite.hpp"
+#include "solvers/quadrature.hpp"
 #include "solvers/solver_registry.hpp"
 #include "support/points.hpp"
 
@@ -428,6 +430,52 @@ TEST(PhQuinticSolver, NonFiniteObjectiveIsANumericalFailureNotACrash) {
       EXPECT_EQ(result.status, SolveStatus::kNumericalFailure) << mode << ": " << result.message;
     }
   }
+}
+
+// 3D hermite mode scans φ1 over phi1_samples angles equally spaced on the whole circle, 2πj/N
+// (φ0 = 0, φ2 = phi2_deg), and keeps the least ∫κ² ds: its objective is the least of the N
+// candidates built here, at the scanned angle it names, whichever half of the circle that is
+// (the best φ1 follows φ2: with φ2 = 0 it is φ1 = 0 on every case here, so φ2 takes four values).
+TEST(PhQuinticSolver, HermiteIn3DKeepsTheLeastEnergyOfTheWholeCircleScan) {
+  const QuadratureRule& rule = gaussLegendreRule(10, 4);  // the solver's objective rule
+  std::mt19937 rng(2518);
+  std::uniform_real_distribution<double> coordinate(-6.0, 6.0), yaw(-180.0, 180.0),
+      pitch(-40.0, 40.0);
+  int second_half = 0;
+  for (int i = 0; i < 12; ++i) {
+    const int samples = 3 + i % 6;
+    const double phi2_deg = 90.0 * (i % 4);
+    const Problem problem = makeProblem(3, point({0, 0, 0}), yaw(rng), pitch(rng),
+                                        point({coordinate(rng), coordinate(rng), coordinate(rng)}),
+                                        yaw(rng), pitch(rng));
+    const Result result = solve(problem, {{"mode", std::string("hermite")},
+                                          {"phi1_samples", static_cast<double>(samples)},
+                                          {"phi2_deg", phi2_deg}});
+    ASSERT_TRUE(result.ok()) << result.message;
+    const double chord = (problem.goal.position - problem.start.position).norm();
+    const Vector3d p0 = lift(problem.start.position), p5 = lift(problem.goal.position);
+    const Vector3d d0 =
+        chord * lift(headingVector(problem.start.yaw_deg, problem.start.pitch_deg, 3));
+    const Vector3d d1 =
+        chord * lift(headingVector(problem.goal.yaw_deg, problem.goal.pitch_deg, 3));
+    double least = std::numeric_limits<double>::infinity();
+    int best = -1;
+    for (int j = 0; j < samples; ++j) {
+      const double phi1 = 2.0 * std::numbers::pi * j / samples;
+      const double energy = phBendingEnergy(
+          spatialPhHermite(p0, d0, p5, d1, 0.0, phi1, phi2_deg * std::numbers::pi / 180.0), rule);
+      if (energy < least) {
+        least = energy;
+        best = j;
+      }
+    }
+    EXPECT_NEAR(result.summary.objective.value(), least, 1e-12 * least) << "case " << i;
+    const DiagnosticValue* phi1 = result.diagnostics.find("phi1_deg");
+    ASSERT_NE(phi1, nullptr);
+    EXPECT_NEAR(std::get<double>(*phi1), 360.0 * best / samples, 1e-9) << "case " << i;
+    if (2 * best >= samples) ++second_half;
+  }
+  EXPECT_GE(second_half, 2) << "the cases must exercise both halves of the circle";
 }
 
 }  // namespace

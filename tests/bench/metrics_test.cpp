@@ -355,3 +355,57 @@ TEST(Metrics, CollisionFreeIsTheSignOfClearance) {
 
 }  // namespace
 }  // namespace smoothbench
+
+namespace smoothbench {
+namespace {
+
+// A path's additive metrics are the sums of its segments' own (each measured as a one-segment
+// path), its minimum speed the least of theirs: checked on three Bézier segments of different
+// lengths, so a metric that keeps only one segment's value (the last, the first, the largest)
+// differs.
+TEST(Metrics, AdditiveMetricsAreSumsOverTheSegments) {
+  std::vector<ControlPoints> pieces(3, ControlPoints(4, 2));
+  pieces[0] << 0.0, 0.0, 1.0, 0.5, 2.0, -0.5, 3.0, 0.0;
+  pieces[1] << 3.0, 0.0, 4.0, 0.5, 6.0, 3.0, 7.0, 2.0;
+  pieces[2] << 7.0, 2.0, 7.5, 1.5, 8.0, 1.8, 8.2, 2.4;
+  Path path;
+  path.dim = 2;
+  Problem problem;
+  problem.dim = 2;
+  problem.start.position = testing::point(0.0, 0.0);
+  problem.goal.position = testing::point(8.2, 2.4);
+  double length = 0.0, error = 0.0, bending = 0.0, turning = 0.0, e1 = 0.0, e2 = 0.0, e3 = 0.0;
+  double min_speed = std::numeric_limits<double>::infinity();
+  std::vector<double> errors;
+  for (const ControlPoints& points : pieces) {
+    Path one;
+    one.dim = 2;
+    one.segments.push_back(BezierSegment{BezierCurve(points)});
+    path.segments.push_back(BezierSegment{BezierCurve(points)});
+    const PathMetrics m = computeMetrics(one, problem);
+    length += m.length;
+    error += m.length_error_estimate;
+    errors.push_back(m.length_error_estimate);
+    bending += m.bending_energy;
+    turning += m.total_curvature;
+    e1 += *m.e1;
+    e2 += *m.e2;
+    e3 += *m.e3;
+    min_speed = std::min(min_speed, *m.min_speed);
+  }
+  // The error estimates differ, so a sum is not any one of them.
+  ASSERT_GT(errors[0], 0.0);
+  ASSERT_NE(errors[0], errors[2]);
+  const PathMetrics all = computeMetrics(path, problem);
+  EXPECT_NEAR(all.length, length, 1e-12 * length);
+  EXPECT_NEAR(all.length_error_estimate, error, 1e-6 * error);
+  EXPECT_NEAR(all.bending_energy, bending, 1e-12 * bending);
+  EXPECT_NEAR(all.total_curvature, turning, 1e-12 * turning);
+  EXPECT_NEAR(*all.e1, e1, 1e-12 * e1);
+  EXPECT_NEAR(*all.e2, e2, 1e-12 * e2);
+  EXPECT_NEAR(*all.e3, e3, 1e-12 * e3);
+  EXPECT_EQ(*all.min_speed, min_speed);
+}
+
+}  // namespace
+}  // namespace smoothbench

@@ -218,5 +218,18 @@ TEST_F(ParamOverridesTest, BadTextsAreRefusedWithAMessageNamingTheProblem) {
       << output.error();
 }
 
+// withOverrides on a setting that already has the parameter (a scenario's composite weights): the
+// --set value replaces it; a parameter the setting lacks is added; other solvers keep theirs.
+TEST(WithOverrides, ReplacesAParameterTheSettingHasAndAddsOneItLacks) {
+  ParamOverrides overrides;
+  overrides["composite"]["w1"] = 0.7;
+  overrides["composite"]["w3"] = 0.2;
+  const ParamSettings scenario{{"w1", 0.0}, {"w2", 1.0}};
+  EXPECT_EQ(withOverrides(overrides, "composite", scenario),
+            (ParamSettings{{"w1", 0.7}, {"w2", 1.0}, {"w3", 0.2}}));
+  EXPECT_EQ(withOverrides(overrides, "dubins", {{"radius", 2.0}}),
+            (ParamSettings{{"radius", 2.0}}));
+}
+
 }  // namespace
 }  // namespace smoothbench

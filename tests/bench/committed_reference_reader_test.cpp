@@ -7,8 +7,8 @@
 //    same key with the same value;
 //  - schema: the committed column list (name, type, unit, source) is a prefix of the schema's
 //    (columns are appended at the end, never renamed or reordered; columns added after the
-//    reference was written are allowed and read as missing), its json-only fields are the
-//    schema's, its statuses are among the schema's;
+//    reference was written are allowed and read as missing), its json-only fields a prefix of
+//    the schema's, its statuses among the schema's;
 //  - rows: every cell of every committed JSON row is the value the reader stores in that column;
 //    every CSV record has the committed JSON row's values, and the reader of results.csv stores
 //    them too.
@@ -208,7 +208,12 @@ TEST(CommittedReference, TheCommittedSchemaIsAPrefixOfTheWritersSchema) {
   for (const Json& f : current.at("json_only_fields")) {
     current_json_only.push_back(f.at("name").get<std::string>());
   }
-  EXPECT_EQ(committed_json_only, current_json_only);
+  ASSERT_LE(committed_json_only.size(), current_json_only.size());
+  EXPECT_EQ(std::vector<std::string>(
+                current_json_only.begin(),
+                current_json_only.begin() + static_cast<long>(committed_json_only.size())),
+            committed_json_only)
+      << "json-only fields are appended, never renamed";
   std::vector<std::string> current_statuses;
   for (const Json& s : current.at("statuses")) current_statuses.push_back(s.at("name"));
   for (const Json& s : committed.at("statuses")) {

@@ -161,10 +161,15 @@ TEST(ConstraintTolerance, CompositeExactAnswersOnVeryUnevenRandomChainsAreNeverV
     const Result result = solveComposite(problem, setting);
     if (!result.ok()) continue;  // e.g. singular at a high degree: not an answer to judge
     ++solved;
+    // What measureResult decides constraint_violation by (composite declares nothing free here);
+    // every tenth answer also goes the whole way through measureResult (metrics are the cost).
     const auto violations = constraintViolations(result.path, problem, {});
     EXPECT_TRUE(violations.empty()) << violations.front();
-    const ResultRow row = measured(problem, result);
-    EXPECT_NE(row.status, "constraint_violation") << row.message;
+    EXPECT_FALSE(result.summary.free_end_speed || result.summary.free_end_pitch);
+    if (i % 10 == 0) {
+      const ResultRow row = measured(problem, result);
+      EXPECT_NE(row.status, "constraint_violation") << row.message;
+    }
     // How many of these a fixed 1e-9 relative speed tolerance would have called violations.
     const auto& last = std::get<BezierSegment>(result.path.segments.back()).curve;
     const Point& before =

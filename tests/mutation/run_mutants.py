@@ -15,6 +15,10 @@ Usage: tests/mutation/run_mutants.sh [--mutants=FILE] [--list] [--check] [--rev=
   --later=RE run the tests matching the ctest regex RE after all the others (still the whole
              suite): a mutant that only they catch is reported "caught-later", i.e. the suite
              without them lets it through (before/after tests were added, in one run)
+  --tests=RE      run only the ctest tests matching RE (ctest -R), and with --targets=T1,T2
+             build only those targets: how many mutants a set of new tests catches on its own,
+             in a fraction of a whole-suite run (caught by the new suite = caught by the old
+             suite or by these)
   ID ...     run only these mutants, in this order (default: all, in the file's order)
 Environment: SMOOTHBENCH_MUTATION_DIR (scratch directory, default <repo>/build/mutation),
 SMOOTHBENCH_MUTATION_JOBS (build and ctest jobs, default 2).
@@ -149,8 +153,13 @@ def configure():
         sys.exit(f"configure failed: see {SCRATCH / 'configure.log'}")
 
 
+TARGETS = []  # --targets: build only these (default: everything)
+TESTS = None  # --tests: run only the ctest tests matching this regex
+
+
 def build(log):
-    return run(["cmake", "--build", str(BUILD), "-j", JOBS], TREE, log) == 0
+    targets = ["--target", *TARGETS] if TARGETS else []
+    return run(["cmake", "--build", str(BUILD), "-j", JOBS, *targets], TREE, log) == 0
 
 
 def first_failed_test():
@@ -168,6 +177,8 @@ def suite(log, later=None):
         failed.unlink()
     command = ["ctest", "--test-dir", str(BUILD), "-j", JOBS, "--stop-on-failure",
                "--timeout", "600"]
+    if TESTS:
+        command += ["-R", TESTS]
     if not later:
         return run(command, TREE, log) == 0
     if run(command + ["-E", later], TREE, log) != 0:
@@ -178,6 +189,12 @@ def suite(log, later=None):
 
 
 def main(argv):
+    global TARGETS, TESTS
+    for a in argv:
+        if a.startswith("--targets="):
+            TARGETS = [t for t in a.split("=", 1)[1].split(",") if t]
+        elif a.startswith("--tests="):
+            TESTS = a.split("=", 1)[1]
     files = [Path(a.split("=", 1)[1]) for a in argv if a.startswith("--mutants=")]
     mutant_file = files[0].resolve() if files else MUTANTS
     mutants = parse_mutants(mutant_file.read_text())
@@ -250,6 +267,8 @@ def main(argv):
               f" {time.time() - started:.0f} s")
     print(total)
     results = "results.txt" if mutant_file == MUTANTS else f"results-{mutant_file.stem}.txt"
+    if TESTS:
+        results = results.replace(".txt", "-selected-tests.txt")
     (SCRATCH / results).write_text("\n".join(lines + [total]) + "\n")
     return 0
 

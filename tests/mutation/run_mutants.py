@@ -5,7 +5,9 @@ at the first failure) and restores the file. A mutant is caught when the suite f
 when it passes, invalid when it does not build (never counted). Prints one line per mutant and
 the totals; the same table goes to <scratch>/results.txt.
 
-Usage: tests/mutation/run_mutants.sh [--list] [--check] [--rev=REV] [ID ...]
+Usage: tests/mutation/run_mutants.sh [--mutants=FILE] [--list] [--check] [--rev=REV] [ID ...]
+  --mutants=FILE  the mutant file (default tests/mutation/mutants.txt; e.g.
+             tests/mutation/mutants-issue25.txt, the set written before reading the tests)
   --list     print the mutants and exit
   --check    check that every original snippet occurs exactly once in its file, and exit
   --rev=REV  test the tree of git revision REV instead of the working tree (e.g. the suite before
@@ -13,6 +15,10 @@ Usage: tests/mutation/run_mutants.sh [--list] [--check] [--rev=REV] [ID ...]
   --later=RE run the tests matching the ctest regex RE after all the others (still the whole
              suite): a mutant that only they catch is reported "caught-later", i.e. the suite
              without them lets it through (before/after tests were added, in one run)
+  --tests=RE      run only the ctest tests matching RE (ctest -R), and with --targets=T1,T2
+             build only those targets: how many mutants a set of new tests catches on its own,
+             in a fraction of a whole-suite run (caught by the new suite = caught by the old
+             suite or by these)
   ID ...     run only these mutants, in this order (default: all, in the file's order)
 Environment: SMOOTHBENCH_MUTATION_DIR (scratch directory, default <repo>/build/mutation),
 SMOOTHBENCH_MUTATION_JOBS (build and ctest jobs, default 2).
@@ -147,8 +153,13 @@ def configure():
         sys.exit(f"configure failed: see {SCRATCH / 'configure.log'}")
 
 
+TARGETS = []  # --targets: build only these (default: everything)
+TESTS = None  # --tests: run only the ctest tests matching this regex
+
+
 def build(log):
-    return run(["cmake", "--build", str(BUILD), "-j", JOBS], TREE, log) == 0
+    targets = ["--target", *TARGETS] if TARGETS else []
+    return run(["cmake", "--build", str(BUILD), "-j", JOBS, *targets], TREE, log) == 0
 
 
 def first_failed_test():
@@ -166,6 +177,8 @@ def suite(log, later=None):
         failed.unlink()
     command = ["ctest", "--test-dir", str(BUILD), "-j", JOBS, "--stop-on-failure",
                "--timeout", "600"]
+    if TESTS:
+        command += ["-R", TESTS]
     if not later:
         return run(command, TREE, log) == 0
     if run(command + ["-E", later], TREE, log) != 0:
@@ -176,7 +189,15 @@ def suite(log, later=None):
 
 
 def main(argv):
-    mutants = parse_mutants(MUTANTS.read_text())
+    global TARGETS, TESTS
+    for a in argv:
+        if a.startswith("--targets="):
+            TARGETS = [t for t in a.split("=", 1)[1].split(",") if t]
+        elif a.startswith("--tests="):
+            TESTS = a.split("=", 1)[1]
+    files = [Path(a.split("=", 1)[1]) for a in argv if a.startswith("--mutants=")]
+    mutant_file = files[0].resolve() if files else MUTANTS
+    mutants = parse_mutants(mutant_file.read_text())
     if "--list" in argv:
         for m in mutants:
             print(f"{m.ident:5} {m.path:40} {m.why}")
@@ -194,7 +215,7 @@ def main(argv):
     revs = [a.split("=", 1)[1] for a in argv if a.startswith("--rev=")]
     root = export_revision(revs[0]) if revs else REPO
     if check(mutants, root):
-        sys.exit("fix mutants.txt first (see --check)")
+        sys.exit(f"fix {mutant_file.name} first (see --check)")
 
     os.environ.setdefault("CCACHE_BASEDIR", str(REPO.parent))  # hits shared with the checkout
     started = time.time()
@@ -245,7 +266,10 @@ def main(argv):
     total += (f"; survived {counts['survived']}, invalid {counts['invalid']};"
               f" {time.time() - started:.0f} s")
     print(total)
-    (SCRATCH / "results.txt").write_text("\n".join(lines + [total]) + "\n")
+    results = "results.txt" if mutant_file == MUTANTS else f"results-{mutant_file.stem}.txt"
+    if TESTS:
+        results = results.replace(".txt", "-selected-tests.txt")
+    (SCRATCH / results).write_text("\n".join(lines + [total]) + "\n")
     return 0
 
 

@@ -218,9 +218,8 @@ TEST(IpoptGlue, CodeToStatus) {
     for (const std::string& other : names) EXPECT_NE(name, other);
     names.push_back(name);
   }
-  const auto unknown = static_cast<Ipopt::ApplicationReturnStatus>(12345);
-  EXPECT_EQ(ipoptStatusName(unknown), "Unknown(12345)");
-  EXPECT_EQ(solveStatusOf(unknown), SolveStatus::kInternalError);
+  // (A value outside the enumeration is undefined behaviour to form, which UBSan rejects: the
+  // fallback for unknown codes is not exercised here.)
 }
 
 }  // namespace

@@ -150,9 +150,8 @@ TEST(NloptGlue, CodeToStatus) {
     for (const std::string& other : names) EXPECT_NE(name, other);
     names.push_back(name);
   }
-  const auto unknown = static_cast<nlopt::result>(77);
-  EXPECT_EQ(nloptResultName(unknown), "UNKNOWN(77)");
-  EXPECT_EQ(solveStatusOf(unknown), SolveStatus::kInternalError);
+  // (A value outside the enumeration is undefined behaviour to form, which UBSan rejects: the
+  // fallback for unknown codes is not exercised here.)
 }
 
 }  // namespace

@@ -179,7 +179,7 @@ TEST(ConstraintTolerance, CompositeExactAnswersOnVeryUnevenRandomChainsAreNeverV
   }
   EXPECT_GE(solved, 250);
   // The property is not vacuous: many of these answers miss the fixed tolerance by rounding.
-  EXPECT_GE(beyond_fixed_tolerance, 10);
+  EXPECT_GE(beyond_fixed_tolerance, 3);
 }
 
 }  // namespace

@@ -38,13 +38,13 @@ endforeach()
 
 # Rewriting the reporter's golden files is a deliberate, separate step (the test only compares):
 #   cmake --build --preset release --target update-golden
-add_executable(update_reporter_golden bench/update_reporter_golden.cpp)
+add_executable(update_reporter_golden bench/report/update_reporter_golden.cpp)
 target_include_directories(update_reporter_golden PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(update_reporter_golden PRIVATE smoothbench_report smoothbench_warnings)
 target_compile_definitions(update_reporter_golden PRIVATE
   SMOOTHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_custom_target(update-golden COMMAND update_reporter_golden
-  COMMENT "Rewriting tests/bench/golden/report/ (review the diff before committing)")
+  COMMENT "Rewriting tests/bench/report/golden/report/ (review the diff before committing)")
 
 # The default corpus must still reproduce the committed reference: every column of the results
 # (timing aside), report.md and the report's CSV files. Under the sanitizers (the fuzzers' build)
@@ -59,7 +59,7 @@ endif()
 add_test(NAME ${reference_test}
   COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:smoothbench> -DSOURCE=${PROJECT_SOURCE_DIR}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reference-check -DCOMPARE=${reference_compare}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/reference_check.cmake)
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/report/reference_check.cmake)
 set_tests_properties(${reference_test} PROPERTIES TIMEOUT 600)
 
 if(SMOOTHBENCH_BUILD_FUZZERS)

@@ -14,7 +14,7 @@
 namespace smoothbench::testing {
 
 inline const std::filesystem::path kGoldenDir =
-    std::filesystem::path(SMOOTHBENCH_SOURCE_DIR) / "tests/bench/golden/report";
+    std::filesystem::path(SMOOTHBENCH_SOURCE_DIR) / "tests/bench/report/golden/report";
 
 inline const std::vector<std::string> kGoldenFiles = {
     "report.md", "table3.csv",     "sweep.csv",    "paired.csv",       "failures.csv",

@@ -1,5 +1,5 @@
 // The reporter: report.md and the CSV files of a small fixed ResultSet (reporter_fixture.hpp)
-// compared byte for byte with committed golden files (tests/bench/golden/report/), SVG figures
+// compared byte for byte with committed golden files (tests/bench/report/golden/report/), SVG figures
 // well-formed, output deterministic, and the numbers that matter (speed-up ratios, paired
 // wins/losses, the median time ratio of an even count) checked against values worked out by hand.
 //
@@ -7,7 +7,7 @@
 // them with the separate command
 //   cmake --build --preset release --target update-golden
 // (it runs update_reporter_golden, built from tests/bench/update_reporter_golden.cpp), then review
-// the diff of tests/bench/golden/ by eye before committing it.
+// the diff of tests/bench/report/golden/ by eye before committing it.
 #include "bench/report/reporter.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Rewrites tests/bench/golden/report/ from the reporter test's fixture (reporter_fixture.hpp):
+// Rewrites tests/bench/report/golden/report/ from the reporter test's fixture (reporter_fixture.hpp):
 // the deliberate, separate step when a change of the report is intended. Run it through
 //   cmake --build --preset release --target update-golden
 // and review the diff by eye before committing. The test itself only ever compares.

@@ -47,7 +47,7 @@ struct RunCommandOptions {
   std::string tables;
   bool no_tables = false;
   bool no_report = false;
-  int repetitions = 5;
+  int repetitions = 6;
   double min_time_ms = 2.0;
   int jobs = 1;
   std::string shard;
@@ -313,7 +313,8 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   command->add_flag("--no-report", options->no_report, "Write the results files only");
   command
       ->add_option("--repetitions", options->repetitions,
-                   "Minimum timing samples per row; 0 = quality only, no timing")
+                   "Minimum timing samples per row (default 6: the fewest with a 95% interval of the median; "
+                   "fewer leave time_ci_low_us/high_us empty); 0 = quality only, no timing")
       ->check(CLI::NonNegativeNumber);
   command
       ->add_option("--min-time-ms", options->min_time_ms,

@@ -10,8 +10,10 @@
 
 #include "bench/io/csv.hpp"
 #include "bench/io/median.hpp"
+#include "bench/io/median_interval.hpp"
 #include "bench/report/report_sections.hpp"
 #include "bench/report/report_text.hpp"
+#include "bench/report/row_cells.hpp"
 #include "bench/results/feasibility.hpp"
 #include "bench/results/result_schema.hpp"
 #include "bench/verdicts/pair_outcome.hpp"
@@ -36,6 +38,7 @@ struct Tally {
   std::size_t pairs = 0;
   std::map<std::string_view, std::map<PairOutcome, std::size_t>> outcomes;  // by metric
   std::vector<double> time_ratios;
+  std::optional<RatioInterval> only_pair_interval;  // of the one timed pair, from its rows
 
   std::size_t count(std::string_view metric, PairOutcome outcome) const {
     const auto m = outcomes.find(metric);
@@ -48,16 +51,32 @@ struct Tally {
                        count(metric, PairOutcome::kLoss), count(metric, PairOutcome::kTie));
   }
   // Failures do not depend on the metric: length's counts are every metric's.
-  std::string line(std::string_view first_cells) const {
+  // The median ratio with its interval: over pairs, the order-statistic 95 % interval of their
+  // median (from 6 pairs on); a single pair, its rows' intervals (≥ 90 %).
+  std::string ratioCell() const {
     const auto ratio = median(time_ratios);
+    if (!ratio) return "—";
+    std::string text = formatReportNumber(ratio) + "×";
+    std::optional<RatioInterval> interval;
+    if (const auto over_pairs = medianInterval(time_ratios)) {
+      interval = RatioInterval{over_pairs->low, over_pairs->high};
+    } else if (time_ratios.size() == 1) {
+      interval = only_pair_interval;
+    }
+    if (interval) {
+      text += fmt::format(" ({}–{}×)", formatReportNumber(interval->low),
+                          formatReportNumber(interval->high));
+    }
+    return text;
+  }
+  std::string line(std::string_view first_cells) const {
     return fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", first_cells,
                        pairs, wlt("length"), wlt("max_curvature"), wlt("bending_energy"),
                        count("length", PairOutcome::kReferenceFailed),
                        count("length", PairOutcome::kBaselineFailed),
                        count("length", PairOutcome::kBothFailed),
                        count("length", PairOutcome::kNotApplicable),
-                       count("max_curvature", PairOutcome::kNotComparable),
-                       ratio ? formatReportNumber(ratio) + "×" : "—");
+                       count("max_curvature", PairOutcome::kNotComparable), ratioCell());
   }
 };
 
@@ -80,7 +99,9 @@ void renderPairedSection(const ReportContext& context, SectionOutput& out) {
       "within a relative 1e-6, counted only when both rows are feasible and define the metric; "
       "every other pair is a failure (reference, baseline or both not feasible), not applicable "
       "(a side `unsupported`) or not comparable (a kinked polyline's κmax or ∫κ²ds). Time ratio "
-      "= baseline median time / {0} median time (both feasible and timed, same run).\n\n",
+      "= baseline median time / {0} median time (both feasible and timed, same run); in brackets "
+      "a 95% interval of the median ratio over the pairs (order statistics, from 6 pairs), or, "
+      "for one pair, the ratio of its rows' 95% intervals (low / high, high / low: ≥ 90%).\n\n",
       reference, context.reference_reason, compared.derived_rows_left_out);
 
   std::vector<std::string> baselines;  // solvers, first met
@@ -111,7 +132,9 @@ void renderPairedSection(const ReportContext& context, SectionOutput& out) {
                              "reference_bending_energy",
                              "baseline_bending_energy",
                              "bending_outcome",
-                             "trial"});
+                             "trial",
+                             "time_ratio_ci_low",
+                             "time_ratio_ci_high"});
   std::map<std::string, Tally> overall;
   std::vector<std::pair<std::string, Tally>> per_instance;  // first cells, tally
   for (std::size_t i = 0; i < compared.instances.size(); ++i) {
@@ -133,12 +156,16 @@ void renderPairedSection(const ReportContext& context, SectionOutput& out) {
             for (const auto& [metric, o] : outcome) ++t->outcomes[metric][o];
           }
           std::optional<double> time_ratio;
+          std::optional<RatioInterval> ratio_interval;
           const auto a = comparableValue(*ours, "time_median_us");
           const auto v = comparableValue(*other, "time_median_us");
           if (a && v && *a > 0) {
             time_ratio = *v / *a;
-            tally.time_ratios.push_back(*time_ratio);
-            overall[baseline].time_ratios.push_back(*time_ratio);
+            ratio_interval = timeRatioInterval(*other, *ours);
+            for (Tally* t : {&tally, &overall[baseline]}) {
+              t->time_ratios.push_back(*time_ratio);
+              t->only_pair_interval = ratio_interval;
+            }
           }
           csv += csvLine({instance.scenario,
                           reference,
@@ -161,7 +188,9 @@ void renderPairedSection(const ReportContext& context, SectionOutput& out) {
                           measuredCell(*ours, "bending_energy"),
                           measuredCell(*other, "bending_energy"),
                           std::string(pairOutcomeName(outcome["bending_energy"])),
-                          instance.trial ? std::to_string(*instance.trial) : ""});
+                          instance.trial ? std::to_string(*instance.trial) : "",
+                          ratio_interval ? formatNumber(ratio_interval->low) : "",
+                          ratio_interval ? formatNumber(ratio_interval->high) : ""});
         }
       }
       if (tally.pairs) {

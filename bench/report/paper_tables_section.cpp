@@ -70,11 +70,18 @@ std::string speedupLine(const TableDefinition& table, const std::vector<const Re
       // `compare` leaves out lines of this form (" faster than " or " slower than ", ending
       // "same run.").
       const bool faster = *r >= 1.0;
+      // The ratio's interval from the two medians' 95 % intervals (≥ 90 % together).
+      std::string interval;
+      if (const auto bounds = faster ? timeRatioInterval(*other, *ours)
+                                     : timeRatioInterval(*ours, *other)) {
+        interval = fmt::format(" (interval {}–{}×)", formatReportNumber(bounds->low),
+                               formatReportNumber(bounds->high));
+      }
       out += fmt::format(
-          "- {} ({}) is {} {} than {} ({}), median times {} µs vs {} µs, same run.\n", reference,
-          ours->params.empty() ? "defaults" : markdownCell(ours->params),
-          formatRatio(faster ? *r : 1.0 / *r), faster ? "faster" : "slower", other->solver,
-          other->params.empty() ? "defaults" : markdownCell(other->params),
+          "- {} ({}) is {}{} {} than {} ({}), median times {} µs vs {} µs, same run.\n",
+          reference, ours->params.empty() ? "defaults" : markdownCell(ours->params),
+          formatRatio(faster ? *r : 1.0 / *r), interval, faster ? "faster" : "slower",
+          other->solver, other->params.empty() ? "defaults" : markdownCell(other->params),
           formatReportNumber(ours->time_median_us), formatReportNumber(other->time_median_us));
     }
   }

@@ -36,7 +36,7 @@ ResultChange fileChange(const std::string& what, const std::string& old_value,
 }
 
 bool isTimingCsvColumn(const std::string& name) {
-  if (name == "time_ratio") return true;
+  if (name.rfind("time_ratio", 0) == 0) return true;  // the ratio and its interval's ends
   std::string_view base = name;
   // "composite_" is the prefix of reports written before the reference solver was a column.
   for (std::string_view prefix : {"reference_", "composite_", "baseline_"}) {

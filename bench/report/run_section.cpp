@@ -4,6 +4,7 @@
 
 #include "bench/report/report_sections.hpp"
 #include "bench/report/report_text.hpp"
+#include "bench/report/row_cells.hpp"
 
 namespace smoothbench {
 
@@ -32,6 +33,23 @@ void renderRunSection(const ReportContext& context, SectionOutput& out) {
     md += fmt::format("Skipped corpus files ({}; not in the results):\n\n", h.skipped_files.size());
     for (const auto& file : h.skipped_files) md += "- " + markdownCell(file) + "\n";
     md += "\n";
+  }
+  // Timing precision (the run section is outside what `compare` checks: it varies run to run).
+  std::size_t timed = 0, with_interval = 0, imprecise = 0;
+  for (const auto& row : context.results.rows) {
+    if (!row.time_median_us) continue;
+    ++timed;
+    if (const auto half = timeIntervalHalfWidth(row)) {
+      ++with_interval;
+      imprecise += *half > kImpreciseTimeFraction ? 1 : 0;
+    }
+  }
+  if (timed > 0) {
+    md += fmt::format(
+        "Timing precision: {} timed rows, {} with a 95% confidence interval of the median (6 "
+        "samples or more); {} of them wider than ±10% of the median (marked (±N%) in the "
+        "scenario tables).\n\n",
+        timed, with_interval, imprecise);
   }
 }
 

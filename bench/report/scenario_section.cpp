@@ -9,6 +9,7 @@
 
 #include "bench/report/report_sections.hpp"
 #include "bench/report/report_text.hpp"
+#include "bench/report/row_cells.hpp"
 #include "bench/report/svg_figure.hpp"
 #include "bench/results/feasibility.hpp"
 #include "bench/results/result_schema.hpp"
@@ -146,7 +147,7 @@ void writeScenarioSection(const ScenarioRows& scenario, bool with_figures,
                                          : std::nullopt));
     cells.push_back(formatReportNumber(
         m ? larger(m->start_heading_error_deg, m->goal_heading_error_deg) : std::nullopt));
-    cells.push_back(formatReportNumber(row->time_median_us));
+    cells.push_back(timeCell(*row));
     md += fmt::format("| {} |\n", fmt::join(cells, " | "));
     if (m && !row->path.empty()) paths.push_back({rowLabel(*row), row->path});
   }
@@ -176,7 +177,8 @@ void renderScenariosSection(const ReportContext& context, SectionOutput& out) {
         " Numbers: 4 significant digits (results.csv has them all); position and heading errors "
         "are the larger of start and goal; \"—\" where a row has no measured path or its path "
         "does not define the metric (a kinked polyline's κmax and ∫κ²ds: its discrete κmax is "
-        "beside them). Clearance and collision-free are shown for scenarios with obstacles.\n\n";
+        "beside them); a median time followed by (±N%) has a 95% confidence interval reaching N% "
+        "from it (wider than ±10%: an imprecise time). Clearance and collision-free are shown for scenarios with obstacles.\n\n";
   const std::size_t shown = std::min(context.corpus.size(), kMaxScenarioSections);
   if (shown < context.corpus.size()) {
     md += fmt::format(

@@ -322,6 +322,14 @@ const std::vector<ResultColumn>& columns() {
       rowColumn<&R::trial>("trial", "", kIdentity,
                            "which planning of a scenario with a plan block (0-based; each trial "
                            "plans with seed + trial); empty without a plan"),
+      titled(rowColumn<&R::time_ci_low_us>("time_ci_low_us", "us", kTiming,
+                                           "low end of a 95% distribution-free confidence "
+                                           "interval of time_median_us (order statistics of the "
+                                           "samples); empty below 6 samples"),
+             "time CI low"),
+      titled(rowColumn<&R::time_ci_high_us>("time_ci_high_us", "us", kTiming,
+                                            "high end of that interval; empty below 6 samples"),
+             "time CI high"),
   };
   return table;
 }

@@ -52,6 +52,14 @@ struct ResultRow {
   // Timing of solve() alone, microseconds per solve; absent when the row was not timed.
   std::optional<double> time_median_us, time_min_us, time_max_us;
   int repetitions = 0;  // timing samples
+  // The 95 % distribution-free interval of time_median_us (bench/io/median_interval.hpp): empty
+  // when untimed or with fewer than 6 samples.
+  std::optional<double> time_ci_low_us, time_ci_high_us;
+  /// Every timing column back to "not timed" (what a quality-only run leaves).
+  void clearTiming() {
+    time_median_us = time_min_us = time_max_us = time_ci_low_us = time_ci_high_us = std::nullopt;
+    repetitions = 0;
+  }
 
   // The scenario's planning stage (bench/plan), the same on every row of the scenario.
   /// Wall-clock time of planning the scenario's waypoints, microseconds; absent without a plan.

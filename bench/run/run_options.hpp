@@ -36,7 +36,7 @@ struct RunOptions {
   /// Solver names to run; empty means every solver of the registry.
   std::vector<std::string> solvers;
   /// Minimum number of timing samples per row; 0 means quality only (no timing columns).
-  int repetitions = 5;
+  int repetitions = 6;
   /// Minimum measured time per row, milliseconds.
   double min_time_ms = 2.0;
   /// Worker threads of the quality pass (>= 1).

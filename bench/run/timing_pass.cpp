@@ -17,6 +17,7 @@
 #include <string>
 
 #include "bench/io/median.hpp"
+#include "bench/io/median_interval.hpp"
 #include "bench/run/pass_progress.hpp"
 #include "bench/run/worker_pool.hpp"
 
@@ -103,6 +104,17 @@ void storeTiming(ResultRow& result, const SolveTiming& timing) {
   result.time_min_us = timing.min_us;
   result.time_max_us = timing.max_us;
   result.repetitions = timing.samples;
+  result.time_ci_low_us = timing.ci_low_us;
+  result.time_ci_high_us = timing.ci_high_us;
+}
+
+// An interval bound in a worker's message: hex float, or "-" for none.
+std::string boundText(const std::optional<double>& bound) {
+  return bound ? fmt::format("{:a}", *bound) : std::string("-");
+}
+std::optional<double> boundValue(const std::string& text) {
+  if (text == "-") return std::nullopt;
+  return std::strtod(text.c_str(), nullptr);
 }
 
 // What the worker is timing, shared with the parent (MAP_SHARED): the row, and when its current
@@ -161,8 +173,9 @@ void timeRowsIsolated(std::vector<TimedRow>& rows, const RunOptions& options,
       hooks.after_batch = [&] { activity->batch_start_ns.store(0); };
       hooks.finished = [&](std::size_t r) {
         const SolveTiming timing = summarizeSamples(rows[r].per_solve_us);
-        sendFrame(socket, fmt::format("{} {:a} {:a} {:a} {}", r, timing.median_us, timing.min_us,
-                                      timing.max_us, timing.samples));
+        sendFrame(socket, fmt::format("{} {:a} {:a} {:a} {} {} {}", r, timing.median_us,
+                                      timing.min_us, timing.max_us, timing.samples,
+                                      boundText(timing.ci_low_us), boundText(timing.ci_high_us)));
       };
       // One untimed solve of each row first, as the quality pass did in process: the pages a
       // solve writes become this worker's own (copy-on-write) before anything is timed.
@@ -194,12 +207,14 @@ void timeRowsIsolated(std::vector<TimedRow>& rows, const RunOptions& options,
         }
         std::istringstream fields(message);
         std::size_t r = 0;
-        std::string median, min, max;
+        std::string median, min, max, ci_low, ci_high;
         SolveTiming timing;
-        fields >> r >> median >> min >> max >> timing.samples;
+        fields >> r >> median >> min >> max >> timing.samples >> ci_low >> ci_high;
         timing.median_us = std::strtod(median.c_str(), nullptr);
         timing.min_us = std::strtod(min.c_str(), nullptr);
         timing.max_us = std::strtod(max.c_str(), nullptr);
+        timing.ci_low_us = boundValue(ci_low);
+        timing.ci_high_us = boundValue(ci_high);
         rows[r].done = true;
         storeTiming(*rows[r].item->row, timing);
         finished(r);
@@ -243,6 +258,10 @@ SolveTiming summarizeSamples(std::vector<double> per_solve_us) {
   const auto [min, max] = std::minmax_element(per_solve_us.begin(), per_solve_us.end());
   timing.min_us = *min;
   timing.max_us = *max;
+  if (const auto interval = medianInterval(per_solve_us)) {
+    timing.ci_low_us = interval->low;
+    timing.ci_high_us = interval->high;
+  }
   timing.median_us = *median(std::move(per_solve_us));
   return timing;
 }

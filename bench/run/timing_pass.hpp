@@ -5,6 +5,7 @@
 // speed-up ratios) are taken over the same minutes of a drifting machine, not minutes apart.
 #pragma once
 
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -22,17 +23,22 @@ inline constexpr std::string_view kTimingMethod =
     "row per round (rows interleaved, so their times are taken over the same period), until every "
     "row has at least `repetitions` samples and at least min_time of measured time; "
     "time_median_us/min/max are per-solve times (sample / b) over the samples (median of an even "
-    "count: mean of the two middle ones), repetitions = number of samples; rows that are not ok "
-    "are not timed";
+    "count: mean of the two middle ones), repetitions = number of samples; time_ci_low_us/high_us "
+    "= a distribution-free 95% confidence interval of the median from the samples' order "
+    "statistics (bench/io/median_interval.hpp; empty below 6 samples); rows that are not ok are "
+    "not timed";
 
 struct SolveTiming {
   double median_us = 0.0;
   double min_us = 0.0;
   double max_us = 0.0;
   int samples = 0;
+  // The 95 % interval of the median (bench/io/median_interval.hpp); empty below 6 samples.
+  std::optional<double> ci_low_us, ci_high_us;
 };
 
-/// Median, minimum, maximum and count of per-solve sample times (microseconds; non-empty).
+/// Median, minimum, maximum, count and the median's 95 % interval of per-solve sample times
+/// (microseconds; non-empty).
 SolveTiming summarizeSamples(std::vector<double> per_solve_us);
 
 /// Times every ok row of `work` that was solved (item.values) and not yet timed (repetitions 0),

@@ -90,6 +90,8 @@ inline ResultRow distinctValuesRow() {
   row.time_min_us = 1.0625;
   row.time_max_us = 3.5;
   row.repetitions = 101;
+  row.time_ci_low_us = 1.125;
+  row.time_ci_high_us = 1.375;
   row.planning_time_us = 1234.5;
   row.diagnostics.set("iterations", std::int64_t{12});
   row.diagnostics.set("objective", 0.5);

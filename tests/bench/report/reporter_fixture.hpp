@@ -60,6 +60,8 @@ inline ResultRow row(const std::string& scenario, const std::string& solver,
   r.time_min_us = time_us * 0.9;
   r.time_max_us = time_us * 1.2;
   r.repetitions = 100;
+  r.time_ci_low_us = time_us * 0.95;  // ±5 %: a precise time
+  r.time_ci_high_us = time_us * 1.05;
   r.dim = 2;
   r.degree = 6;
   if (!path.empty()) r.path = pathOf(path);
@@ -102,6 +104,7 @@ inline ResultSet testResults() {
   set.rows.push_back(row("s-curve", "composite", "w1=0;w2=1", 6.3, 0.2, 0.5, kBezier2));
   set.rows.push_back(row("s-curve", "exact-bending", "", 6.25, 0.25, 1000.0, kBezier2));
   set.rows.push_back(row("s-curve", "dubins", "radius=2", 6.09, 0.5, 0.1, kDubins));
+  set.rows.back().time_ci_high_us = 0.13;  // +30 %: an imprecise time, marked (±30%)
   // A second scenario where exact-bending failed and composite has no sweep.
   set.rows.push_back(row("u-turn", "composite", "w1=0;w2=1", 9.0, 1.0, 0.4, ""));
   ResultRow failed;

@@ -137,24 +137,32 @@ TEST(Reporter, SpeedupAndPairedOutcomesMatchHandComputedValues) {
   const fs::path dir = freshDir("numbers");
   ASSERT_TRUE(writeReport(testResults(), testTables(), dir).ok());
   const std::string md = readFile(dir / "report.md");
-  // exact-bending 1000 µs vs composite w1=1 at 0.25 µs: 4000 times faster.
-  EXPECT_NE(md.find("composite (w1=1;w2=0) is 4000× faster than exact-bending"), std::string::npos);
-  // dubins 0.1 µs vs composite w1=1 at 0.25 µs: 2.5 times slower.
-  EXPECT_NE(md.find("composite (w1=1;w2=0) is 2.5× slower than dubins (radius=2)"),
+  // exact-bending 1000 µs vs composite w1=1 at 0.25 µs: 4000 times faster; intervals ±5 % each:
+  // [950 / 0.2625, 1050 / 0.2375] = [3619.05, 4421.05].
+  EXPECT_NE(md.find("composite (w1=1;w2=0) is 4000× (interval 3619–4421×) faster than "
+                    "exact-bending"),
             std::string::npos);
+  // dubins 0.1 µs [0.095, 0.13] vs composite w1=1 at 0.25 µs [0.2375, 0.2625]: 2.5 times slower,
+  // [0.2375 / 0.13, 0.2625 / 0.095] = [1.827, 2.763].
+  EXPECT_NE(md.find("composite (w1=1;w2=0) is 2.5× (interval 1.827–2.763×) slower than dubins "
+                    "(radius=2)"),
+            std::string::npos);
+  // The dubins row's interval reaches 30 % above its median: flagged in its scenario's table.
+  EXPECT_NE(md.find("| 0.1 (±30%) |"), std::string::npos);
+  EXPECT_EQ(md.find("| 0.25 (±"), std::string::npos);  // ±5 %: not flagged
   const std::string paired = readFile(dir / "paired.csv");
   // s-curve, composite w1=0.5 (6.2, 0.3) vs exact-bending (6.25, 0.25): shorter, more curved;
   // time ratio 1000 / 0.25.
   // Then both feasible, ∫κ²ds 0.25 each (a tie), no trial.
   EXPECT_NE(paired.find("s-curve,composite,exact-bending,,w1=0.5;w2=0.5,ok,ok,6.2,6.25,win,0.3,"
                         "0.25,loss,"
-                        "0.25,1000,4000,1,1,0.25,0.25,tie,\n"),
+                        "0.25,1000,4000,1,1,0.25,0.25,tie,,3619.047619047619,4421.0526315789475\n"),
             std::string::npos)
       << paired;
   // u-turn: exact-bending failed -> baseline_failed in every metric (never a win), no time
   // ratio, no value of the failed row.
   EXPECT_NE(paired.find("u-turn,composite,exact-bending,,w1=0;w2=1,ok,not_converged,9,,baseline_"
-                        "failed,1,,baseline_failed,0.4,,,1,0,0.25,,baseline_failed,\n"),
+                        "failed,1,,baseline_failed,0.4,,,1,0,0.25,,baseline_failed,,,\n"),
             std::string::npos)
       << paired;
   // Dubins (6.09, 0.5) vs composite w1=1 (6.11, 0.5): longer, tie in curvature.

@@ -106,6 +106,8 @@ const std::map<std::string, std::string> kDistinctCells = {
     {"planning_time_us", "1234.5"},
     {"feasible", "1"},
     {"trial", "3"},
+    {"time_ci_low_us", "1.125"},
+    {"time_ci_high_us", "1.375"},
 };
 
 TEST(ResultsCsv, HeaderHasTheContractColumnsFirstInOrderAndExtensionsAfter) {
@@ -119,7 +121,8 @@ TEST(ResultsCsv, HeaderHasTheContractColumnsFirstInOrderAndExtensionsAfter) {
       "max_tangent_jump_deg", "max_join_gap", "start_position_error", "goal_position_error",
       "start_heading_error_deg", "goal_heading_error_deg", "dim", "degree", "tags", "evaluations",
       "objective", "length_error_estimate", "inaccuracy", "clearance", "collision_free",
-      "discrete_max_curvature", "planning_time_us", "feasible", "trial"};
+      "discrete_max_curvature", "planning_time_us", "feasible", "trial", "time_ci_low_us",
+      "time_ci_high_us"};
   EXPECT_EQ(resultCsvColumns(), expected);
   const std::string csv = formatResultsCsv({});
   EXPECT_EQ(csv.substr(0, csv.find('\n')).find("scenario,solver,params,status,message,length,"),
@@ -247,8 +250,8 @@ TEST(ResultsCsv, QuotesFieldsWithCommasQuotesAndLineBreaks) {
   EXPECT_EQ(line.substr(0, expected_start.size()), expected_start);
   // ..., dim, degree, tags (empty), evaluations, objective, length_error_estimate, inaccuracy,
   // clearance, collision_free, discrete_max_curvature, planning_time_us (absent), feasible 0,
-  // trial (absent).
-  EXPECT_EQ(line.substr(line.size() - 17), ",3,7,,,,,,,,,,0,\n");
+  // trial and the time interval (absent).
+  EXPECT_EQ(line.substr(line.size() - 19), ",3,7,,,,,,,,,,0,,,\n");
 }
 
 std::vector<ResultRow> roundTripRows() {

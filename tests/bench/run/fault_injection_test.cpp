@@ -164,8 +164,7 @@ std::vector<std::string> rowsOf(const std::vector<ResultRow>& rows,
   std::vector<std::string> lines;
   for (ResultRow row : rows) {
     if (std::find(solvers.begin(), solvers.end(), row.solver) == solvers.end()) continue;
-    row.time_median_us = row.time_min_us = row.time_max_us = std::nullopt;
-    row.repetitions = 0;
+    row.clearTiming();
     lines.push_back(formatResultRowJson(row));
   }
   return lines;

@@ -72,8 +72,7 @@ std::size_t lineCount(const std::filesystem::path& file) {
 std::vector<std::string> withoutTimings(const std::vector<ResultRow>& rows) {
   std::vector<std::string> lines;
   for (ResultRow row : rows) {
-    row.time_median_us = row.time_min_us = row.time_max_us = std::nullopt;
-    row.repetitions = 0;
+    row.clearTiming();
     lines.push_back(formatResultRowJson(row));
   }
   return lines;

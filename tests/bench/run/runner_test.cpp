@@ -156,8 +156,7 @@ const std::vector<std::string> kFastSolvers = {"composite",      "exact-bending"
 
 std::string qualityCsv(std::vector<ResultRow> rows) {
   for (auto& row : rows) {
-    row.time_median_us = row.time_min_us = row.time_max_us = std::nullopt;
-    row.repetitions = 0;
+    row.clearTiming();
   }
   ResultSet set;
   set.rows = rows;

@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(smoothbench VERSION 0.1.0 LANGUAGES CXX)
 
 # smoothbench: a benchmarking harness for smooth UAV path planning (Cao et al., Mathematics 2025).
-# Static libraries whose links point downward only (README, "Layout"):
+# Static libraries whose links point downward only (bench/README.md, "Code layout"):
 #   smoothbench_solvers    solvers/        geometry, path, problem, solver interface, composite method
 #   smoothbench_baselines  baselines/      the compared methods; public header builtin_solvers.hpp
 #   smoothbench_io         bench/io        files, hashes, JSON and path text forms

@@ -2,7 +2,7 @@
 """An external smoothbench solver in Python (standard library only): the cubic Bezier Hermite
 curve of the scenario's end poses, optionally degree-elevated to the scenario's degree.
 
-Protocol (README, "Adding a baseline in another language"): one JSON object per line on stdin,
+Protocol (baselines/README.md, "The protocol"): one JSON object per line on stdin,
 {"id": N, "scenario": {...}, "params": {...}}; one JSON object per line on stdout, flushed,
 {"id": N, "status": "...", "message": "...", "segments": [...], "diagnostics": {...},
 "solve_time_us": T}. The process serves requests until its stdin ends.

@@ -1,5 +1,5 @@
 // The printed forms of one measured result, shared by `solve` and `measure` (defined in
-// command_solve.cpp): the JSON object documented in data/README.md ("solve --format json") and
+// command_solve.cpp): the JSON object documented in data/README.md ("solve output") and
 // the readable text summary.
 #pragma once
 

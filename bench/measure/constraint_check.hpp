@@ -8,7 +8,7 @@
 // coordinate to ε/2 of its magnitude (ε = machine epsilon), so a quantity computed from stored
 // coordinates of magnitude S carries an error up to about ε·S per operation, whatever the
 // solver's accuracy; kRoundingFactor · ε · S allows the few operations of building and comparing
-// them (data/README.md, "Constraints are part of ok"). An exact answer is then never a violation,
+// them (bench/README.md, "Constraints are part of ok"). An exact answer is then never a violation,
 // however large its coordinates are against the distances compared (a 5e-5 m leg at 68 m).
 //  - end positions: |P(0) − start|, |P(end) − goal| ≤ kPositionTolerance · scale +
 //    kRoundingFactor · ε · max(|P(end)|, |pose position|);

@@ -48,9 +48,11 @@ struct AllowedFailure {
 };
 const std::vector<AllowedFailure> kAllowedFailures = {
     {"exact-bending", SolveStatus::kNotConverged, "no minimizer",
-     "∫κ² ds often has no minimizer over Bézier curves with fixed ends (README, findings)"},
+     "∫κ² ds often has no minimizer over Bézier curves with fixed ends "
+     "(reports/README.md, findings)"},
     {"exact-bending", SolveStatus::kNumericalFailure, "",
-     "the final curve's curvature spike defeats the fixed quadrature rule (README, findings)"},
+     "the final curve's curvature spike defeats the fixed quadrature rule "
+     "(reports/README.md, findings)"},
     {"bounded-curvature", SolveStatus::kInfeasible, "no curve of the family",
      "the default bound 1/turning_radius can be below the least κmax the family reaches"},
 };

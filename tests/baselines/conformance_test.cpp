@@ -131,7 +131,8 @@ struct ExpectedFailure {
 };
 const std::vector<ExpectedFailure> kExpectedFailures = {
     {"exact-bending", "planar-u-turn", SolveStatus::kNotConverged,
-     "∫κ² ds has no minimizer here: it keeps decreasing as the loop grows (README, findings)"},
+     "∫κ² ds has no minimizer here: it keeps decreasing as the loop grows "
+     "(reports/README.md, findings)"},
 };
 
 const ExpectedFailure* expectedFailure(std::string_view solver, std::string_view problem) {

@@ -192,7 +192,8 @@ bool mayFail(std::string_view solver, const ParamSettings& setting, const Result
   if (solver == "dubins" && choice("end_pitch") == "match") {
     return result.status == SolveStatus::kUnsupported;
   }
-  // ∫κ² ds may have no minimizer over the family (README, findings): not_converged is its word.
+  // ∫κ² ds may have no minimizer over the family (reports/README.md, findings): not_converged is
+  // its word.
   if (solver == "exact-bending") return result.status == SolveStatus::kNotConverged;
   return false;
 }

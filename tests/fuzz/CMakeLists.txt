@@ -4,7 +4,7 @@
 # on a "fuzz finding"). New inputs go to build/<preset>/fuzz/corpus/<target>/, crashing ones to
 # build/<preset>/fuzz/artifacts/. A fixed seed (1): a clean clone fuzzes the same inputs first
 # every time, so CI does not fail at random on a finding another run would not make. Longer runs:
-# README, "Sanitizers and fuzzing".
+# tests/README.md, "Sanitizers and fuzzing".
 set(SMOOTHBENCH_FUZZ_SECONDS 10 CACHE STRING "Seconds each fuzz target runs as a ctest test")
 
 set(fuzz_seed_scenario ${PROJECT_SOURCE_DIR}/data/scenarios)

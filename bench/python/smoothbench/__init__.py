@@ -41,7 +41,7 @@ __all__ = [
 __version__ = _core.version
 
 #: A validated scenario (data/README.md): ``.name``, ``.dim``, ``.degree``, ``.tags``,
-#: ``.to_dict()`` (every field in the file format, defaults written out).
+#: ``.to_dict()`` (the file format; defaulted speeds are left out, as in the protocol).
 Scenario = _core.Scenario
 
 _NON_FINITE = {"nan": math.nan, "inf": math.inf, "-inf": -math.inf}
@@ -228,9 +228,9 @@ def register_solver(name: str, solve: Callable[[Dict[str, Any]], Dict[str, Any]]
                     capabilities: Optional[Mapping[str, Any]] = None) -> None:
     """Registers a solver written in Python for solve(), run() and solvers().
 
-    `solve(request) -> response` speaks the external protocol (README, "Adding a baseline in
-    another language") with dicts instead of JSON lines: request {"id", "scenario" (the file
-    format, every field written out), "params" (every declared parameter, defaults filled in)};
+    `solve(request) -> response` speaks the external protocol (baselines/README.md, "The
+    protocol") with dicts instead of JSON lines: request {"id", "scenario" (the file
+    format; defaulted speeds left out), "params" (every declared parameter, defaults filled in)};
     response {"status", "message", "segments", optional "diagnostics", "summary",
     "solve_time_us"}. `parameters` and `capabilities` are those of an external solver's manifest
     (same keys, rules and messages). The answer is judged like any solver's: an ok path that

@@ -1,5 +1,5 @@
 // The constraint check's tolerances follow the rounding of the quantities compared (issue 25;
-// bench/measure/constraint_check.hpp, data/README.md "Constraints are part of ok"): a degree-16
+// bench/measure/constraint_check.hpp, bench/README.md "Constraints are part of ok"): a degree-16
 // composite chain 68 m long whose last leg is 5e-5 m has its goal speed |P'(1)| = 16 |p_n −
 // p_{n−1}| off by ~2e-9 relative, only because p_{n−1} is stored next to p_n ≈ 68 m (ε/2 · 68 ≈
 // 7e-15 m on a step of 3e-6 m); it was a false constraint_violation under a fixed 1e-9 relative

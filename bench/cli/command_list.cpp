@@ -158,6 +158,20 @@ int runList(const ListOptions& options) {
       errors.push_back(problem.error());
     }
   }
+  // Rows are keyed by scenario name: `run` refuses a corpus in which two files share one, and so
+  // does the listing of it.
+  std::vector<std::pair<std::string, std::string>> name_and_file;
+  for (const auto& entry : scenarios) {
+    if (entry.problem)
+      name_and_file.emplace_back(entry.problem->name, (corpus / entry.file).string());
+  }
+  if (const auto duplicates = duplicateNameMessages(name_and_file); !duplicates.empty()) {
+    for (const auto& error : errors) reportError(kCommand, error);
+    for (const auto& duplicate : duplicates) reportError(kCommand, duplicate);
+    reportError(kCommand,
+                "not listed: rename the scenarios above, or move a file out of " + corpus.string());
+    return kExitInputError;
+  }
   if (options.format == "json") {
     printJson(**registry, corpus, scenarios);
   } else {
@@ -178,7 +192,8 @@ void addListCommand(CLI::App& app, int& exit_code) {
       "*.json files, recursively, as `run --corpus` takes them).");
   command->footer(
       "Exit codes: 0 ok; 1 the corpus directory is missing or a scenario file in it is invalid "
-      "(the listing is still printed; one line per invalid file on stderr).");
+      "(the listing is still printed; one line per invalid file on stderr), or two files of it "
+      "hold the same scenario name (both named on stderr; nothing is listed).");
   command->add_option("--corpus", options->corpus,
                       "Scenario directory (default: the source tree's data/scenarios, else "
                       "./data/scenarios)");

@@ -190,6 +190,13 @@ int runRun(const RunCommandOptions& options) {
   if (corpus_arguments.empty()) corpus_arguments.push_back(defaultCorpusDirectory());
   const Corpus corpus = loadCorpus(corpus_arguments);
   for (const auto& bad : corpus.bad_files) reportError(kCommand, "skipped " + bad);
+  // Rows are keyed by scenario name: two files of one name would give rows that cannot be told
+  // apart.
+  if (!corpus.duplicate_names.empty()) {
+    for (const auto& duplicate : corpus.duplicate_names) reportError(kCommand, duplicate);
+    reportError(kCommand, "nothing was run: rename the scenarios above, or leave a file out");
+    return kExitInputError;
+  }
   // A mistyped --corpus must not replace a good output directory with an empty run.
   if (corpus.scenarios.empty()) {
     reportError(kCommand,

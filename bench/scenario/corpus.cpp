@@ -1,7 +1,10 @@
 #include "bench/scenario/corpus.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <map>
+#include <set>
 #include <system_error>
 
 #include "bench/io/atomic_write.hpp"
@@ -65,7 +68,8 @@ Corpus loadCorpus(const std::vector<std::filesystem::path>& arguments) {
   Corpus corpus;
   const auto files = collectCorpusFiles(arguments, corpus.bad_files);
   std::vector<std::pair<std::string, std::string>> loaded_contents;
-  std::map<std::string, std::string> file_by_scenario;
+  std::vector<std::pair<std::string, std::string>> name_and_file;
+  std::set<std::string> names;
   for (const auto& file : files) {
     auto content = readWholeFile(file.file);
     if (!content) {
@@ -78,13 +82,8 @@ Corpus loadCorpus(const std::vector<std::filesystem::path>& arguments) {
       corpus.bad_files.push_back(problem.error());
       continue;
     }
-    const auto [seen, inserted] = file_by_scenario.emplace(problem->name, file.file.string());
-    if (!inserted) {
-      corpus.bad_files.push_back(file.file.string() + ": field 'name' = \"" + problem->name +
-                                 "\": must be unique in the corpus, '" + seen->second +
-                                 "' already has it (file skipped)");
-      continue;
-    }
+    name_and_file.emplace_back(problem->name, file.file.string());
+    if (!names.insert(problem->name).second) continue;  // a duplicate: duplicate_names says so
     if (problem->source.empty()) problem->source = file.file.string();
     loaded_contents.emplace_back(file.relative_name, std::move(*content));
     corpus.scenarios.push_back(std::move(*problem));
@@ -92,7 +91,23 @@ Corpus loadCorpus(const std::vector<std::filesystem::path>& arguments) {
   std::sort(corpus.scenarios.begin(), corpus.scenarios.end(),
             [](const Problem& a, const Problem& b) { return a.name < b.name; });
   corpus.version = corpusVersion(std::move(loaded_contents));
+  corpus.duplicate_names = duplicateNameMessages(name_and_file);
   return corpus;
+}
+
+std::vector<std::string> duplicateNameMessages(
+    const std::vector<std::pair<std::string, std::string>>& name_and_file) {
+  std::map<std::string, std::vector<std::string>> files_by_name;
+  for (const auto& [name, file] : name_and_file) files_by_name[name].push_back(file);
+  std::vector<std::string> messages;
+  for (const auto& [name, files] : files_by_name) {
+    if (files.size() < 2) continue;
+    messages.push_back(fmt::format(
+        "scenario name '{}' is held by {} files: {} (field 'name' must be unique in a corpus: "
+        "results are keyed by it)",
+        name, files.size(), fmt::join(files, ", ")));
+  }
+  return messages;
 }
 
 }  // namespace smoothbench

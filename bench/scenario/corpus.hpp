@@ -22,8 +22,12 @@ struct Corpus {
   /// The scenarios that loaded, sorted by scenario name (the runner's order).
   std::vector<Problem> scenarios;
   /// One message per skipped input, naming the file and what is wrong with it (unreadable,
-  /// invalid, duplicate scenario name, missing argument). A run reports these and exits non-zero.
+  /// invalid, missing argument). A run reports these and exits non-zero.
   std::vector<std::string> bad_files;
+  /// One message per scenario name that more than one file holds, naming every such file
+  /// (duplicateNameMessages). Results are keyed by scenario name: `run` and `list` refuse such a
+  /// corpus (`scenarios` holds the first file's scenario of each name).
+  std::vector<std::string> duplicate_names;
   /// corpusVersion() of the files that loaded.
   std::string version;
 };
@@ -39,9 +43,15 @@ std::vector<CorpusFile> collectCorpusFiles(const std::vector<std::filesystem::pa
 /// corpora encode alike. Renaming, editing, adding or removing a file changes it.
 std::string corpusVersion(std::vector<std::pair<std::string, std::string>> named_contents);
 
+/// "scenario name 'alpha' is held by 2 files: a/x.json, b/x.json (field 'name' must be unique in a
+/// corpus: results are keyed by it)", one per name held by more than one file, given the (name,
+/// file) of every scenario that loaded, in corpus order; empty when the names are unique.
+std::vector<std::string> duplicateNameMessages(
+    const std::vector<std::pair<std::string, std::string>>& name_and_file);
+
 /// Collects, reads and parses every file. Bad files are reported by name in `bad_files` and
-/// skipped; a second file with an already-seen scenario name is a bad file too (results are keyed
-/// by scenario name). Never fails as a whole: an empty corpus is an empty `scenarios`.
+/// skipped; scenario names held by more than one file are reported in `duplicate_names`. Never
+/// fails as a whole: an empty corpus is an empty `scenarios`.
 Corpus loadCorpus(const std::vector<std::filesystem::path>& arguments);
 
 }  // namespace smoothbench

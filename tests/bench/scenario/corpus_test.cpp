@@ -100,14 +100,20 @@ TEST_F(CorpusTest, BadFileIsReportedByNameAndSkipped) {
   EXPECT_EQ(corpus.version, good_version);
 }
 
-TEST_F(CorpusTest, DuplicateScenarioNameIsABadFile) {
+// Issue 23 item 4.5: one message per duplicated name, naming every file that holds it.
+TEST_F(CorpusTest, DuplicateScenarioNameNamesBothFiles) {
   writeText(dir_ / "z.json", scenarioText("alpha", 5.0));
   const Corpus corpus = loadCorpus({dir_});
-  ASSERT_EQ(corpus.bad_files.size(), 1u);
-  EXPECT_NE(corpus.bad_files[0].find("z.json"), std::string::npos);
-  EXPECT_NE(corpus.bad_files[0].find("must be unique"), std::string::npos);
-  EXPECT_NE(corpus.bad_files[0].find("a.json"), std::string::npos);
+  EXPECT_TRUE(corpus.bad_files.empty());
+  ASSERT_EQ(corpus.duplicate_names.size(), 1u);
+  const std::string& message = corpus.duplicate_names[0];
+  EXPECT_NE(message.find("'alpha'"), std::string::npos) << message;
+  EXPECT_NE(message.find((dir_ / "a.json").string()), std::string::npos) << message;
+  EXPECT_NE(message.find((dir_ / "z.json").string()), std::string::npos) << message;
+  EXPECT_NE(message.find("must be unique"), std::string::npos) << message;
   EXPECT_EQ(corpus.scenarios.size(), 3u);
+  writeText(dir_ / "z.json", scenarioText("zeta"));
+  EXPECT_TRUE(loadCorpus({dir_}).duplicate_names.empty());
 }
 
 TEST_F(CorpusTest, VersionChangesWhenAFileChangesIsAddedOrRenamed) {

@@ -48,7 +48,9 @@ void addGenerateCommand(CLI::App& app, int& exit_code) {
       ->required()
       ->check(CLI::PositiveNumber);
   command->add_option("--seed", options->seed, "Seed (unsigned 64-bit)")->required();
-  command->add_option("--out", options->out, "Output directory")->required();
+  command->add_option("--out", options->out, "Output directory")
+      ->required()
+      ->check(CLI::Validator(checkOutDirectory, "DIR"));
   command->callback([options, &exit_code] { exit_code = runGenerate(*options); });
 }
 

@@ -69,7 +69,9 @@ void addMergeCommand(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<MergeOptions>();
   CLI::App* command = app.add_subcommand(
       "merge", "Join the outputs of run --shard K/N into one result set (and its report)");
-  command->add_option("--out", options->out, "Output directory")->required();
+  command->add_option("--out", options->out, "Output directory")
+      ->required()
+      ->check(CLI::Validator(checkOutDirectory, "DIR"));
   command->add_option("shards", options->shards, "Shard output directories (or results.json)")
       ->required();
   command->add_option("--tables", options->tables,

@@ -93,7 +93,8 @@ void addReportCommand(CLI::App& app, int& exit_code) {
       "report", "Write report.md, table CSVs and SVG figures from a run's results.json");
   command->add_option("--in", options->in, "Run directory holding results.json (or the file)")
       ->required();
-  command->add_option("--out", options->out, "Output directory (default: the --in directory)");
+  command->add_option("--out", options->out, "Output directory (default: the --in directory)")
+      ->check(CLI::Validator(checkOutDirectory, "DIR"));
   command->add_option("--tables", options->tables,
                       "Directory of table definitions (default: data/tables)");
   command->add_option("--figures", options->figures, figuresOptionHelp());

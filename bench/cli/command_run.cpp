@@ -313,7 +313,8 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   command->add_option("--reference", options->reference,
                       "The solver every comparison of the report is made against; default: the "
                       "first of --solvers, else composite");
-  command->add_option("--out", options->out, "Output directory; default: reports/latest");
+  command->add_option("--out", options->out, "Output directory; default: reports/latest")
+      ->check(CLI::Validator(checkOutDirectory, "DIR"));
   command->add_option("--tables", options->tables,
                       "Table definitions directory; default: the source tree's data/tables");
   command->add_flag("--no-tables", options->no_tables, "Run no table rows");

@@ -10,6 +10,7 @@
 //  - exit codes are the constants below.
 #pragma once
 
+#include <exception>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -50,6 +51,20 @@ class ErrorCapture {
 /// "unknown command 'solvee'; did you mean 'solve'? (commands: solve, list, ...)": the suggestion
 /// is the command at the smallest edit distance, when that distance is at most 2.
 std::string unknownCommandMessage(std::string_view given, const std::vector<std::string>& commands);
+
+/// The one-line message for a command line CLI11 refused (`words`: the arguments without the
+/// program name). A flag the command does not have: "unknown flag '--corpis' for run; did you
+/// mean '--corpus'? (see smoothbench run --help)" (the flag at the smallest edit distance, when it
+/// is at most 2, or the only flag that starts with the given text); any other error: CLI11's
+/// message, pointing to the command's help.
+std::string parseErrorMessage(CLI::App& app, const std::vector<std::string>& words,
+                              const std::exception& error);
+
+/// The check of every command's `--out` (a CLI11 validator): empty when `value` can be an output
+/// directory (an existing directory, or a path that can be created as one); else why not, e.g.
+/// "'results.csv' is not a directory (a file of that name exists); --out names the output
+/// directory, created when missing".
+std::string checkOutDirectory(const std::string& value);
 
 void addSolveCommand(CLI::App& app, int& exit_code);
 void addListCommand(CLI::App& app, int& exit_code);

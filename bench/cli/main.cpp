@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {  // --help, --version: print and exit 0
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    reportError("", std::string(e.what()) + " (see smoothbench --help)");
+    reportError("", parseErrorMessage(app, std::vector<std::string>(argv + 1, argv + argc), e));
     return kExitInputError;
   } catch (const std::exception& e) {
     reportError("", std::string("internal error: ") + e.what());

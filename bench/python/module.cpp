@@ -227,7 +227,7 @@ py::tuple runCommand(const std::vector<std::string>& words, bool release_gil) {
     try {
       app.parse(reversed);
     } catch (const CLI::ParseError& e) {
-      reportError("", std::string(e.what()));
+      reportError("", parseErrorMessage(app, words, e));
       exit_code = kExitInputError;
     } catch (const std::exception& e) {
       reportError("", std::string("internal error: ") + e.what());

@@ -1,10 +1,13 @@
 // `smoothbench measure`: the harness's metrics of a path someone else computed, measured exactly
 // as `run` and `solve` measure a solver's answer (bench/run/measure_result.hpp), printed in the
 // shape of `solve`'s output.
+#include <fmt/format.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "bench/cli/commands.hpp"
 #include "bench/cli/solve_output.hpp"
@@ -23,6 +26,7 @@ struct MeasureOptions {
   std::string scenario_file;
   std::string path_file;
   std::string format = "json";
+  std::vector<std::string> free;  // --free end-speed,end-pitch
 };
 
 struct GivenPath {
@@ -74,6 +78,18 @@ int runMeasure(const MeasureOptions& options) {
   result.message = "";
   result.path = std::move(given->path);
   result.summary.path_kind = PathKind::kAnswer;
+  for (const auto& quantity : options.free) {
+    if (quantity == "end-speed") {
+      result.summary.free_end_speed = true;
+    } else if (quantity == "end-pitch") {
+      result.summary.free_end_pitch = true;
+    } else {
+      reportError(kCommand, fmt::format("--free '{}': must be end-speed or end-pitch "
+                                        "(comma-separated)",
+                                        quantity));
+      return kExitInputError;
+    }
+  }
   const ResultRow row =
       measureResult(*problem, std::move(result), identityRow(given->origin, *problem, "", ""));
   if (options.format == "json") {
@@ -118,6 +134,13 @@ void addMeasureCommand(CLI::App& app, int& exit_code) {
   command->add_option("--format", options->format, "Output format")
       ->check(CLI::IsMember({"json", "text"}))
       ->capture_default_str();
+  command
+      ->add_option("--free", options->free,
+                   "end-speed,end-pitch (either or both): quantities the path leaves free, not "
+                   "checked (the end speeds |P'|; the end pitch of a 3D scenario, only the yaw is "
+                   "checked); the message names them, and the status stays ok only when "
+                   "everything else is checked and met")
+      ->delimiter(',');
   command->callback([options, &exit_code] { exit_code = runMeasure(*options); });
 }
 

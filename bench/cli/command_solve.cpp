@@ -63,6 +63,18 @@ OutputJson summaryToJson(const ResultRow& row) {
 
 }  // namespace
 
+namespace {
+
+// The message shown: an ok row's is empty, but for what was not checked (a quantity the answer
+// left free, e.g. measure --free end-speed): an ok that checked less says so.
+std::string shownMessage(const ResultRow& row) {
+  if (row.status != "ok") return row.message;
+  const auto unchecked = row.message.find(kLeftFreeClause);
+  return unchecked == std::string::npos ? std::string() : row.message.substr(unchecked);
+}
+
+}  // namespace
+
 OutputJson solveResultJson(const ResultRow& row, const ParamSettings& setting,
                            std::optional<double> time_us) {
   OutputJson out;
@@ -70,7 +82,7 @@ OutputJson solveResultJson(const ResultRow& row, const ParamSettings& setting,
   out["solver"] = row.solver;
   out["params"] = paramsToJson(setting);
   out["status"] = row.status;
-  out["message"] = row.status == "ok" ? std::string() : row.message;
+  out["message"] = shownMessage(row);
   if (OutputJson points = singleCurveControlPointsToJson(row.path); !points.is_null()) {
     out["control_points"] = std::move(points);
   }
@@ -102,8 +114,9 @@ void printSolveText(const ResultRow& row, const ParamSettings& setting,
                         setting.empty() ? std::string("(defaults)") : formatParams(setting),
                         formatParams(resolved));
   }
+  const std::string message = shownMessage(row);
   text += fmt::format("status          {}{}\n", row.status,
-                      row.status == "ok" ? std::string() : ": " + row.message);
+                      message.empty() ? std::string() : ": " + message);
   if (time_us) text += fmt::format("time            {} us\n", formatNumber(*time_us));
   if (row.planning_time_us) {
     text += fmt::format(

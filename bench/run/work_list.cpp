@@ -138,27 +138,54 @@ Expected<WorkList> buildWorkList(const SolverRegistry& registry,
   // Tables: validated against the registry; scenarios absent from this corpus are noted and
   // skipped (a generated corpus has none of the paper's scenarios).
   std::vector<TablePlan> plans;
+  std::vector<std::string> skipped_tables;  // "id: scenario, ...": none of its scenarios here
+  std::vector<std::string> partial_tables;  // some of its scenarios here, these not
   for (const auto& table : options.tables) {
     std::vector<std::string> names(corpus_names.begin(), corpus_names.end());
     names.insert(names.end(), table.scenarios.begin(), table.scenarios.end());
     if (auto status = validateTableDefinition(table, registry, names); !status) {
       return Error{status.error()};
     }
+    std::vector<std::string> absent;
     for (const auto& scenario : table.scenarios) {
-      if (!corpus_names.count(scenario)) {
-        work.notes.push_back("table '" + table.id + "': scenario '" + scenario +
-                             "' is not in this corpus; its rows are not run for it");
-      }
+      if (!corpus_names.count(scenario)) absent.push_back(scenario);
+    }
+    if (!absent.empty()) {
+      const bool whole = absent.size() == table.scenarios.size();
+      (whole ? skipped_tables : partial_tables)
+          .push_back(fmt::format("{}: {}", table.id, fmt::join(absent, ", ")));
     }
     TablePlan plan =
         planTable(table, [&](std::string_view solver) { return solverIndex(solver).has_value(); });
-    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    // (A table none of whose scenarios is here runs no row anyway: no note per row.)
+    const bool runs = absent.empty() || absent.size() < table.scenarios.size();
+    for (std::size_t r = 0; r < table.rows.size() && runs; ++r) {
       if (plan.level[r] < 0) {
         work.notes.push_back("table '" + table.id + "': row '" + table.rows[r].label +
                              "' is not run (its solver or a row it depends on is not selected)");
       }
     }
     plans.push_back(std::move(plan));
+  }
+
+  // One note for all the tables whose scenarios are absent (a user corpus has none of the paper's:
+  // a note per table and scenario would bury the other notes).
+  if (!skipped_tables.empty() || !partial_tables.empty()) {
+    std::vector<std::string> parts;
+    if (!skipped_tables.empty()) {
+      parts.push_back(fmt::format("{} table{} skipped: {} scenarios are not in this corpus ({})",
+                                  skipped_tables.size(), skipped_tables.size() == 1 ? "" : "s",
+                                  skipped_tables.size() == 1 ? "its" : "their",
+                                  fmt::join(skipped_tables, "; ")));
+    }
+    if (!partial_tables.empty()) {
+      parts.push_back(
+          fmt::format("{} table{} run in part: not run for scenarios that are not in "
+                      "this corpus ({})",
+                      partial_tables.size(), partial_tables.size() == 1 ? "" : "s",
+                      fmt::join(partial_tables, "; ")));
+    }
+    work.notes.insert(work.notes.begin(), fmt::format("{}", fmt::join(parts, "; ")));
   }
 
   // Distance tables measure rows that other tables (or the scenario settings) also have: their

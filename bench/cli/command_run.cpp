@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <exception>
@@ -53,8 +54,10 @@ struct RunCommandOptions {
   std::string shard;
   std::string figures = std::to_string(kDefaultScenarioFigures);
   std::string progress = "auto";
+  double progress_interval_s = 10.0;
   std::vector<std::string> assignments;  // --set SOLVER.PARAM=VALUE
   std::vector<std::string> sweeps;       // --sweep SOLVER.PARAM=a,b,c
+  std::string complement;                // --complement SOLVER.PARAM2
   std::vector<std::string> external;     // --external manifests
   std::string isolate = "on";
   double solve_timeout_s = 300.0;
@@ -233,7 +236,12 @@ int runRun(const RunCommandOptions& options) {
 
   Expected<RunOutput> output = Error{""};
   {
-    ProgressLine progress(*parseProgressMode(options.progress), ::isatty(STDERR_FILENO) == 1);
+    ProgressLine progress(
+        *parseProgressMode(options.progress), ::isatty(STDERR_FILENO) == 1,
+        std::chrono::milliseconds(std::lround(options.progress_interval_s * 1e3)));
+    run.activity = [&](const PassActivity& now) {
+      progress.activity(now.phase, now.scenario, now.solver, now.seconds_left);
+    };
     output = runBench(
         registry, corpus.scenarios, run,
         [&](std::string_view phase, std::size_t done, std::size_t total) {
@@ -348,6 +356,12 @@ void addRunCommand(CLI::App& app, int& exit_code) {
                    "Progress line on stderr: auto (in place on a terminal, a line every 10 s "
                    "otherwise), always (lines), never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
+  command
+      ->add_option(
+          "--progress-interval", options->progress_interval_s,
+          "SECONDS between the progress lines of a log (default 10); each line: done/total "
+          "rows, time of the pass, ETA, the scenario and solver at work")
+      ->check(CLI::Range(0.01, 86400.0));
   command->add_option("--figures", options->figures, figuresOptionHelp());
   command
       ->add_option("--isolate", options->isolate,

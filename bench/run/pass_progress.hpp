@@ -1,5 +1,6 @@
 // A pass's progress counter, safe to call from worker threads: counts finished rows against a
-// total that may shrink, and forwards each change to the RunProgress callback (serialized).
+// total that may shrink, and forwards its start (0 done) and each change to the RunProgress
+// callback (serialized).
 #pragma once
 
 #include <cstddef>
@@ -13,7 +14,9 @@ namespace smoothbench {
 class PassProgress {
  public:
   PassProgress(const RunProgress& callback, std::string_view phase, std::size_t total)
-      : callback_(callback), phase_(phase), total_(total) {}
+      : callback_(callback), phase_(phase), total_(total) {
+    if (callback_) callback_(phase_, 0, total_);  // the pass starts
+  }
 
   /// One more row is finished.
   void rowDone() {

@@ -105,6 +105,14 @@ void solveItem(WorkItem& item, const WorkList& work) {
                            std::move(row));
 }
 
+// Tells options.activity that `item` is being solved.
+void tellActivity(const RunOptions& options, const WorkList& work, const WorkItem& item) {
+  if (options.activity) {
+    options.activity(
+        {"quality", work.scenarios[item.scenario]->name, work.solvers[item.solver]->name(), -1.0});
+  }
+}
+
 bool stopRequested(const RunOptions& options) {
   return options.stop != nullptr && options.stop->load();
 }
@@ -118,6 +126,20 @@ void solveInProcess(WorkList& work, const std::vector<std::size_t>& items,
   std::vector<std::size_t> deferred;
   std::mutex deferred_mutex;
   std::mutex finished_mutex;
+  // The item started last, told to options.activity ten times a second by a thread of its own (a
+  // solve may take long; isolation is off, so threads are allowed).
+  std::atomic<long> current{-1};
+  std::atomic<bool> solving{true};
+  std::thread teller;
+  if (options.activity) {
+    teller = std::thread([&] {
+      while (solving.load()) {
+        if (const long i = current.load(); i >= 0)
+          tellActivity(options, work, work.items[static_cast<std::size_t>(i)]);
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
+    });
+  }
   const auto run = [&](std::size_t i, bool may_defer) {
     if (stopRequested(options)) return;
     WorkItem& item = work.items[i];
@@ -132,6 +154,7 @@ void solveInProcess(WorkList& work, const std::vector<std::size_t>& items,
         return;
       }
     }
+    current.store(static_cast<long>(i));
     solveItem(item, work);
     counter.rowDone();
     if (row_finished) {
@@ -143,6 +166,8 @@ void solveInProcess(WorkList& work, const std::vector<std::size_t>& items,
   std::sort(deferred.begin(), deferred.end());
   const std::vector<std::size_t> waiting = std::move(deferred);
   runParallel(waiting.size(), options.jobs, [&](std::size_t b) { run(waiting[b], false); });
+  solving.store(false);
+  if (teller.joinable()) teller.join();
 }
 
 // The items solved in worker processes, up to options.jobs at a time. The pool is made for this
@@ -160,6 +185,8 @@ void solveIsolated(WorkList& work, const std::vector<std::size_t>& items, const 
     for (; next < items.size() && pool.hasIdleWorker(); ++next) {
       pool.submit(items[next], std::to_string(items[next]));
     }
+    // The item submitted last (the pool waits at most 0.1 s below).
+    if (next > 0) tellActivity(options, work, work.items[items[next - 1]]);
     for (const Completion& done : pool.wait(std::chrono::milliseconds(100))) {
       WorkItem& item = work.items[done.task];
       const Solver& solver = *work.solvers[item.solver];

@@ -32,6 +32,17 @@ struct ParamSweep {
 /// `--set SOLVER.PARAM=VALUE` values by solver name.
 using ParamOverrides = std::map<std::string, ParamSettings, std::less<>>;
 
+/// What a pass is doing now, for a progress line (RunOptions::activity).
+struct PassActivity {
+  std::string_view phase;  // "quality" or "timing"
+  std::string_view scenario;
+  std::string_view solver;
+  /// Estimated seconds left of the pass, when the pass can tell (the timing pass, whose rows all
+  /// finish in its last rounds); negative when it cannot (the progress line then estimates from
+  /// the rows done).
+  double seconds_left = -1.0;
+};
+
 struct RunOptions {
   /// Solver names to run; empty means every solver of the registry.
   std::vector<std::string> solvers;
@@ -67,9 +78,16 @@ struct RunOptions {
   ParamOverrides overrides;
   /// `--sweep`: extra rows, in the order given.
   std::vector<ParamSweep> sweeps;
+  /// Told what the passes are doing (may be empty): the row being solved or timed and, in the
+  /// timing pass, an estimate of the time left; about ten times a second while a pass runs (a
+  /// progress line prints from it: the runner starts no thread for it). Called from the thread
+  /// that runs the pass, or from the quality pass's threads (isolation off): the callee
+  /// serializes.
+  std::function<void(const PassActivity&)> activity;
 };
 
-/// Called as rows finish; `phase` is "quality" or "timing", `done` and `total` count result rows
+/// Called when a pass starts (done 0) and as rows finish; `phase` is "quality" or "timing", `done`
+/// and `total` count result rows
 /// (quality: every row of the run, `total` shrinking when a derived table row turns out to be a
 /// duplicate; timing: the ok rows). Calls are serialized.
 using RunProgress =

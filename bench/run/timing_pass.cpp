@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <new>
@@ -36,7 +37,8 @@ struct TimedRow {
   long batch = 1;
   std::vector<double> per_solve_us;
   double measured_seconds = 0.0;
-  bool done = false;  // timed, or given up (its worker died)
+  double last_batch_seconds = 0.0;  // the latest batch's time (for the estimate of time left)
+  bool done = false;                // timed, or given up (its worker died)
 };
 
 double batchSeconds(const TimedRow& row) {
@@ -61,7 +63,23 @@ struct TimingHooks {
   std::function<void()> after_batch = [] {};
   std::function<void(std::size_t)> finished;
   std::function<bool()> stopped = [] { return false; };
+  /// At the start of each round: the estimated seconds of measuring left.
+  std::function<void(double)> estimate = [](double) {};
 };
+
+// Seconds of measuring left if every unfinished row's batches keep their latest time: each needs
+// samples until it has `min_samples` of them and `min_seconds` of measured time.
+double secondsLeft(const std::vector<TimedRow>& rows, std::size_t min_samples, double min_seconds) {
+  double left = 0.0;
+  for (const auto& row : rows) {
+    if (row.done || row.last_batch_seconds <= 0.0) continue;
+    const double have = static_cast<double>(row.per_solve_us.size());
+    const double by_count = static_cast<double>(min_samples) - have;
+    const double by_time = std::ceil((min_seconds - row.measured_seconds) / row.last_batch_seconds);
+    left += std::max({by_count, by_time, 1.0}) * row.last_batch_seconds;
+  }
+  return left;
+}
 
 // The loop of kTimingMethod over the rows not done yet.
 void timeRows(std::vector<TimedRow>& rows, int repetitions, double min_time_ms,
@@ -69,6 +87,7 @@ void timeRows(std::vector<TimedRow>& rows, int repetitions, double min_time_ms,
   const auto measure = [&](std::size_t r) {
     hooks.before_batch(r);
     const double seconds = batchSeconds(rows[r]);
+    rows[r].last_batch_seconds = seconds;
     hooks.after_batch();
     return seconds;
   };
@@ -82,6 +101,7 @@ void timeRows(std::vector<TimedRow>& rows, int repetitions, double min_time_ms,
   // Rounds: one sample of every unfinished row, in work-list order.
   for (bool any_left = true; any_left && !hooks.stopped();) {
     any_left = false;
+    hooks.estimate(secondsLeft(rows, min_samples, min_seconds));
     for (std::size_t r = 0; r < rows.size() && !hooks.stopped(); ++r) {
       TimedRow& row = rows[r];
       if (row.done) continue;
@@ -110,7 +130,15 @@ void storeTiming(ResultRow& result, const SolveTiming& timing) {
 struct TimingActivity {
   std::atomic<long> row{-1};
   std::atomic<long long> batch_start_ns{0};
+  std::atomic<long long> ms_left{-1};  // TimingHooks::estimate, milliseconds; -1: not yet known
 };
+
+// Tells options.activity which row is being timed.
+void reportActivity(const RunOptions& options, const TimedRow& row, double seconds_left) {
+  if (options.activity) {
+    options.activity({"timing", row.problem->name, row.solver->name(), seconds_left});
+  }
+}
 
 // The timing loop in one worker process, the parent asleep in poll() but for a wake-up every
 // 0.1 s to check the limits, and for each finished row (its timing sent as one message). A
@@ -159,6 +187,9 @@ void timeRowsIsolated(std::vector<TimedRow>& rows, const RunOptions& options,
         activity->batch_start_ns.store(nowNs());
       };
       hooks.after_batch = [&] { activity->batch_start_ns.store(0); };
+      hooks.estimate = [&](double seconds) {
+        activity->ms_left.store(static_cast<long long>(seconds * 1e3));
+      };
       hooks.finished = [&](std::size_t r) {
         const SolveTiming timing = summarizeSamples(rows[r].per_solve_us);
         sendFrame(socket, fmt::format("{} {:a} {:a} {:a} {}", r, timing.median_us, timing.min_us,
@@ -181,6 +212,11 @@ void timeRowsIsolated(std::vector<TimedRow>& rows, const RunOptions& options,
       continue;
     }
     for (;;) {
+      if (const long r = activity->row.load(); r >= 0) {
+        const long long ms_left = activity->ms_left.load();
+        reportActivity(options, rows[static_cast<std::size_t>(r)],
+                       ms_left < 0 ? -1.0 : static_cast<double>(ms_left) * 1e-3);
+      }
       pollfd ready{worker->socket, POLLIN, 0};
       if (::poll(&ready, 1, 100) > 0) {
         std::string message;
@@ -277,6 +313,18 @@ void runTimingPass(WorkList& work, const RunOptions& options, const RunProgress&
     return;
   }
   TimingHooks hooks;
+  double seconds_left = -1.0;
+  hooks.estimate = [&](double seconds) { seconds_left = seconds; };
+  // At most ten times a second (as the isolated parent wakes), to keep the loop between batches
+  // short.
+  Clock::time_point reported{};
+  hooks.before_batch = [&](std::size_t r) {
+    if (!options.activity) return;
+    const auto now = Clock::now();
+    if (now - reported < std::chrono::milliseconds(100)) return;
+    reported = now;
+    reportActivity(options, rows[r], seconds_left);
+  };
   hooks.finished = [&](std::size_t r) {
     storeTiming(*rows[r].item->row, summarizeSamples(rows[r].per_solve_us));
     finished(r);

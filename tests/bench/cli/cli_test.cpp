@@ -139,13 +139,17 @@ TEST(Cli, RunProgressLinesInALogCountResultRows) {
   ASSERT_TRUE(std::regex_search(r.out, summary, std::regex(R"(([0-9]+) rows \(([0-9]+) ok)")))
       << r.out;
   EXPECT_NE(r.err.find("smoothbench run: quality " + summary[1].str() + "/" + summary[1].str() +
-                       " rows\n"),
+                       " rows, done in "),
             std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("smoothbench run: timing " + summary[2].str() + "/" + summary[2].str() +
-                       " rows timed\n"),
+                       " rows timed, done in "),
             std::string::npos)
       << r.err;
+  EXPECT_NE(
+      r.err.find("smoothbench run: quality 0/" + summary[1].str() + " rows, 0 s, ETA unknown"),
+      std::string::npos)
+      << "each pass's start: " << r.err;
   EXPECT_EQ(r.err.find('\r'), std::string::npos) << "no in-place rewriting in a log";
   const RunResult quiet = run(common + " --progress never");
   ASSERT_EQ(quiet.exit_code, 0) << quiet.err;

@@ -651,7 +651,9 @@ TEST_F(RunnerTest, ProgressCountsResultRowsLikeTheFinalSummary) {
   EXPECT_EQ(quality.front().total, 6u);  // before the derived row turned out a duplicate
   EXPECT_EQ(quality.back().done, output->rows.size());
   EXPECT_EQ(quality.back().total, output->rows.size());
-  ASSERT_EQ(timing.size(), ok_rows);
+  ASSERT_EQ(timing.size(), ok_rows + 1);  // the pass's start (0 done), then each row
+  EXPECT_EQ(timing.front().done, 0u);
+  EXPECT_EQ(quality.front().done, 0u);
   EXPECT_EQ(timing.back().done, ok_rows);
   EXPECT_EQ(timing.back().total, ok_rows);
 }

@@ -63,6 +63,7 @@ struct RunCommandOptions {
   double solve_timeout_s = 300.0;
   long solve_memory_mb = -1;  // -1: the default, half the machine's memory
   bool resume = false;
+  bool fresh = false;
 };
 
 // SIGINT/SIGTERM: the first asks the run to stop (and is remembered for the exit code); the
@@ -221,6 +222,16 @@ int runRun(const RunCommandOptions& options) {
       fmt::format("; set={}; sweep={}; external={}", fmt::join(options.assignments, ","),
                   fmt::join(options.sweeps, ","), fmt::join(options.external, ","));
   const JournalIdentity identity{corpus.version, row_options};
+  // A journal left in --out is an unfinished run: a plain rerun would throw it away.
+  std::error_code journal_ec;
+  if (!options.resume && !options.fresh && std::filesystem::exists(journal_file, journal_ec)) {
+    reportError(kCommand,
+                fmt::format("--out {} holds an unfinished run (its journal {}): add --resume to "
+                            "go on from it (same corpus and options), or --fresh to discard it "
+                            "and start over; nothing was run",
+                            out_dir.string(), journal_file.string()));
+    return kExitInputError;
+  }
   // From before the journal exists: a signal then already stops the run cleanly.
   StopOnSignals stop_on_signals;
   run.stop = &stop_requested;
@@ -383,6 +394,11 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   command->add_flag("--resume", options->resume,
                     "Continue the interrupted run whose journal is in --out (same corpus and "
                     "options, else refused); rows already finished are not run again");
+  command
+      ->add_flag("--fresh", options->fresh,
+                 "Start over in an --out that holds an unfinished run, discarding its journal "
+                 "(without --resume or --fresh, run refuses such a directory)")
+      ->excludes("--resume");
   command
       ->add_option("--set", options->assignments,
                    "SOLVER.PARAM=VALUE, repeatable: that value in every scenario-setting and "

@@ -157,6 +157,12 @@ int runRun(const RunCommandOptions& options) {
       return kExitInputError;
     }
   }
+  if (!options.complement.empty()) {
+    if (auto status = addSweepComplement(registry, options.complement, run); !status) {
+      reportError(kCommand, status.error());
+      return kExitInputError;
+    }
+  }
   if (!options.shard.empty()) {
     if (auto status = parseShard(options.shard, run.shard_index, run.shard_count); !status) {
       reportError(kCommand, status.error());
@@ -207,6 +213,18 @@ int runRun(const RunCommandOptions& options) {
                 "no scenario could be loaded from the corpus; nothing was run or written");
     return kExitInputError;
   }
+  // A sweep along PARAM + PARAM2 = 1 is run as a table file's sweep: its own tables.
+  {
+    std::vector<std::string> names;
+    for (const auto& problem : corpus.scenarios) names.push_back(problem.name);
+    const bool bounded_runs =
+        registry.find("bounded-curvature") != nullptr &&
+        (run.solvers.empty() || std::find(run.solvers.begin(), run.solvers.end(),
+                                          "bounded-curvature") != run.solvers.end());
+    for (auto& table : complementedSweepTables(run, names, bounded_runs)) {
+      run.tables.push_back(std::move(table));
+    }
+  }
   auto report_options = parseFiguresOption(options.figures);
   if (!report_options) {
     reportError(kCommand, report_options.error());
@@ -220,7 +238,8 @@ int runRun(const RunCommandOptions& options) {
   const std::string row_options =
       journalOptions(run, tablesVersion(tables_dir)) +
       fmt::format("; set={}; sweep={}; external={}", fmt::join(options.assignments, ","),
-                  fmt::join(options.sweeps, ","), fmt::join(options.external, ","));
+                  fmt::join(options.sweeps, ","), fmt::join(options.external, ",")) +
+      (options.complement.empty() ? "" : "; complement=" + options.complement);
   const JournalIdentity identity{corpus.version, row_options};
   // A journal left in --out is an unfinished run: a plain rerun would throw it away.
   std::error_code journal_ec;
@@ -408,11 +427,20 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   command
       ->add_option("--sweep", options->sweeps,
-                   "SOLVER.PARAM=a,b,c, repeatable: one more row of SOLVER per value and scenario "
-                   "(the scenario's first setting, the --set values, then PARAM), setting label "
-                   "sweep:PARAM=VALUE")
+                   "SOLVER.PARAM=a,b,c or SOLVER.PARAM=START:STOP:STEP, repeatable: one more row "
+                   "of SOLVER per value and scenario, setting label sweep:PARAM=VALUE. During the "
+                   "sweep the other parameters (e.g. w2 when w1 is swept) are those of the "
+                   "scenario's first setting, then the --set values; with --complement, see there")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  command->add_option(
+      "--complement", options->complement,
+      "SOLVER.PARAM2 with --sweep SOLVER.PARAM=...: PARAM2 = 1 - PARAM at each point (e.g. "
+      "--sweep composite.w1=0:1:0.1 --complement composite.w2, a sweep along w1 + w2 = 1). The "
+      "sweep is then run as a table file's: table cli-sweep over every scenario (other "
+      "parameters: the solver's defaults, then the --set values), the trade-off figure, the "
+      "frontier (bounded-curvature at each point's max curvature, when that solver runs) and "
+      "table cli-frontier");
   addExternalOption(command, options->external);
   command->callback([options, &exit_code] { exit_code = runRun(*options); });
 }

@@ -27,6 +27,10 @@ struct ParamSweep {
   std::string solver;
   std::string param;
   std::vector<ParamValue> values;  // typed as the parameter's spec says, in the order given
+  /// `--complement SOLVER.PARAM2`: PARAM2 = 1 − the swept value at each point ("" = none). Such a
+  /// sweep is run as tables (complementedSweepTables), not as "sweep:" rows.
+  std::string complement;
+  std::string text;  // the --sweep text as given, for titles
 };
 
 /// `--set SOLVER.PARAM=VALUE` values by solver name.

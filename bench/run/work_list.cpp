@@ -214,6 +214,7 @@ Expected<WorkList> buildWorkList(const SolverRegistry& registry,
       }
       for (const auto& sweep : options.sweeps) {
         if (sweep.solver != work.solvers[s]->name()) continue;
+        if (!sweep.complement.empty()) continue;  // run as tables (complementedSweepTables)
         const ParamSettings base = withOverrides(options.overrides, sweep.solver,
                                                  settings.empty() ? ParamSettings{} : settings[0]);
         for (const auto& value : sweep.values) {

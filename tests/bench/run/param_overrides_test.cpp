@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "baselines/builtin_solvers.hpp"
 #include "bench/measure/metrics.hpp"
@@ -229,6 +230,89 @@ TEST(WithOverrides, ReplacesAParameterTheSettingHasAndAddsOneItLacks) {
             (ParamSettings{{"w1", 0.7}, {"w2", 1.0}, {"w3", 0.2}}));
   EXPECT_EQ(withOverrides(overrides, "dubins", {{"radius", 2.0}}),
             (ParamSettings{{"radius", 2.0}}));
+}
+
+// Issue 23 item 4.8: START:STOP:STEP values (0.1 steps land on 0.3, not 0.30000000000000004),
+// --complement's w2 = 1 − w1 at each point, the tables the sweep is run as (no "sweep:" rows),
+// and a run of them: each point's row has w1 + w2 = 1 and a frontier row at its κmax.
+TEST_F(ParamOverridesTest, ARangeSweepWithAComplementRunsAsTables) {
+  ASSERT_TRUE(addParamSweep(registry_, "composite.w1=0:1:0.1", options_).ok());
+  ASSERT_EQ(options_.sweeps.size(), 1u);
+  ASSERT_EQ(options_.sweeps[0].values.size(), 11u);
+  EXPECT_EQ(std::get<double>(options_.sweeps[0].values[3]), 0.3);
+  EXPECT_EQ(std::get<double>(options_.sweeps[0].values[10]), 1.0);
+  ASSERT_TRUE(addSweepComplement(registry_, "composite.w2", options_).ok());
+  EXPECT_EQ(options_.sweeps[0].complement, "w2");
+  const auto problems = scenarios(1);
+  const auto tables = complementedSweepTables(options_, {problems[0].name}, true);
+  ASSERT_EQ(tables.size(), 2u);
+  EXPECT_EQ(tables[0].id, "cli-sweep");
+  EXPECT_EQ(tables[0].kind, "sweep");
+  EXPECT_EQ(tables[1].id, "cli-frontier");
+  EXPECT_EQ(tables[1].kind, "distance");
+  ASSERT_EQ(tables[0].rows.size(), 22u);  // 11 points, 11 frontier rows
+  EXPECT_EQ(tables[0].rows[3].params, (ParamSettings{{"w1", 0.3}, {"w2", 0.7}}));
+  EXPECT_EQ(tables[0].rows[14].solver, "bounded-curvature");
+  EXPECT_FALSE(tables[0].rows[14].series.empty());
+  EXPECT_EQ(tables[0].rows[14].derived.at("kappa_max").from_row, tables[0].rows[3].label);
+  EXPECT_EQ(complementedSweepTables(options_, {problems[0].name}, false).size(), 1u);
+
+  // A run of two points.
+  RunOptions options;
+  options.repetitions = 0;
+  options.solvers = {"composite", "bounded-curvature"};
+  ASSERT_TRUE(addParamSweep(registry_, "composite.w1=0.25:0.75:0.5", options).ok());
+  ASSERT_TRUE(addSweepComplement(registry_, "composite.w2", options).ok());
+  options.tables = complementedSweepTables(options, {problems[0].name}, true);
+  const auto output = runBench(registry_, problems, options);
+  ASSERT_TRUE(output.ok()) << output.error();
+  std::size_t points = 0, frontier = 0;
+  for (const auto& row : output->rows) {
+    EXPECT_FALSE(row.setting.starts_with("sweep:")) << row.setting;
+    if (row.setting.starts_with("cli-sweep:composite")) {
+      ++points;
+      auto params = parseParams(row.params);
+      ASSERT_TRUE(params.ok());
+      EXPECT_DOUBLE_EQ(std::get<double>(params->at("w1")) + std::get<double>(params->at("w2")),
+                       1.0);
+    }
+    if (row.setting.starts_with("cli-sweep:Frontier")) ++frontier;
+  }
+  EXPECT_EQ(points, 2u);
+  EXPECT_EQ(frontier, 2u);
+}
+
+TEST_F(ParamOverridesTest, BadRangesAndComplementsAreRefusedNamingTheFlagValueAndRule) {
+  for (const std::string& text :
+       std::vector<std::string>{"composite.w1=1:0:0.1", "composite.w1=0:1:0", "composite.w1=0:1",
+                                "composite.w1=a:1:0.1", "composite.w1=0:1e9:1e-9"}) {
+    RunOptions options;
+    const auto status = addParamSweep(registry_, text, options);
+    ASSERT_FALSE(status.ok()) << text;
+    EXPECT_NE(status.error().find("--sweep '" + text + "': a range must be START:STOP:STEP"),
+              std::string::npos)
+        << status.error();
+  }
+  RunOptions options;
+  auto status = addSweepComplement(registry_, "composite.w2", options);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.error().find("--complement 'composite.w2': needs exactly one --sweep"),
+            std::string::npos)
+      << status.error();
+  ASSERT_TRUE(addParamSweep(registry_, "composite.w1=0,1.5", options).ok());
+  status = addSweepComplement(registry_, "composite.w2", options);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.error().find("at w1 = 1.5, w2 = 1 − 1.5 = -0.5 is out of range"),
+            std::string::npos)
+      << status.error();
+  status = addSweepComplement(registry_, "nosuch.w2", options);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.error().find("solver 'nosuch': unknown"), std::string::npos) << status.error();
+  status = addSweepComplement(registry_, "composite.w2=1", options);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.error().find("must have the form SOLVER.PARAM2"), std::string::npos)
+      << status.error();
+  EXPECT_TRUE(options.sweeps[0].complement.empty());
 }
 
 }  // namespace

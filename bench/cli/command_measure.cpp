@@ -126,7 +126,7 @@ void addMeasureCommand(CLI::App& app, int& exit_code) {
       "measured (status \"error\", still printed); 2 a metric could not be computed to its stated "
       "accuracy (status inaccurate_metric, printed), or the path misses an end pose or a waypoint "
       "of the scenario (status constraint_violation, printed; explicit control points are not "
-      "checked, as for a solver that does not honour them).");
+      "checked, as for a solver that does not honour them, nor what --free names).");
   command
       ->add_option("--scenario", options->scenario_file, "Scenario file (JSON, see data/README.md)")
       ->required();

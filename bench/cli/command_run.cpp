@@ -383,8 +383,8 @@ void addRunCommand(CLI::App& app, int& exit_code) {
           "1..4096"));
   command
       ->add_option("--progress", options->progress,
-                   "Progress line on stderr: auto (in place on a terminal, a line every 10 s "
-                   "otherwise), always (lines), never")
+                   "Progress line on stderr: auto (in place on a terminal, a line every "
+                   "--progress-interval otherwise), always (lines), never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
   command
       ->add_option(

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <exception>
@@ -53,13 +54,16 @@ struct RunCommandOptions {
   std::string shard;
   std::string figures = std::to_string(kDefaultScenarioFigures);
   std::string progress = "auto";
+  double progress_interval_s = 10.0;
   std::vector<std::string> assignments;  // --set SOLVER.PARAM=VALUE
   std::vector<std::string> sweeps;       // --sweep SOLVER.PARAM=a,b,c
+  std::string complement;                // --complement SOLVER.PARAM2
   std::vector<std::string> external;     // --external manifests
   std::string isolate = "on";
   double solve_timeout_s = 300.0;
   long solve_memory_mb = -1;  // -1: the default, half the machine's memory
   bool resume = false;
+  bool fresh = false;
 };
 
 // SIGINT/SIGTERM: the first asks the run to stop (and is remembered for the exit code); the
@@ -153,6 +157,12 @@ int runRun(const RunCommandOptions& options) {
       return kExitInputError;
     }
   }
+  if (!options.complement.empty()) {
+    if (auto status = addSweepComplement(registry, options.complement, run); !status) {
+      reportError(kCommand, status.error());
+      return kExitInputError;
+    }
+  }
   if (!options.shard.empty()) {
     if (auto status = parseShard(options.shard, run.shard_index, run.shard_count); !status) {
       reportError(kCommand, status.error());
@@ -190,11 +200,30 @@ int runRun(const RunCommandOptions& options) {
   if (corpus_arguments.empty()) corpus_arguments.push_back(defaultCorpusDirectory());
   const Corpus corpus = loadCorpus(corpus_arguments);
   for (const auto& bad : corpus.bad_files) reportError(kCommand, "skipped " + bad);
+  // Rows are keyed by scenario name: two files of one name would give rows that cannot be told
+  // apart.
+  if (!corpus.duplicate_names.empty()) {
+    for (const auto& duplicate : corpus.duplicate_names) reportError(kCommand, duplicate);
+    reportError(kCommand, "nothing was run: rename the scenarios above, or leave a file out");
+    return kExitInputError;
+  }
   // A mistyped --corpus must not replace a good output directory with an empty run.
   if (corpus.scenarios.empty()) {
     reportError(kCommand,
                 "no scenario could be loaded from the corpus; nothing was run or written");
     return kExitInputError;
+  }
+  // A sweep along PARAM + PARAM2 = 1 is run as a table file's sweep: its own tables.
+  {
+    std::vector<std::string> names;
+    for (const auto& problem : corpus.scenarios) names.push_back(problem.name);
+    const bool bounded_runs =
+        registry.find("bounded-curvature") != nullptr &&
+        (run.solvers.empty() || std::find(run.solvers.begin(), run.solvers.end(),
+                                          "bounded-curvature") != run.solvers.end());
+    for (auto& table : complementedSweepTables(run, names, bounded_runs)) {
+      run.tables.push_back(std::move(table));
+    }
   }
   auto report_options = parseFiguresOption(options.figures);
   if (!report_options) {
@@ -209,8 +238,19 @@ int runRun(const RunCommandOptions& options) {
   const std::string row_options =
       journalOptions(run, tablesVersion(tables_dir)) +
       fmt::format("; set={}; sweep={}; external={}", fmt::join(options.assignments, ","),
-                  fmt::join(options.sweeps, ","), fmt::join(options.external, ","));
+                  fmt::join(options.sweeps, ","), fmt::join(options.external, ",")) +
+      (options.complement.empty() ? "" : "; complement=" + options.complement);
   const JournalIdentity identity{corpus.version, row_options};
+  // A journal left in --out is an unfinished run: a plain rerun would throw it away.
+  std::error_code journal_ec;
+  if (!options.resume && !options.fresh && std::filesystem::exists(journal_file, journal_ec)) {
+    reportError(kCommand,
+                fmt::format("--out {} holds an unfinished run (its journal {}): add --resume to "
+                            "go on from it (same corpus and options), or --fresh to discard it "
+                            "and start over; nothing was run",
+                            out_dir.string(), journal_file.string()));
+    return kExitInputError;
+  }
   // From before the journal exists: a signal then already stops the run cleanly.
   StopOnSignals stop_on_signals;
   run.stop = &stop_requested;
@@ -226,7 +266,12 @@ int runRun(const RunCommandOptions& options) {
 
   Expected<RunOutput> output = Error{""};
   {
-    ProgressLine progress(*parseProgressMode(options.progress), ::isatty(STDERR_FILENO) == 1);
+    ProgressLine progress(
+        *parseProgressMode(options.progress), ::isatty(STDERR_FILENO) == 1,
+        std::chrono::milliseconds(std::lround(options.progress_interval_s * 1e3)));
+    run.activity = [&](const PassActivity& now) {
+      progress.activity(now.phase, now.scenario, now.solver, now.seconds_left);
+    };
     output = runBench(
         registry, corpus.scenarios, run,
         [&](std::string_view phase, std::size_t done, std::size_t total) {
@@ -306,7 +351,8 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   command->add_option("--reference", options->reference,
                       "The solver every comparison of the report is made against; default: the "
                       "first of --solvers, else composite");
-  command->add_option("--out", options->out, "Output directory; default: reports/latest");
+  command->add_option("--out", options->out, "Output directory; default: reports/latest")
+      ->check(CLI::Validator(checkOutDirectory, "DIR"));
   command->add_option("--tables", options->tables,
                       "Table definitions directory; default: the source tree's data/tables");
   command->add_flag("--no-tables", options->no_tables, "Run no table rows");
@@ -338,9 +384,15 @@ void addRunCommand(CLI::App& app, int& exit_code) {
           "1..4096"));
   command
       ->add_option("--progress", options->progress,
-                   "Progress line on stderr: auto (in place on a terminal, a line every 10 s "
-                   "otherwise), always (lines), never")
+                   "Progress line on stderr: auto (in place on a terminal, a line every "
+                   "--progress-interval otherwise), always (lines), never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
+  command
+      ->add_option(
+          "--progress-interval", options->progress_interval_s,
+          "SECONDS between the progress lines of a log (default 10); each line: done/total "
+          "rows, time of the pass, ETA, the scenario and solver at work")
+      ->check(CLI::Range(0.01, 86400.0));
   command->add_option("--figures", options->figures, figuresOptionHelp());
   command
       ->add_option("--isolate", options->isolate,
@@ -363,6 +415,11 @@ void addRunCommand(CLI::App& app, int& exit_code) {
                     "Continue the interrupted run whose journal is in --out (same corpus and "
                     "options, else refused); rows already finished are not run again");
   command
+      ->add_flag("--fresh", options->fresh,
+                 "Start over in an --out that holds an unfinished run, discarding its journal "
+                 "(without --resume or --fresh, run refuses such a directory)")
+      ->excludes("--resume");
+  command
       ->add_option("--set", options->assignments,
                    "SOLVER.PARAM=VALUE, repeatable: that value in every scenario-setting and "
                    "sweep row of SOLVER (table rows keep their table's), e.g. --set "
@@ -371,11 +428,20 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   command
       ->add_option("--sweep", options->sweeps,
-                   "SOLVER.PARAM=a,b,c, repeatable: one more row of SOLVER per value and scenario "
-                   "(the scenario's first setting, the --set values, then PARAM), setting label "
-                   "sweep:PARAM=VALUE")
+                   "SOLVER.PARAM=a,b,c or SOLVER.PARAM=START:STOP:STEP, repeatable: one more row "
+                   "of SOLVER per value and scenario, setting label sweep:PARAM=VALUE. During the "
+                   "sweep the other parameters (e.g. w2 when w1 is swept) are those of the "
+                   "scenario's first setting, then the --set values; with --complement, see there")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  command->add_option(
+      "--complement", options->complement,
+      "SOLVER.PARAM2 with --sweep SOLVER.PARAM=...: PARAM2 = 1 - PARAM at each point (e.g. "
+      "--sweep composite.w1=0:1:0.1 --complement composite.w2, a sweep along w1 + w2 = 1). The "
+      "sweep is then run as a table file's: table cli-sweep over every scenario (other "
+      "parameters: the solver's defaults, then the --set values), the trade-off figure, the "
+      "frontier (bounded-curvature at each point's max curvature, when that solver runs) and "
+      "table cli-frontier");
   addExternalOption(command, options->external);
   command->callback([options, &exit_code] { exit_code = runRun(*options); });
 }

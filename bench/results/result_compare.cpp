@@ -1,5 +1,7 @@
 #include "bench/results/result_compare.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -175,6 +177,20 @@ bool Comparison::hasRegression() const {
                      [](const ResultChange& change) { return change.regression; });
 }
 
+namespace {
+
+bool hasTimeInterval(const ResultRow& row) {
+  return row.time_median_us && row.time_ci_low_us && row.time_ci_high_us;
+}
+
+// `row`'s median inside `other`'s interval.
+bool medianInside(const ResultRow& row, const ResultRow& other) {
+  return *other.time_ci_low_us <= *row.time_median_us &&
+         *row.time_median_us <= *other.time_ci_high_us;
+}
+
+}  // namespace
+
 Comparison compareResults(const ResultSet& old_results, const ResultSet& new_results,
                           const CompareOptions& options) {
   Comparison comparison;
@@ -213,6 +229,11 @@ Comparison compareResults(const ResultSet& old_results, const ResultSet& new_res
       for (const ResultColumn* column : columns) {
         compareColumn(*column, old_row, new_row, options.tolerance, comparison.changes);
       }
+    }
+    if (hasTimeInterval(old_row) && hasTimeInterval(new_row)) {
+      ++comparison.rows_with_intervals;
+      comparison.rows_with_intervals_agreeing +=
+          medianInside(old_row, new_row) && medianInside(new_row, old_row) ? 1 : 0;
     }
     if (options.time_tolerance && old_row.time_median_us && new_row.time_median_us) {
       const double a = *old_row.time_median_us, b = *new_row.time_median_us;
@@ -264,6 +285,14 @@ std::string formatComparison(const Comparison& comparison) {
   }
   const auto regressions = std::count_if(comparison.changes.begin(), comparison.changes.end(),
                                          [](const ResultChange& c) { return c.regression; });
+  if (comparison.rows_with_intervals > 0) {
+    out += fmt::format(
+        "timing: {} of {} rows timed with a 95% interval on both sides ({:.1f}%) have each "
+        "median inside the other's interval\n",
+        comparison.rows_with_intervals_agreeing, comparison.rows_with_intervals,
+        100.0 * static_cast<double>(comparison.rows_with_intervals_agreeing) /
+            static_cast<double>(comparison.rows_with_intervals));
+  }
   out += "compared " + std::to_string(comparison.rows_compared) +
          " rows: " + std::to_string(comparison.changes.size()) + " change(s) beyond tolerance, " +
          std::to_string(regressions) + " regression(s)\n";

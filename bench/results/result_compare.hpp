@@ -48,6 +48,11 @@ struct Comparison {
   std::size_t rows_compared = 0;
   std::vector<ResultChange> changes;
   std::vector<std::string> notes;  // header differences (corpus version, revision, ...)
+  // Timing agreement, informational (never a regression): matched rows timed with a 95 %
+  // interval of the median on both sides, and how many of them have each median inside the
+  // other side's interval.
+  std::size_t rows_with_intervals = 0;
+  std::size_t rows_with_intervals_agreeing = 0;
   bool hasRegression() const;
 };
 

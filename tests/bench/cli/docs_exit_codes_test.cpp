@@ -259,22 +259,21 @@ std::map<Key, Probe> probes() {
   p[{3, "solve"}] = [=](const auto&) {
     EXPECT_TRUE(helpCodes("solve").count(3)) << "solve --help names no exit code 3";
   };
-  p[{3, "run"}] = [=](const auto& dir) {
-    const auto file = dir.write("a-file", "");
+  // An output directory that cannot be made, even by root: nothing can be created in /proc. (An
+  // --out under a file is bad input instead, exit 1.)
+  const std::string unwritable = "/proc/smoothbench-docs-probe";
+  p[{3, "run"}] = [=](const auto&) {
     expectExit("run --corpus " + basic + " --solvers composite --no-tables --repetitions 0 --out " +
-                   quoted((file / "sub").string()),
+                   unwritable,
                3);
   };
   p[{3, "merge"}] = [=](const auto& dir) {
-    const auto file = dir.write("a-file", "");
     const auto shard = smallRun(dir, "shard", "composite");
-    expectExit("merge --out " + quoted((file / "sub").string()) + " " + quoted(shard.string()), 3);
+    expectExit("merge --out " + unwritable + " " + quoted(shard.string()), 3);
   };
   p[{3, "report"}] = [=](const auto& dir) {
-    const auto file = dir.write("a-file", "");
     const auto in = smallRun(dir, "in", "composite");
-    expectExit("report --in " + quoted(in.string()) + " --out " + quoted((file / "sub").string()),
-               3);
+    expectExit("report --in " + quoted(in.string()) + " --out " + unwritable, 3);
   };
   p[{3, kEvery}] = [=](const auto&) {
     // An escaped exception: main() turns it into kExitInternalError = 3.

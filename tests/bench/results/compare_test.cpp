@@ -46,6 +46,37 @@ TEST(Compare, IdenticalSetsHaveNoChange) {
   EXPECT_NE(formatComparison(comparison).find("compared 2 rows: 0 change(s)"), std::string::npos);
 }
 
+TEST(Compare, TimingAgreementCountsRowsWhoseMediansLieInEachOthersInterval) {
+  const auto timed = [](std::string scenario, double median, double low, double high) {
+    ResultRow row = okRow(std::move(scenario), 6.0);
+    row.time_median_us = median;
+    row.time_ci_low_us = low;
+    row.time_ci_high_us = high;
+    return row;
+  };
+  ResultRow untimed = okRow("d", 6.0);
+  untimed.clearTiming();
+  const auto old_set = setOf({timed("a", 5.0, 4.8, 5.2), timed("b", 5.0, 4.8, 5.2),
+                              timed("c", 5.0, 4.9, 5.1), untimed});
+  // a: both inside; b: the new median 5.3 is outside the old [4.8, 5.2]; c: neither median is
+  // inside the other's interval; d: untimed, not counted.
+  const auto new_set = setOf({timed("a", 5.1, 4.9, 5.3), timed("b", 5.3, 4.7, 5.5),
+                              timed("c", 5.2, 5.15, 5.4), untimed});
+  const auto comparison = compareResults(old_set, new_set, {});
+  EXPECT_EQ(comparison.rows_with_intervals, 3u);
+  EXPECT_EQ(comparison.rows_with_intervals_agreeing, 1u);
+  EXPECT_FALSE(comparison.hasRegression());  // informational only
+  EXPECT_NE(formatComparison(comparison)
+                .find("timing: 1 of 3 rows timed with a 95% interval on both sides (33.3%) have "
+                      "each median inside the other's interval"),
+            std::string::npos);
+  // b alone is one-sided: its old median 5.0 lies in the new [4.7, 5.5], its new median not in
+  // the old interval, so it does not agree.
+  const auto one_sided = compareResults(setOf({timed("b", 5.0, 4.8, 5.2)}),
+                                        setOf({timed("b", 5.3, 4.7, 5.5)}), {});
+  EXPECT_EQ(one_sided.rows_with_intervals_agreeing, 0u);
+}
+
 TEST(Compare, ChangeWithinToleranceIsNotARegressionBeyondItIs) {
   const auto old_set = setOf({okRow("a", 6.0)});
   // 6·(1 + 5e-7): relative change 5e-7 < 1e-6.

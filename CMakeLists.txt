@@ -10,6 +10,7 @@ project(smoothbench VERSION 0.1.0 LANGUAGES CXX)
 #   smoothbench_scenario   bench/scenario  scenario files, corpus, generated families
 #   smoothbench_external   bench/external  solvers that are executables (manifest, JSON Lines)
 #   smoothbench_results    bench/results   result rows, their schema, CSV/JSON, compare, merge
+#   smoothbench_export     bench/export    OMPL benchmark log and database (Planner Arena)
 #   smoothbench_tables     bench/tables    table definitions (data/tables)
 #   smoothbench_claims     bench/claims    the paper's claims as data (data/claims.json)
 #   smoothbench_run        bench/run       the runner: work list, quality pass, timing pass
@@ -83,6 +84,8 @@ find_package(Boost 1.74 REQUIRED CONFIG)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 QUIET CONFIG)
+# `export --format ompl-db` (bench/export): Debian's libsqlite3-dev, CMake's FindSQLite3 module.
+find_package(SQLite3 REQUIRED)
 # NLopt ships a C config (NLopt::nlopt) and a C++ one (NLopt::nlopt_cxx); we want the C++ one.
 find_package(nlopt_cxx CONFIG QUIET)
 if(TARGET NLopt::nlopt_cxx)

@@ -11,12 +11,13 @@
 #   tables    -> results         table definitions (data/tables)
 #   claims    -> results         the paper's claims as data (data/claims.json), evaluated per
 #                                scenario and summarized per family with Wilson intervals
+#   export    -> results         a result set as OMPL's benchmark log and database (Planner Arena)
 #   run       -> tables, plan    work list, measuring a solve into a row, quality and timing passes
 #   verdicts  -> tables, claims  comparisons across solvers: feasible rows, paired outcomes,
 #                                ranks, performance profiles, paired tests, trial distributions
 #   report    -> verdicts        report.md, table CSVs, figures, comparing two reports
 #   external  -> scenario        solvers that are executables (manifest, JSON Lines protocol)
-#   cli                -> run, report, scenario, external, and baselines/ (privately): the
+#   cli                -> run, report, scenario, external, export, and baselines/ (privately): the
 #                         subcommands; the executable smoothbench is its main.cpp
 #   python             -> cli: the Python module smoothbench (SMOOTHBENCH_PYTHON)
 #   microbench         (executable) -> run, report, baselines/
@@ -30,6 +31,7 @@ add_subdirectory(scenario)
 add_subdirectory(plan)
 add_subdirectory(external)
 add_subdirectory(results)
+add_subdirectory(export)
 add_subdirectory(tables)
 add_subdirectory(claims)
 add_subdirectory(run)

@@ -4,6 +4,7 @@
 smoothbench_library(smoothbench_cli bench/cli
   SOURCES
     command_compare.cpp
+    command_export.cpp
     command_generate.cpp
     command_list.cpp
     command_measure.cpp
@@ -18,6 +19,7 @@ smoothbench_library(smoothbench_cli bench/cli
     solver_options.cpp
   PUBLIC_DEPS
     smoothbench_run smoothbench_report smoothbench_scenario smoothbench_external
+    smoothbench_export
   PRIVATE_DEPS
     smoothbench_baselines smoothbench_build_info fmt::fmt)
 if(TARGET CLI11::CLI11)

@@ -3,6 +3,7 @@
 //   merge    bench/cli/command_merge.cpp    join shard outputs into one result set
 //   compare  bench/cli/command_compare.cpp  list changes between two result sets (regression mode)
 //   generate bench/cli/command_generate.cpp write a seeded family of scenario files
+//   export   bench/cli/command_export.cpp   a result set as OMPL's benchmark log or database
 // Conventions (exit codes, one-line errors) are those of bench/cli/commands.hpp.
 #pragma once
 
@@ -16,5 +17,6 @@ void addRunCommand(CLI::App& app, int& exit_code);
 void addMergeCommand(CLI::App& app, int& exit_code);
 void addCompareCommand(CLI::App& app, int& exit_code);
 void addGenerateCommand(CLI::App& app, int& exit_code);
+void addExportCommand(CLI::App& app, int& exit_code);
 
 }  // namespace smoothbench

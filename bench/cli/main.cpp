@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   addMergeCommand(app, exit_code);
   addCompareCommand(app, exit_code);
   addGenerateCommand(app, exit_code);
+  addExportCommand(app, exit_code);
   addReportCommand(app, exit_code);
 
   // CLI11 answers a mistyped command ("solvee") with "A subcommand is required": name it instead.

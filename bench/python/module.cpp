@@ -222,6 +222,7 @@ py::tuple runCommand(const std::vector<std::string>& words, bool release_gil) {
     addMergeCommand(app, exit_code);
     addCompareCommand(app, exit_code);
     addGenerateCommand(app, exit_code);
+    addExportCommand(app, exit_code);
     addReportCommand(app, exit_code);
     std::vector<std::string> reversed(words.rbegin(), words.rend());  // CLI11's order
     try {

@@ -26,9 +26,10 @@ foreach(test_source ${TEST_SOURCES})
   target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # Tests may reach every library, the baselines' own headers and the build facts.
   target_link_libraries(${test_name} PRIVATE
-    smoothbench_run smoothbench_report smoothbench_scenario smoothbench_external
+    smoothbench_run smoothbench_report smoothbench_scenario smoothbench_external smoothbench_export
     smoothbench_baselines smoothbench_baselines_internals smoothbench_build_info GTest::gtest_main GTest::gmock
-    smoothbench_warnings ${SMOOTHBENCH_NLOPT_TARGET} PkgConfig::IPOPT smoothbench_ompl)
+    smoothbench_warnings ${SMOOTHBENCH_NLOPT_TARGET} PkgConfig::IPOPT smoothbench_ompl
+    SQLite::SQLite3)
   target_compile_definitions(${test_name} PRIVATE
     SMOOTHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SMOOTHBENCH_CLI="$<TARGET_FILE:smoothbench>")

@@ -8,8 +8,12 @@
 //                file per problem; ompl_benchmark_statistics reads one experiment per file), and
 //                `export` writes one file, so the run is the experiment and the scenarios are a
 //                property of each run. Its name is "smoothbench-corpus-<hex of corpus_version>"
-//                unless given (one word: the parser keeps the line's last word). Several runs go
-//                into one database as several experiments with `ompl_benchmark_statistics -a`.
+//                unless given (one word: the parser keeps the line's last word). Planner
+//                Arena's "problem" is then the run: its plots compare the configurations over
+//                every row, as OMPL's compare planners over repeated runs. One scenario alone:
+//                export a run of that scenario, or select on the runs' `scenario` column. Several
+//                runs go into one database as several problems (`ompl_benchmark_statistics -a`).
+//                No experiment properties (Planner Arena would offer them as problem parameters).
 //  - planners    the configurations: one per (solver, params) met in the rows, in order of first
 //                appearance, named "<solver>" or "<solver>[<params>]" (e.g.
 //                "composite[w1=0;w2=1]"); their common properties (Planner Arena's "settings")
@@ -27,9 +31,9 @@
 //      trial INTEGER    the trial of a planned scenario; missing without a plan
 //      dim INTEGER, degree INTEGER   the scenario's dimension and Bezier degree
 //      then every numeric results column that is not run identity, in schema order, under its
-//      own name (units in results_schema: time_median_us is microseconds): real columns REAL,
-//      integer ones INTEGER, collision_free BOOLEAN; `feasible` is `solved` and is not repeated;
-//      text columns (message, params, setting, tags, inaccuracy) are left out.
+//      own name (units as in bench/results/result_schema.cpp: time_median_us is µs): real
+//      columns REAL, integer ones INTEGER, collision_free BOOLEAN; `feasible` is `solved` and
+//      is not repeated; text columns (message, params, setting, tags, inaccuracy) are left out.
 //    A missing value is an empty field (OMPL writes nothing between the "; " separators, and the
 //    parser stores NULL, which Planner Arena counts as missing data): every metric of a row
 //    without metrics (a failed solve), a metric the row does not define (definesMetric: κmax and

@@ -7,6 +7,8 @@
 //  - OMPL's own ompl_benchmark_statistics reads the log into a database (skipped when the program
 //    is absent), whose tables and row counts are checked with SQLite;
 //  - `--format ompl-db` writes a database checked the same way, and equal to the script's;
+//  - values no run gives here (−inf, NaN, a kinked path, a status the schema does not list) are
+//    written as the mapping says;
 //  - errors name the flag or file, the value and the rule.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
@@ -15,6 +17,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -23,6 +26,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench/export/ompl_benchmark.hpp"
 #include "bench/results/feasibility.hpp"
 #include "bench/results/result_schema.hpp"
 #include "bench/results/results_io.hpp"
@@ -593,6 +597,53 @@ TEST_F(OmplExportTest, ExperimentNameCanBeGiven) {
             0)
       << err();
   EXPECT_EQ(readLog(log).name, "rrt-smoothing");
+}
+
+TEST_F(OmplExportTest, NonFiniteUndefinedAndUnknownValues) {
+  ResultSet results = results_;
+  ResultRow* measured = nullptr;
+  for (auto& row : results.rows) {
+    if (row.status == "ok" && row.metrics && row.scenario == "ex-basic-2d-deg6") {
+      measured = &row;
+      break;
+    }
+  }
+  ASSERT_NE(measured, nullptr);
+  measured->metrics->e1 = -std::numeric_limits<double>::infinity();
+  measured->metrics->e2 = std::numeric_limits<double>::quiet_NaN();
+  measured->metrics->max_tangent_jump_deg = 30.0;  // a kink: κmax and ∫κ²ds are not defined
+  results.rows.back().status = "from_the_future";  // a status this schema does not list
+
+  const LogExperiment e = LogReader(formatOmplLog(omplExperimentFromResults(results, "x"))).read();
+  ASSERT_TRUE(e.enums.count("status"));
+  EXPECT_EQ(e.enums.at("status").size(), resultStatuses().size() + 1);
+  EXPECT_EQ(e.enums.at("status").back(), "from_the_future");
+  bool found = false;
+  for (const auto& planner : e.planners) {
+    std::vector<const ResultRow*> rows;
+    for (const auto& row : results.rows) {
+      if (plannerName(row) == planner.name) rows.push_back(&row);
+    }
+    ASSERT_EQ(rows.size(), planner.runs.size());
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      std::map<std::string, std::string> field;
+      for (std::size_t i = 0; i < planner.fields.size(); ++i) {
+        field[planner.fields[i].first] = planner.runs[r][i];
+      }
+      if (rows[r] == &results.rows.back()) {
+        EXPECT_EQ(field["status"], std::to_string(resultStatuses().size()));
+      }
+      if (rows[r] != measured) continue;
+      found = true;
+      EXPECT_EQ(field["e1"], "");              // −inf
+      EXPECT_EQ(field["e2"], "");              // NaN
+      EXPECT_EQ(field["max_curvature"], "");   // not defined on a kinked path
+      EXPECT_EQ(field["bending_energy"], "");  // not defined on a kinked path
+      EXPECT_EQ(field["max_tangent_jump_deg"], "30");
+      EXPECT_FALSE(field["length"].empty());
+    }
+  }
+  EXPECT_TRUE(found);
 }
 
 }  // namespace

@@ -12,10 +12,6 @@
 namespace smoothbench {
 namespace {
 
-std::string csvNumber(const std::optional<double>& value) {
-  return value ? formatNumber(*value) : std::string();
-}
-
 std::string intervalText(const ClaimFamilySummary& summary) {
   if (!summary.interval) return "—";
   return fmt::format("[{}, {}]", formatReportNumber(summary.interval->low),

@@ -19,10 +19,6 @@ std::optional<double> okNumber(const ResultRow* row, const std::string& metric) 
   return resultNumber(*row, metric);
 }
 
-std::string csvNumber(const std::optional<double>& value) {
-  return value ? formatNumber(*value) : std::string();
-}
-
 std::string statusText(const ResultRow* row) {
   if (!row) return "missing";
   if (row->status == "ok" || row->message.empty()) return row->status;

@@ -23,10 +23,6 @@ namespace {
 
 constexpr std::string_view kPairedMetrics[] = {"length", "max_curvature", "bending_energy"};
 
-std::string csvNumber(const std::optional<double>& value) {
-  return value ? formatNumber(*value) : std::string();
-}
-
 // A measured value, "" where the row has none or its path does not define it (never a kinked
 // polyline's 0 curvature).
 std::string measuredCell(const ResultRow& row, std::string_view metric) {

@@ -15,10 +15,6 @@
 namespace smoothbench {
 namespace {
 
-std::string csvNumber(const std::optional<double>& value) {
-  return value ? formatNumber(*value) : std::string();
-}
-
 // The paper's key for a column: its time is quoted in seconds under "time_s".
 std::string paperKey(const std::string& column) {
   return column == "time_median_us" ? "time_s" : column;

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "solvers/parameters.hpp"
+
 namespace smoothbench {
 
 std::string markdownCell(const std::string& text) {
@@ -34,6 +36,10 @@ std::string formatReportNumber(const std::optional<double>& value) {
   const double number = value.value_or(std::nan(""));
   if (!std::isfinite(number)) return "—";
   return fmt::format("{:.4g}", number);
+}
+
+std::string csvNumber(const std::optional<double>& value) {
+  return value ? formatNumber(*value) : std::string();
 }
 
 }  // namespace smoothbench

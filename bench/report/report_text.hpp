@@ -16,4 +16,8 @@ std::string fileStem(const std::string& text);
 /// absent or not finite.
 std::string formatReportNumber(const std::optional<double>& value);
 
+/// Number as written in the report's CSV files: shortest round-trip form (formatNumber), empty
+/// when absent.
+std::string csvNumber(const std::optional<double>& value);
+
 }  // namespace smoothbench

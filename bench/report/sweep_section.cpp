@@ -18,10 +18,6 @@
 namespace smoothbench {
 namespace {
 
-std::string csvNumber(const std::optional<double>& value) {
-  return value ? formatNumber(*value) : std::string();
-}
-
 std::optional<double> settingNumber(const ResultRow* row, const std::string& name) {
   if (!row) return std::nullopt;
   auto settings = parseParams(row->params);

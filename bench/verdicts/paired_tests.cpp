@@ -39,7 +39,7 @@ std::vector<PairedTest> pairedTests(const ComparedRows& compared,
         test.metric = std::string(metric);
         test.n = ratios.size();
         test.median_ratio = *median(ratios);
-        test.ci = medianConfidenceInterval(ratios);
+        test.ci = medianInterval(ratios);
         test.wilcoxon = wilcoxonSignedRank(differences);
         out.push_back(std::move(test));
       }

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/io/median_interval.hpp"
 #include "bench/verdicts/compared_rows.hpp"
 #include "bench/verdicts/signed_rank.hpp"
 

@@ -77,27 +77,4 @@ SignedRankResult wilcoxonSignedRank(const std::vector<double>& differences) {
   return result;
 }
 
-std::optional<MedianInterval> medianConfidenceInterval(std::vector<double> values, double level) {
-  const std::size_t n = values.size();
-  if (n == 0) return std::nullopt;
-  std::sort(values.begin(), values.end());
-  // cdf[j] = P(B ≤ j), B ~ Binomial(n, 1/2), in logs to stay finite for large n.
-  const double log_half_n = -static_cast<double>(n) * std::log(2.0);
-  double cdf = 0.0;
-  std::optional<std::size_t> best_k;
-  double best_coverage = 0.0;
-  for (std::size_t k = 1; 2 * k <= n + 1; ++k) {
-    // Add P(B = k − 1).
-    const double j = static_cast<double>(k - 1);
-    cdf += std::exp(std::lgamma(static_cast<double>(n) + 1) - std::lgamma(j + 1) -
-                    std::lgamma(static_cast<double>(n) - j + 1) + log_half_n);
-    const double coverage = 1.0 - 2.0 * cdf;
-    if (coverage < level) break;
-    best_k = k;
-    best_coverage = coverage;
-  }
-  if (!best_k) return std::nullopt;
-  return MedianInterval{values[*best_k - 1], values[n - *best_k], best_coverage};
-}
-
 }  // namespace smoothbench

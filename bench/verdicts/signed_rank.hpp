@@ -1,5 +1,5 @@
-// Distribution-free statistics of paired samples: the two-sided Wilcoxon signed-rank test and
-// the order-statistic confidence interval of a median.
+// Distribution-free statistics of paired samples: the two-sided Wilcoxon signed-rank test (the
+// order-statistic confidence interval of a median is bench/io/median_interval.hpp).
 //
 // Wilcoxon signed-rank (two-sided), on differences d_i: zero differences are dropped (the
 // caller decides what counts as zero); the remaining n are ranked by |d_i| (ties share the mean
@@ -11,11 +11,7 @@
 //    mean n(n+1)/4, variance n(n+1)(2n+1)/24 − Σ_t (t³ − t)/48 over the groups of t tied
 //    |d_i|, z = (W+ − mean)/√variance, p = erfc(|z|/√2) (p = 1 when the variance is 0).
 //  - no p-value (empty) when no difference is left.
-//
-// Median confidence interval: for a sample of n values, the interval [x_(k), x_(n−k+1)] between
-// order statistics covers the population median with probability 1 − 2·P(B ≤ k − 1),
-// B ~ Binomial(n, 1/2), for any continuous distribution; k is the largest with that coverage
-// ≥ the level (95 %). It exists from n = 6 on (k = 1: 1 − 2/64 = 96.9 %).
+
 #pragma once
 
 #include <cstddef>
@@ -38,15 +34,5 @@ SignedRankResult wilcoxonSignedRank(const std::vector<double>& differences);
 
 /// P(W+ ≤ w) under the null for n untied ranks 1..n, exactly (n ≤ kExactSignedRankLimit).
 double signedRankLowerTail(std::size_t n, double w);
-
-struct MedianInterval {
-  double low = 0.0, high = 0.0;
-  double coverage = 0.0;  // the interval's exact coverage, ≥ the level asked for
-};
-
-/// The order-statistic interval of the median of `values` (any order) at `level`; empty when
-/// no such interval exists (too few values).
-std::optional<MedianInterval> medianConfidenceInterval(std::vector<double> values,
-                                                       double level = 0.95);
 
 }  // namespace smoothbench

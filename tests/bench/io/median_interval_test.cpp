@@ -31,6 +31,16 @@ std::size_t exactRank(std::size_t n) {
   return best;
 }
 
+// Coverage of [x(k), x(n+1−k)]: 1 − 2·P(B ≤ k − 1), B ~ Binomial(n, 1/2), from exact counts.
+double exactCoverage(std::size_t n, std::size_t k) {
+  double below = 0, choose = 1;
+  for (std::size_t j = 0; j < k; ++j) {
+    below += choose;
+    choose = choose * static_cast<double>(n - j) / static_cast<double>(j + 1);
+  }
+  return 1.0 - 2.0 * below / std::ldexp(1.0, static_cast<int>(n));
+}
+
 std::vector<double> ascending(std::size_t n) {
   std::vector<double> values(n);
   std::iota(values.begin(), values.end(), 1.0);
@@ -50,6 +60,7 @@ TEST(MedianInterval, RankMatchesExactBinomialSums) {
     EXPECT_EQ(interval->low, static_cast<double>(k)) << "n = " << n;
     EXPECT_EQ(interval->high, static_cast<double>(n + 1 - k)) << "n = " << n;
     EXPECT_GE(interval->coverage, 0.95) << "n = " << n;
+    EXPECT_NEAR(interval->coverage, exactCoverage(n, k), 1e-12) << "n = " << n;
   }
 }
 

@@ -100,39 +100,5 @@ TEST(SignedRank, MoreThanFiftyDifferencesUseTheNormalApproximation) {
               1e-15);
 }
 
-// Coverage of [x_(k), x_(n−k+1)]: 1 − 2 P(B ≤ k − 1), B ~ Binomial(n, 1/2), by exact counts.
-double coverage(int n, int k) {
-  double below = 0, choose = 1;
-  for (int j = 0; j < k; ++j) {
-    below += choose;
-    choose = choose * (n - j) / (j + 1);
-  }
-  return 1.0 - 2.0 * below / std::ldexp(1.0, n);
-}
-
-TEST(MedianInterval, OrderStatisticsWithTheLargestKThatKeeps95Percent) {
-  for (int n = 6; n <= 60; ++n) {
-    int k = 1;
-    while (2 * (k + 1) <= n + 1 && coverage(n, k + 1) >= 0.95) ++k;
-    std::vector<double> values;
-    for (int i = n; i >= 1; --i) values.push_back(10.0 * i);  // any order
-    const auto interval = medianConfidenceInterval(values);
-    ASSERT_TRUE(interval) << n;
-    EXPECT_DOUBLE_EQ(interval->low, 10.0 * k) << n;
-    EXPECT_DOUBLE_EQ(interval->high, 10.0 * (n - k + 1)) << n;
-    EXPECT_NEAR(interval->coverage, coverage(n, k), 1e-12) << n;
-  }
-  // Known cases: n = 6 → [x(1), x(6)], 96.875 %; n = 10 → [x(2), x(9)].
-  EXPECT_NEAR(medianConfidenceInterval({1, 2, 3, 4, 5, 6})->coverage, 1 - 2.0 / 64, 1e-15);
-  const auto ten = medianConfidenceInterval({1, 2, 3, 4, 5, 6, 7, 8, 9, 10});
-  EXPECT_EQ(ten->low, 2);
-  EXPECT_EQ(ten->high, 9);
-}
-
-TEST(MedianInterval, FewerThanSixValuesHaveNone) {
-  EXPECT_FALSE(medianConfidenceInterval({1, 2, 3, 4, 5}));
-  EXPECT_FALSE(medianConfidenceInterval({}));
-}
-
 }  // namespace
 }  // namespace smoothbench

@@ -73,8 +73,13 @@ Expected<JournalIdentity> readHeader(const std::string& line, const std::string&
 
 Expected<RunJournal> RunJournal::create(const std::filesystem::path& file,
                                         const JournalIdentity& identity) {
-  std::error_code ignored;
-  std::filesystem::create_directories(file.parent_path(), ignored);
+  // The output directory is made here first: its failure is the one to name, not the journal's.
+  std::error_code error;
+  std::filesystem::create_directories(file.parent_path(), error);
+  if (error) {
+    return Error{fmt::format("the output directory {} cannot be created: {}",
+                             file.parent_path().string(), error.message())};
+  }
   auto fd = openForAppend(file, O_CREAT | O_TRUNC);
   if (!fd) return Error{fd.error()};
   RunJournal journal(*fd);

@@ -113,6 +113,7 @@ void writeTable(const TableDefinition& table, const std::vector<std::string>& sc
     }
     md += " status |\n" + rule + "---|\n";
     std::vector<LabelledPath> paths;
+    std::vector<const ResultRow*> drawn;
     for (std::size_t i = 0; i < table.rows.size(); ++i) {
       const auto& row = table.rows[i];
       const ResultRow* result = found[i];
@@ -135,7 +136,8 @@ void writeTable(const TableDefinition& table, const std::vector<std::string>& sc
       md += fmt::format(" {} |\n", markdownCell(statusText(result, true)));
       csv += csvLine(fields);
       if (result && result->status == "ok" && !result->path.empty()) {
-        paths.push_back({row.label, result->path});
+        paths.push_back({row.label, result->path, result->solver, result->params});
+        drawn.push_back(result);
       }
     }
     md += "\n";
@@ -144,14 +146,19 @@ void writeTable(const TableDefinition& table, const std::vector<std::string>& sc
 
     if (with_figures && !paths.empty()) {
       const std::string stem = fileStem(table.id + "-" + scenario);
+      PathsFigureOptions figure;
+      figure.details = context.options.details;
+      figure.styles = &context.styles;
+      figure.poses = scenarioPoses(drawn);
+      figure.obstacles = drawn.front()->obstacles;
       out.files.push_back(
-          {"figures/" + stem + "-paths.svg", pathsFigure(table.id + ", " + scenario +
-                                                             ": paths, control polygons (dashed), "
-                                                             "curvature combs",
-                                                         paths)});
-      out.files.push_back({"figures/" + stem + "-curvature.svg",
-                           curvatureProfileFigure(
-                               table.id + ", " + scenario + ": curvature profiles κ(s)", paths)});
+          {"figures/" + stem + "-paths.svg",
+           pathsFigure(table.id + ", " + scenario + ": " + pathsFigureContents(figure.details),
+                       paths, PathProjection::kXY, figure)});
+      out.files.push_back(
+          {"figures/" + stem + "-curvature.svg",
+           curvatureProfileFigure(table.id + ", " + scenario + ": curvature profiles κ(s)", paths,
+                                  &context.styles)});
       md += fmt::format("![{0} paths](figures/{0}-paths.svg)\n\n", stem);
       md += fmt::format("![{0} curvature](figures/{0}-curvature.svg)\n\n", stem);
     }

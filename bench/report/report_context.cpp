@@ -57,8 +57,9 @@ ReportContext makeReportContext(const ResultSet& results,
                                 const std::vector<TableDefinition>& tables,
                                 const ReportOptions& options,
                                 const std::vector<ClaimDefinition>& claims) {
-  ReportContext context{results, tables, options, claims, {}, {}, {}, {}, {}, {}, {}, {}, {}};
+  ReportContext context{results, tables, options, claims, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
   context.corpus = scenariosOf(results.rows);
+  context.styles = figureStylesOf(results.rows);
   context.solvers = runSolvers(results);
   const auto has = [&](const std::string& name) {
     return std::any_of(context.solvers.begin(), context.solvers.end(),

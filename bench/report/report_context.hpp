@@ -10,6 +10,7 @@
 #include "bench/claims/claim_definition.hpp"
 #include "bench/report/report_options.hpp"
 #include "bench/report/scenario_section.hpp"
+#include "bench/report/svg_figure.hpp"
 #include "bench/results/results.hpp"
 #include "bench/tables/table_definition.hpp"
 #include "bench/verdicts/compared_rows.hpp"
@@ -38,6 +39,7 @@ struct ReportContext {
   ComparedRows compared;  // derived rows left out
   std::vector<PresentTable> paper_tables, sweeps, distances;
   std::vector<std::string> tables_left_out;  // "<id> (why)"
+  FigureStyles styles;                       // figureStylesOf(results.rows)
 };
 
 /// The context of a report. The reference: options.reference when given; else the results

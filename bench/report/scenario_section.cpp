@@ -81,7 +81,8 @@ std::string scenarioAnchor(const std::string& name) {
 }
 
 void writeScenarioSection(const ScenarioRows& scenario, bool with_figures,
-                          std::vector<OutputFile>& files, std::string& md) {
+                          std::vector<OutputFile>& files, std::string& md,
+                          const FigureDetails& details, const FigureStyles* styles) {
   md += fmt::format("<a id=\"{}\"></a>\n\n### `{}`\n\n", scenarioAnchor(scenario.name),
                     markdownCell(scenario.name));
   md += fmt::format("{}D, degree {}{}.\n\n", scenario.dim, scenario.degree,
@@ -116,6 +117,7 @@ void writeScenarioSection(const ScenarioRows& scenario, bool with_figures,
   for (std::size_t i = 0; i < titles.size(); ++i) md += i < text_columns ? "---|" : "---:|";
   md += "\n";
   std::vector<LabelledPath> paths;
+  std::vector<const ResultRow*> drawn;
   // Rows whose answer leaves a pose quantity free (e.g. the Dubins airplane's end pitch is its
   // climb angle): their status is marked and their message quoted under the table, so a pose
   // error in the table is read with its reason beside it.
@@ -149,7 +151,7 @@ void writeScenarioSection(const ScenarioRows& scenario, bool with_figures,
         m ? larger(m->start_heading_error_deg, m->goal_heading_error_deg) : std::nullopt));
     cells.push_back(timeCell(*row));
     md += fmt::format("| {} |\n", fmt::join(cells, " | "));
-    if (m && !row->path.empty()) paths.push_back({rowLabel(*row), row->path});
+    if (m && !row->path.empty()) drawn.push_back(row);
   }
   md += "\n";
   for (const ResultRow* row : noted) {
@@ -157,17 +159,29 @@ void writeScenarioSection(const ScenarioRows& scenario, bool with_figures,
                       row->params.empty() ? markdownCell(row->setting) : markdownCell(row->params),
                       markdownCell(row->message));
   }
-  if (!with_figures || paths.empty()) return;
+  if (!with_figures || drawn.empty()) return;
+  // One trial's paths (they share its planned waypoints); the trials' spread is in the boxes.
+  const std::string trial = keepFirstTrial(drawn);
+  for (const ResultRow* row : drawn) {
+    paths.push_back({rowLabel(*row), row->path, row->solver, row->params});
+  }
   const std::string stem = "figures/scenario-" + fileStem(scenario.name);
-  const std::string title = scenario.name + ": paths, control polygons (dashed), curvature combs";
-  files.push_back({stem + "-paths.svg", pathsFigure(title, paths)});
+  const std::string title = scenario.name + ": " + pathsFigureContents(details) + trial;
+  PathsFigureOptions figure;
+  figure.details = details;
+  figure.styles = styles;
+  figure.poses = scenarioPoses(drawn);
+  figure.obstacles = drawn.front()->obstacles;
+  files.push_back({stem + "-paths.svg", pathsFigure(title, paths, PathProjection::kXY, figure)});
   md += fmt::format("![{0} paths]({1}-paths.svg)\n\n", markdownCell(scenario.name), stem);
   if (scenario.dim == 3) {
-    files.push_back({stem + "-paths-xz.svg", pathsFigure(title, paths, PathProjection::kXZ)});
+    files.push_back(
+        {stem + "-paths-xz.svg", pathsFigure(title, paths, PathProjection::kXZ, figure)});
     md += fmt::format("![{0} paths, xz]({1}-paths-xz.svg)\n\n", markdownCell(scenario.name), stem);
   }
-  files.push_back({stem + "-curvature.svg",
-                   curvatureProfileFigure(scenario.name + ": curvature profiles κ(s)", paths)});
+  files.push_back(
+      {stem + "-curvature.svg",
+       curvatureProfileFigure(scenario.name + ": curvature profiles κ(s)" + trial, paths, styles)});
   md += fmt::format("![{0} curvature]({1}-curvature.svg)\n\n", markdownCell(scenario.name), stem);
 }
 
@@ -188,7 +202,8 @@ void renderScenariosSection(const ReportContext& context, SectionOutput& out) {
   }
   for (std::size_t i = 0; i < shown; ++i) {
     const ScenarioRows& scenario = context.corpus[i];
-    writeScenarioSection(scenario, scenarioFiguresFor(context.options, i), out.files, md);
+    writeScenarioSection(scenario, scenarioFiguresFor(context.options, i), out.files, md,
+                         context.options.details, &context.styles);
     std::size_t feasible = 0;
     for (const ResultRow* row : scenario.rows) feasible += isFeasible(*row) ? 1 : 0;
     out.index.push_back(fmt::format("[{}](#{}): {}D, degree {}, {} of {} rows feasible",

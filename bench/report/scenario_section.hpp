@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bench/io/output_directory.hpp"
+#include "bench/report/svg_figure.hpp"
 #include "bench/results/results.hpp"
 
 namespace smoothbench {
@@ -38,7 +39,10 @@ std::string scenarioAnchor(const std::string& name);
 /// -paths-xz.svg, and -curvature.svg to `files` and links them. A row whose message carries
 /// kLeftFreeClause (a pose quantity the answer leaves free, e.g. the Dubins airplane's end pitch)
 /// has its status marked "†" and its message quoted under the table.
+/// `details` adds control polygons and curvature combs to the paths figures; `styles` gives every
+/// configuration its style of the run (null: from this scenario's rows).
 void writeScenarioSection(const ScenarioRows& scenario, bool with_figures,
-                          std::vector<OutputFile>& files, std::string& md);
+                          std::vector<OutputFile>& files, std::string& md,
+                          const FigureDetails& details = {}, const FigureStyles* styles = nullptr);
 
 }  // namespace smoothbench

@@ -19,9 +19,6 @@
 namespace smoothbench {
 namespace {
 
-constexpr int kSamplesPerSegment = 60;
-constexpr int kCircleSamples = 72;
-
 bool inSection6(const ResultRow& row) {
   if (!row.obstacles.empty() || !row.planned_path.empty()) return true;
   std::istringstream tags(row.tags);
@@ -52,73 +49,32 @@ std::string number(const std::optional<double>& value) {
   return formatReportNumber(value);
 }
 
-// Points of a path projected on coordinates (a, b).
-std::vector<PlotPoint> sampled(const Path& path, int a, int b) {
-  std::vector<PlotPoint> points;
-  for (const Segment& segment : path.segments) {
-    const bool line = std::holds_alternative<LineSegment>(segment);
-    const int samples = line ? 1 : kSamplesPerSegment;
-    for (int i = points.empty() ? 0 : 1; i <= samples; ++i) {
-      const Point p = segmentPoint(segment, static_cast<double>(i) / samples);
-      points.push_back({p[a], p[b]});
-    }
-  }
-  return points;
-}
-
-std::vector<PlotPoint> circle(const Obstacle& obstacle, int a, int b) {
-  std::vector<PlotPoint> points;
-  for (int i = 0; i <= kCircleSamples; ++i) {
-    const double angle = 2.0 * std::numbers::pi * i / kCircleSamples;
-    points.push_back({obstacle.center[a] + obstacle.radius * std::cos(angle),
-                      obstacle.center[b] + obstacle.radius * std::sin(angle)});
-  }
-  return points;
-}
-
 std::string sceneFigure(const std::string& title, const std::vector<const ResultRow*>& rows,
-                        const ResultRow& first, int a, int b) {
-  const char* axis[] = {"x (m)", "y (m)", "z (m)"};
-  SvgFigure figure(title, axis[a], axis[b]);
-  double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
-  double y_min = x_min, y_max = -x_min;
-  const auto extend = [&](const std::vector<PlotPoint>& points) {
-    for (const PlotPoint& p : points) {
-      if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
-      x_min = std::min(x_min, p.x), x_max = std::max(x_max, p.x);
-      y_min = std::min(y_min, p.y), y_max = std::max(y_max, p.y);
-    }
-  };
-  std::vector<std::vector<PlotPoint>> obstacles, paths;
-  for (const Obstacle& obstacle : first.obstacles) {
-    obstacles.push_back(circle(obstacle, a, b));
-    extend(obstacles.back());
-  }
-  const std::vector<PlotPoint> polyline = sampled(first.planned_path, a, b);
-  extend(polyline);
+                        const ResultRow& first, bool xz, const FigureDetails& details,
+                        const FigureStyles& styles) {
+  std::vector<LabelledPath> paths;
   for (const ResultRow* row : rows) {
-    paths.push_back(sampled(row->path, a, b));
-    extend(paths.back());
+    paths.push_back({row->solver + (row->params.empty() ? "" : " " + row->params), row->path,
+                     row->solver, row->params});
   }
-  if (!(x_min <= x_max)) x_min = 0, x_max = 1, y_min = 0, y_max = 1;
-  const double pad = 0.05 * std::max({x_max - x_min, y_max - y_min, 1e-9});
-  figure.setBounds(x_min - pad, x_max + pad, y_min - pad, y_max + pad, true);
-  for (const auto& outline : obstacles) figure.addPolyline(outline, "#555555", 1.2, false, 0.9);
-  if (!first.obstacles.empty()) figure.addLegendEntry("obstacles", "#555555", false);
-  if (!polyline.empty()) {
-    figure.addPolyline(polyline, "#2ca02c", 1.4, true);
-    for (const PlotPoint& p : sampled(first.planned_path, a, b)) {
-      figure.addMarker(p, "#2ca02c", "circle");
+  PathsFigureOptions options;
+  options.details = details;
+  options.styles = &styles;
+  options.poses = scenarioPoses(rows);
+  if (!first.planned_path.empty()) {
+    // The waypoints are the planned polyline's vertices, also when no row was measured.
+    std::erase_if(options.poses,
+                  [](const FigurePose& p) { return p.kind == FigurePose::Kind::kWaypoint; });
+    const Path& planned = first.planned_path;
+    for (std::size_t i = 0; i + 1 < planned.segments.size(); ++i) {
+      options.poses.push_back(
+          {FigurePose::Kind::kWaypoint, segmentPoint(planned.segments[i], 1.0), {}});
     }
-    figure.addLegendEntry("RRT* polyline", "#2ca02c", false);
   }
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    const std::string& color = plotColor(k);
-    figure.addPolyline(paths[k], color, 2.0, false);
-    figure.addLegendEntry(rows[k]->solver + (rows[k]->params.empty() ? "" : " " + rows[k]->params),
-                          color, false);
-  }
-  return figure.render();
+  options.obstacles = first.obstacles;
+  options.planned = first.planned_path;
+  // The title names the projection itself.
+  return pathsFigure(title, paths, xz ? PathProjection::kXZ : PathProjection::kXY, options);
 }
 
 // The scene's figure names keep their own spelling (non-alphanumerics become '-').
@@ -134,7 +90,8 @@ std::string sceneFileStem(const std::string& text) {
 
 void writeSection6Report(const std::vector<ResultRow>& rows,
                          std::vector<std::pair<std::filesystem::path, std::string>>& files,
-                         std::string& md, bool figures) {
+                         std::string& md, bool figures, const FigureDetails& details) {
+  const FigureStyles styles = figureStylesOf(rows);
   std::vector<std::string> order;
   std::map<std::string, std::vector<const ResultRow*>> by_scenario;
   for (const ResultRow& row : rows) {
@@ -185,16 +142,18 @@ void writeSection6Report(const std::vector<ResultRow>& rows,
     }
     md += "\n";
     if (!figures) continue;
+    const std::string trial = keepFirstTrial(drawn);
+    const ResultRow& scene = drawn.empty() ? first : *drawn.front();  // the drawn trial's plan
     const std::string stem = "section6-" + sceneFileStem(scenario);
-    files.emplace_back("figures/" + stem + "-xy.svg",
-                       sceneFigure(scenario + ": paths, obstacles" +
-                                       (first.planned_path.empty() ? "" : ", RRT* polyline") +
-                                       (first.dim == 3 ? " (xy projection)" : ""),
-                                   drawn, first, 0, 1));
+    files.emplace_back(
+        "figures/" + stem + "-xy.svg",
+        sceneFigure(scenario + ": paths, obstacles" +
+                        (first.planned_path.empty() ? "" : ", RRT* polyline") + trial,
+                    drawn, scene, false, details, styles));
     md += fmt::format("![{0} xy](figures/{0}-xy.svg)\n\n", stem);
     if (first.dim == 3) {
       files.emplace_back("figures/" + stem + "-xz.svg",
-                         sceneFigure(scenario + ": xz projection", drawn, first, 0, 2));
+                         sceneFigure(scenario + trial, drawn, scene, true, details, styles));
       md += fmt::format("![{0} xz](figures/{0}-xz.svg)\n\n", stem);
     }
   }
@@ -203,7 +162,8 @@ void writeSection6Report(const std::vector<ResultRow>& rows,
 void renderSection6Section(const ReportContext& context, SectionOutput& out) {
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   writeSection6Report(context.results.rows, files, out.markdown,
-                      context.options.figures != ReportOptions::Figures::kNone);
+                      context.options.figures != ReportOptions::Figures::kNone,
+                      context.options.details);
   for (auto& [relative, content] : files) out.files.push_back({relative, std::move(content)});
 }
 

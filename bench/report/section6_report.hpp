@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench/report/svg_figure.hpp"
 #include "bench/results/results.hpp"
 
 namespace smoothbench {
@@ -25,9 +26,11 @@ namespace smoothbench {
 /// Appends the section's body to `md` (an introduction and one subsection per scenario; nothing
 /// when no row belongs to it) and, when `figures` (not `--figures none`), its figures to `files`
 /// (path relative to the report directory, content) with their links in `md`. Deterministic: the
-/// same rows give the same text.
+/// same rows give the same text. The figures mark start, goal and the planned waypoints, fill the
+/// obstacles and style each configuration as every figure of the run does (figureStylesOf(rows));
+/// `details` adds control polygons and curvature combs.
 void writeSection6Report(const std::vector<ResultRow>& rows,
                          std::vector<std::pair<std::filesystem::path, std::string>>& files,
-                         std::string& md, bool figures = true);
+                         std::string& md, bool figures = true, const FigureDetails& details = {});
 
 }  // namespace smoothbench

@@ -86,12 +86,12 @@ void writeSweep(const TableDefinition& table, const std::vector<std::string>& sc
       const auto length = shownValue(result, "length");
       const auto max_curvature = shownValue(result, "max_curvature");
       if (!length || !max_curvature) continue;
-      const TradeoffPoint point{row.label, *max_curvature, *length};
+      const TradeoffPoint point{row.label, *max_curvature, *length, row.solver};
       if (!row.series.empty()) {
         auto line = std::find_if(series.begin(), series.end(),
                                  [&](const TradeoffSeries& s) { return s.label == row.series; });
         if (line == series.end()) {
-          series.push_back(TradeoffSeries{row.series, {}});
+          series.push_back(TradeoffSeries{row.series, {}, row.solver});
           line = series.end() - 1;
         }
         line->points.push_back(point);
@@ -104,7 +104,7 @@ void writeSweep(const TableDefinition& table, const std::vector<std::string>& sc
       const std::string stem = fileStem(table.id + "-" + scenario);
       out.files.push_back({"figures/" + stem + "-tradeoff.svg",
                            tradeoffFigure(scenario + ": length vs max curvature across weights",
-                                          sweep, others, series)});
+                                          sweep, others, series, &context.styles)});
       md += fmt::format("![{0} trade-off](figures/{0}-tradeoff.svg)\n\n", stem);
     }
   }

@@ -125,9 +125,12 @@ TEST(Reporter, FiguresAreWellFormedSvgAndEmbedded) {
     EXPECT_TRUE(wellFormed(svg, why)) << name << ": " << why;
     EXPECT_NE(md.find(std::string("(figures/") + name + ")"), std::string::npos) << name;
   }
-  // The paths figure holds the three curves, two control polygons (Dubins has none) and combs.
+  // The paths figure holds the curves and the start and goal; control polygons and combs only
+  // with --figure-details (tests/bench/report/svg_figure_test.cpp).
   const std::string paths = readFile(dir / "figures/table3-s-curve-paths.svg");
-  EXPECT_NE(paths.find("stroke-dasharray"), std::string::npos);
+  EXPECT_EQ(paths.find("stroke-dasharray=\"5,4\""), std::string::npos);
+  EXPECT_EQ(paths.find("<path d="), std::string::npos);
+  EXPECT_NE(paths.find("start (arrow: heading)"), std::string::npos);
   std::string why;
   EXPECT_FALSE(wellFormed("<svg a=\"1\"><g></svg>", why));
   EXPECT_FALSE(wellFormed("<svg a=\"1><g/></svg>", why));

@@ -1,6 +1,6 @@
 // The report's Section 6 part: which scenarios it covers, its table cells (planning time, the
 // polyline's discrete curvature in its own column, κmax not shown for a polyline) and its figures
-// (obstacles and the planned polyline drawn; 3D as xy and xz).
+// (obstacles filled, the planned polyline, start, goal and waypoints drawn; 3D as xy and xz).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -78,9 +78,15 @@ TEST(Section6Report, TableAndFiguresOfAPlannedSpatialScene) {
   EXPECT_EQ(files[1].first, "figures/section6-scene-xz.svg");
   EXPECT_EQ(files[2].first, "figures/section6-waypoints-only-xy.svg");
   for (std::size_t i = 0; i < 2; ++i) {
-    // Two obstacle outlines, the polyline, two paths.
-    EXPECT_EQ(count(files[i].second, "<polyline"), 5u) << files[i].first;
+    // Two filled obstacles, the polyline, two paths; start, goal and the one planned waypoint.
+    EXPECT_EQ(count(files[i].second, "fill-opacity="), 2u) << files[i].first;
+    EXPECT_EQ(count(files[i].second, "<polyline"), 3u) << files[i].first;
     EXPECT_NE(files[i].second.find("RRT* polyline"), std::string::npos);
+    EXPECT_EQ(count(files[i].second, "class=\"pose\""), 3u) << files[i].first;
+    EXPECT_NE(files[i].second.find("waypoints"), std::string::npos);
+    // The two solvers' lines differ in colour (composite first: the palette's blue).
+    EXPECT_NE(files[i].second.find("stroke=\"#0072b2\""), std::string::npos);
+    EXPECT_NE(files[i].second.find("stroke=\"#d55e00\""), std::string::npos);
   }
   EXPECT_NE(md.find("![section6-scene xz](figures/section6-scene-xz.svg)"), std::string::npos);
 }

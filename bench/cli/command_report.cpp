@@ -28,11 +28,18 @@ struct ReportCommandOptions {
   std::string out;     // empty: write into `in`
   std::string tables;  // empty: the default tables directory
   std::string figures = std::to_string(kDefaultScenarioFigures);
+  std::string figure_details;
   std::string claims;     // empty: the default claims file (none when it does not exist)
   std::string reference;  // empty: the run's reference
 };
 
 int runReport(const ReportCommandOptions& options) {
+  // The options first: a mistyped value is named before any file is read.
+  const auto figure_details = parseFigureDetailsOption(options.figure_details);
+  if (!figure_details) {
+    reportError(kCommand, figure_details.error());
+    return kExitInputError;
+  }
   auto results = readResultSet(options.in);
   if (!results) {
     reportError(kCommand, results.error());
@@ -62,6 +69,7 @@ int runReport(const ReportCommandOptions& options) {
     reportError(kCommand, report_options.error());
     return kExitInputError;
   }
+  report_options->details = *figure_details;
   report_options->reference = options.reference;
   if (!options.reference.empty()) {
     const auto names = solverNamesOf(*results);
@@ -98,6 +106,7 @@ void addReportCommand(CLI::App& app, int& exit_code) {
   command->add_option("--tables", options->tables,
                       "Directory of table definitions (default: data/tables)");
   command->add_option("--figures", options->figures, figuresOptionHelp());
+  command->add_option("--figure-details", options->figure_details, figureDetailsOptionHelp());
   command->add_option("--claims", options->claims,
                       "Claims file for the claims section (default: data/claims.json)");
   command->add_option("--reference", options->reference,

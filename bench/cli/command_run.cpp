@@ -53,6 +53,7 @@ struct RunCommandOptions {
   int jobs = 1;
   std::string shard;
   std::string figures = std::to_string(kDefaultScenarioFigures);
+  std::string figure_details;
   std::string progress = "auto";
   double progress_interval_s = 10.0;
   std::vector<std::string> assignments;  // --set SOLVER.PARAM=VALUE
@@ -230,6 +231,12 @@ int runRun(const RunCommandOptions& options) {
     reportError(kCommand, report_options.error());
     return kExitInputError;
   }
+  const auto figure_details = parseFigureDetailsOption(options.figure_details);
+  if (!figure_details) {
+    reportError(kCommand, figure_details.error());
+    return kExitInputError;
+  }
+  report_options->details = *figure_details;
 
   const std::filesystem::path out_dir =
       options.out.empty() ? defaultOutputDirectory() : std::filesystem::path(options.out);
@@ -394,6 +401,7 @@ void addRunCommand(CLI::App& app, int& exit_code) {
           "rows, time of the pass, ETA, the scenario and solver at work")
       ->check(CLI::Range(0.01, 86400.0));
   command->add_option("--figures", options->figures, figuresOptionHelp());
+  command->add_option("--figure-details", options->figure_details, figureDetailsOptionHelp());
   command
       ->add_option("--isolate", options->isolate,
                    "on (default): each solve in a worker process, so a crash, hang or memory "

@@ -125,6 +125,20 @@ TEST(Cli, RunJobsZeroIsAShortError) {
   EXPECT_LT(r.err.size(), 200u) << r.err;
 }
 
+// A bad --figure-details value is refused before anything runs, naming flag, value and rule.
+TEST(Cli, FigureDetailsBadValueIsAShortError) {
+  for (const char* command : {"run --no-report --out /nonexistent-never-written",
+                              "report --in /nonexistent-never-read/results.json"}) {
+    const RunResult r = run(std::string(command) + " --figure-details polygons,spines");
+    EXPECT_EQ(r.exit_code, 1) << command;
+    expectOneLine(r.err);
+    EXPECT_NE(r.err.find("--figure-details 'polygons,spines': 'spines' is not a detail; must be "
+                         "a comma list of polygons, combs (or none)"),
+              std::string::npos)
+        << r.err;
+  }
+}
+
 // Not a terminal (stderr is a file here): `auto` still prints whole progress lines, counting the
 // rows of the final summary; `never` prints none.
 TEST(Cli, RunProgressLinesInALogCountResultRows) {

@@ -354,6 +354,9 @@ SvgFigure::SvgFigure(std::string title, std::string x_label, std::string y_label
 void SvgFigure::setBounds(double x_min, double x_max, double y_min, double y_max,
                           bool equal_aspect) {
   if (log_y_) {
+    // Non-positive or non-finite bounds would make the decades' loop undefined: a sane range.
+    if (!(y_max > 0) || !std::isfinite(y_max)) y_max = 1.0;
+    if (!(y_min > 0) || !(y_min < y_max)) y_min = y_max / 10.0;
     y_min = std::log10(y_min);
     y_max = std::log10(y_max);
   }

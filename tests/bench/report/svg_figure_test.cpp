@@ -2,8 +2,10 @@
 // one configuration looks the same in every figure, sweeps are one ramp entry, the legend stays
 // on the canvas, the curvature axis goes logarithmic for a spike, tick labels are compact, the
 // paths figures draw control polygons and combs only when asked and mark start and goal.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <regex>
 #include <set>
 #include <string>

@@ -35,12 +35,25 @@ double fractionWithin(const std::vector<std::vector<double>>& ratios, std::size_
   return count == 0 ? 0.0 : static_cast<double>(within) / static_cast<double>(count);
 }
 
-std::string profileFigure(const PerformanceProfile& profile, const ComparedRows& compared) {
+std::string profileFigure(const PerformanceProfile& profile, const ComparedRows& compared,
+                          const FigureStyles& styles) {
   const double x_max = std::max(std::log10(profile.tau.back()), 1e-3);
   SvgFigure figure(fmt::format("Performance profile: {}", columnTitle(profile.metric)),
                    "log10 τ (ratio to the best configuration of the instance)",
                    "fraction of instances with r ≤ τ");
   figure.setBounds(0.0, x_max * 1.02, 0.0, 1.02, false);
+  // Each configuration in its style of the run (bench/report/svg_figure.hpp).
+  std::vector<LabelledPath> series;
+  for (const ProfileCurve& curve : profile.curves) {
+    const Configuration& configuration = compared.configurations[curve.configuration];
+    // No path, only the style key (set one by one: a braced temporary trips GCC 12's
+    // -Wmaybe-uninitialized on the empty path).
+    LabelledPath entry;
+    entry.solver = configuration.solver;
+    entry.params = configuration.params;
+    series.push_back(std::move(entry));
+  }
+  const StyledSeries styled = styleSeries(series, &styles, false);
   for (std::size_t k = 0; k < profile.curves.size(); ++k) {
     const ProfileCurve& curve = profile.curves[k];
     std::vector<PlotPoint> steps;
@@ -50,11 +63,9 @@ std::string profileFigure(const PerformanceProfile& profile, const ComparedRows&
       steps.push_back({x, curve.fraction[t]});
     }
     steps.push_back({x_max * 1.02, curve.fraction.back()});
-    const std::string& color = plotColor(k);
-    const bool dashed = k >= 10;  // the palette's colours repeat from the 11th on
-    figure.addPolyline(steps, color, 2.0, dashed);
-    figure.addLegendEntry(configurationLabel(compared.configurations[curve.configuration]), color,
-                          false);
+    figure.addStyledPolyline(steps, styled.styles[k], 2.0);
+    figure.addLegendLine(configurationLabel(compared.configurations[curve.configuration]),
+                         styled.styles[k]);
   }
   return figure.render();
 }
@@ -110,7 +121,7 @@ void renderProfilesSection(const ReportContext& context, SectionOutput& out) {
     md += "\n";
     if (with_figures) {
       const std::string name = "figures/profile-" + std::string(metric) + ".svg";
-      out.files.push_back({name, profileFigure(profile, compared)});
+      out.files.push_back({name, profileFigure(profile, compared, context.styles)});
       md += fmt::format("![performance profile, {}]({})\n\n", columnTitle(metric), name);
     }
   }

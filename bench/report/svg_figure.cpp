@@ -242,7 +242,8 @@ FigureStyles figureStylesOf(const std::vector<ResultRow>& rows) {
   return styles;
 }
 
-StyledSeries styleSeries(const std::vector<LabelledPath>& series, const FigureStyles* styles) {
+StyledSeries styleSeries(const std::vector<LabelledPath>& series, const FigureStyles* styles,
+                         bool ramps) {
   FigureStyles own;
   const auto key = [](const LabelledPath& p) { return p.solver.empty() ? p.label : p.solver; };
   if (!styles) {
@@ -267,7 +268,7 @@ StyledSeries styleSeries(const std::vector<LabelledPath>& series, const FigureSt
         settings.push_back(series[i].params);
       }
     }
-    if (settings.size() < 4) continue;
+    if (!ramps || settings.size() < 4) continue;
     // Order by the first parameter that varies and is numeric everywhere, else by first use.
     std::string swept;
     for (const std::string& k : paramKeys(settings.front())) {

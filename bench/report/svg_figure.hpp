@@ -157,7 +157,10 @@ struct StyledSeries {
   std::vector<bool> ramped;  // per series: drawn in a ramp (thinner)
 };
 /// Assigns styles to a figure's series (see the file comment); `styles` null: from the series.
-StyledSeries styleSeries(const std::vector<LabelledPath>& series, const FigureStyles* styles);
+/// Without `ramps`, every series keeps its own style and legend entry (figures whose series are
+/// compared one by one: performance profiles, box plots).
+StyledSeries styleSeries(const std::vector<LabelledPath>& series, const FigureStyles* styles,
+                         bool ramps = true);
 
 /// Optional detail of the path figures (`--figure-details polygons,combs`).
 struct FigureDetails {

@@ -96,7 +96,7 @@ std::string boxCell(const std::optional<BoxStatistics>& box) {
 
 std::string boxFigure(const Group& group, std::string_view metric,
                       const std::vector<ConfigurationSummary>& summaries,
-                      const ComparedRows& compared) {
+                      const ComparedRows& compared, const FigureStyles& styles) {
   double low = HUGE_VAL, high = -HUGE_VAL;
   for (const auto& s : summaries) {
     const auto& box = s.boxes.at(metric);
@@ -117,20 +117,32 @@ std::string boxFigure(const Group& group, std::string_view metric,
                    "configuration", y_label);
   const double count = static_cast<double>(summaries.size());
   figure.setBounds(0.3, count + 0.7, y_low, y_high, false);
+  // Each configuration in its colour of the run (bench/report/svg_figure.hpp).
+  std::vector<LabelledPath> series;
+  for (const auto& s : summaries) {
+    const Configuration& configuration = compared.configurations[s.configuration];
+    // No path, only the style key (set one by one: a braced temporary trips GCC 12's
+    // -Wmaybe-uninitialized on the empty path).
+    LabelledPath entry;
+    entry.solver = configuration.solver;
+    entry.params = configuration.params;
+    series.push_back(std::move(entry));
+  }
+  const StyledSeries styled = styleSeries(series, &styles, false);
   for (std::size_t k = 0; k < summaries.size(); ++k) {
     const auto& s = summaries[k];
     const double x = static_cast<double>(k + 1);
-    const std::string& color = plotColor(k);
+    const std::string& color = styled.styles[k].color;
     const std::size_t failures = s.ran - s.feasible;
     const auto& box = s.boxes.at(metric);
     if (box) {
       const double w = 0.3;
-      figure.addPolyline({{x - w, y(box->q1)},
-                          {x + w, y(box->q1)},
-                          {x + w, y(box->q3)},
-                          {x - w, y(box->q3)},
-                          {x - w, y(box->q1)}},
-                         color, 1.5, false);
+      figure.addStyledPolyline({{x - w, y(box->q1)},
+                                {x + w, y(box->q1)},
+                                {x + w, y(box->q3)},
+                                {x - w, y(box->q3)},
+                                {x - w, y(box->q1)}},
+                               styled.styles[k], 1.5);
       figure.addSegments({{{x - w, y(box->median)}, {x + w, y(box->median)}},
                           {{x, y(box->q3)}, {x, y(box->whisker_high)}},
                           {{x, y(box->q1)}, {x, y(box->whisker_low)}},
@@ -140,9 +152,9 @@ std::string boxFigure(const Group& group, std::string_view metric,
       for (const double v : box->outliers) figure.addMarker({x, y(v)}, color, "circle");
     }
     figure.addText({x, y_high - 0.5 * pad}, fmt::format("{} failed", failures));
-    figure.addLegendEntry(
+    figure.addLegendLine(
         fmt::format("{}. {}", k + 1, configurationLabel(compared.configurations[s.configuration])),
-        color, false);
+        styled.styles[k]);
   }
   return figure.render();
 }
@@ -209,7 +221,7 @@ void renderTrialsSection(const ReportContext& context, SectionOutput& out) {
     for (const auto metric : kBoxMetrics) {
       const std::string name =
           fmt::format("figures/boxes-{}-{}.svg", group.stem, std::string(metric));
-      out.files.push_back({name, boxFigure(group, metric, summaries, compared)});
+      out.files.push_back({name, boxFigure(group, metric, summaries, compared, context.styles)});
       md += fmt::format("![{}, {}]({})\n\n", markdownCell(group.name), columnTitle(metric), name);
     }
   }

@@ -70,7 +70,7 @@ void addCompareCommand(CLI::App& app, int& exit_code) {
   CLI::App* command = app.add_subcommand(
       "compare", "List metric and status changes between two result sets; exit 4 on a regression");
   command->footer(
-      "Rows are matched by (scenario, solver, params). A status that is no longer ok, a row "
+      "Rows are matched by (scenario, trial, solver, params). A status that is no longer ok, a row "
       "missing from NEW, and a compared value that changed beyond --tolerance (relative, with an "
       "absolute floor of 1e-12; a value that appears, disappears, becomes NaN or stops being NaN "
       "counts) are regressions.\n"

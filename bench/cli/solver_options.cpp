@@ -24,8 +24,8 @@ void addExternalOption(CLI::App* command, std::vector<std::string>& files) {
   command
       ->add_option("--external", files,
                    "Manifest of an external solver (JSON: name, description, command, "
-                   "parameters), repeatable; see README, \"Adding a baseline in another "
-                   "language\"")
+                   "parameters), repeatable; see baselines/README.md, \"Adding a baseline in "
+                   "any language\"")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }

@@ -88,3 +88,7 @@ if(SMOOTHBENCH_PYTHON)
   set_tests_properties(Python.Tour PROPERTIES TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
 endif()
+
+# Every backticked repository path in the docs (*.md) exists (tests/docs/check_doc_paths.sh).
+add_test(NAME Docs.BacktickedPathsExist
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_doc_paths.sh ${PROJECT_SOURCE_DIR})

@@ -242,6 +242,35 @@ FigureStyles figureStylesOf(const std::vector<ResultRow>& rows) {
   return styles;
 }
 
+namespace {
+
+// Draws styled series and their legend: ramps (thin) first, the later series' under the earlier
+// ones (the run's first solver, often the subject, on top); then the single configurations over
+// them. `point` maps a sample to its plotted point.
+template <class Samples, class Point>
+void drawStyledSeries(SvgFigure& figure, const StyledSeries& styled,
+                      const std::vector<Samples>& samples, Point point, double ramp_width,
+                      double single_width) {
+  for (const bool ramp_pass : {true, false}) {
+    for (std::size_t n = 0; n < samples.size(); ++n) {
+      const std::size_t k = ramp_pass ? samples.size() - 1 - n : n;
+      if (styled.ramped[k] != ramp_pass) continue;
+      std::vector<PlotPoint> line;
+      for (const auto& s : samples[k]) line.push_back(point(s));
+      figure.addStyledPolyline(line, styled.styles[k], ramp_pass ? ramp_width : single_width);
+    }
+  }
+  for (const auto& item : styled.legend) {
+    if (item.ramp.empty()) {
+      figure.addLegendLine(item.label, item.style);
+    } else {
+      figure.addLegendRamp(item.label, item.ramp);
+    }
+  }
+}
+
+}  // namespace
+
 StyledSeries styleSeries(const std::vector<LabelledPath>& series, const FigureStyles* styles,
                          bool ramps) {
   FigureStyles own;
@@ -798,24 +827,8 @@ std::string pathsFigure(const std::string& title, const std::vector<LabelledPath
       }
     }
   }
-  // Ramps (thin) first, the later series' under the earlier ones (the run's first solver, often
-  // the subject, on top); then the single configurations over them.
-  for (const bool ramp_pass : {true, false}) {
-    for (std::size_t n = 0; n < paths.size(); ++n) {
-      const std::size_t k = ramp_pass ? paths.size() - 1 - n : n;
-      if (styled.ramped[k] != ramp_pass) continue;
-      std::vector<PlotPoint> line;
-      for (const auto& s : all_samples[k]) line.push_back(s.position);
-      figure.addStyledPolyline(line, styled.styles[k], ramp_pass ? 1.4 : 2.2);
-    }
-  }
-  for (const auto& item : styled.legend) {
-    if (item.ramp.empty()) {
-      figure.addLegendLine(item.label, item.style);
-    } else {
-      figure.addLegendRamp(item.label, item.ramp);
-    }
-  }
+  drawStyledSeries(
+      figure, styled, all_samples, [](const auto& s) { return s.position; }, 1.4, 2.2);
   bool kinds[3] = {false, false, false};
   for (const auto& pose : options.poses) {
     if (pose.position.size() <= v) continue;
@@ -877,24 +890,12 @@ std::string curvatureProfileFigure(const std::string& title, const std::vector<L
     figure.setBounds(xr.min, xr.max, 0.0, yr.max, false);
   }
   const StyledSeries styled = styleSeries(paths, styles);
-  // Ramps (thin) first, the later series' under the earlier ones (the run's first solver, often
-  // the subject, on top); then the single configurations over them.
-  for (const bool ramp_pass : {true, false}) {
-    for (std::size_t n = 0; n < paths.size(); ++n) {
-      const std::size_t k = ramp_pass ? paths.size() - 1 - n : n;
-      if (styled.ramped[k] != ramp_pass) continue;
-      std::vector<PlotPoint> line;
-      for (const auto& s : all_samples[k]) line.push_back({s.arc_length, s.curvature});
-      figure.addStyledPolyline(line, styled.styles[k], ramp_pass ? 1.3 : 2.0);
-    }
-  }
-  for (const auto& item : styled.legend) {
-    if (item.ramp.empty()) {
-      figure.addLegendLine(item.label, item.style);
-    } else {
-      figure.addLegendRamp(item.label, item.ramp);
-    }
-  }
+  drawStyledSeries(
+      figure, styled, all_samples,
+      [](const auto& s) {
+        return PlotPoint{s.arc_length, s.curvature};
+      },
+      1.3, 2.0);
   return figure.render();
 }
 
